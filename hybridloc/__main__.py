@@ -1,0 +1,5 @@
+import sys
+
+from hybridloc.cli.main import main
+
+sys.exit(main())

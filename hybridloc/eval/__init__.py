@@ -1,0 +1,1 @@
+"""Evaluation: metrics (pure functions), experiments, and plots (functions that take an Axes)."""

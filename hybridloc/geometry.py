@@ -1,0 +1,107 @@
+"""SE(2) geometry on poses ``(x, y, theta)`` — the one place that composes and inverts poses.
+
+Conventions (DESIGN.md section 3): metres and radians, float64, theta wrapped to (-pi, pi].
+Every function accepts a single pose of shape ``(3,)`` or a stack of shape ``(N, 3)`` and
+broadcasts like NumPy (a ``(3,)`` pose against an ``(N, 3)`` stack is fine).
+
+``compose(a, b)`` is a ⊕ b: the pose b, expressed in the frame a, moved into a's parent frame.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hybridloc.errors import InputError
+
+__all__ = [
+    "wrap_angle",
+    "angle_diff",
+    "compose",
+    "inverse",
+    "relative",
+    "transform_points",
+    "circular_mean",
+    "as_poses",
+]
+
+_TWO_PI = 2.0 * np.pi
+
+
+def wrap_angle(theta):
+    """Wrap angles (rad, any shape) to (-pi, pi]. NaN stays NaN."""
+    t = np.asarray(theta, dtype=np.float64)
+    w = np.mod(t + np.pi, _TWO_PI) - np.pi  # in [-pi, pi)
+    w = np.where(w <= -np.pi, w + _TWO_PI, w)  # -pi -> pi
+    return w if w.ndim else float(w)
+
+
+def angle_diff(a, b):
+    """Signed smallest difference ``a - b`` (rad), wrapped to (-pi, pi]."""
+    return wrap_angle(np.asarray(a, dtype=np.float64) - np.asarray(b, dtype=np.float64))
+
+
+def as_poses(poses, name: str = "poses") -> np.ndarray:
+    """Return ``poses`` as a float64 array of shape (3,) or (N, 3); raise InputError otherwise."""
+    p = np.asarray(poses, dtype=np.float64)
+    if p.shape[-1:] != (3,) or p.ndim > 2:
+        raise InputError(f"{name}: expected shape (3,) or (N, 3), got {p.shape}")
+    return p
+
+
+def compose(a, b):
+    """SE(2) composition a ⊕ b for poses (3,) or (N, 3); returns the broadcast shape."""
+    a = as_poses(a, "a")
+    b = as_poses(b, "b")
+    c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
+    x = a[..., 0] + c * b[..., 0] - s * b[..., 1]
+    y = a[..., 1] + s * b[..., 0] + c * b[..., 1]
+    t = wrap_angle(a[..., 2] + b[..., 2])
+    return np.stack([x, y, np.asarray(t)], axis=-1)
+
+
+def inverse(a):
+    """SE(2) inverse ⊖a, so that compose(a, inverse(a)) is the identity."""
+    a = as_poses(a, "a")
+    c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
+    x = -c * a[..., 0] - s * a[..., 1]
+    y = s * a[..., 0] - c * a[..., 1]
+    return np.stack([x, y, np.asarray(wrap_angle(-a[..., 2]))], axis=-1)
+
+
+def relative(a, b):
+    """Pose of b in the frame of a: ⊖a ⊕ b (e.g. odometry increment from a to b)."""
+    return compose(inverse(a), b)
+
+
+def transform_points(pose, points):
+    """Move points (M, 2) given in the frame ``pose`` (3,) into the parent frame.
+
+    With poses (N, 3) and points (M, 2) the result is (N, M, 2).
+    """
+    pose = as_poses(pose, "pose")
+    pts = np.asarray(points, dtype=np.float64)
+    if pts.shape[-1:] != (2,):
+        raise InputError(f"points: expected shape (M, 2), got {pts.shape}")
+    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
+    if pose.ndim == 2:
+        c, s = c[:, None], s[:, None]
+        px, py = pose[:, 0:1], pose[:, 1:2]
+    else:
+        px, py = pose[0], pose[1]
+    x = px + c * pts[..., 0] - s * pts[..., 1]
+    y = py + s * pts[..., 0] + c * pts[..., 1]
+    return np.stack([x, y], axis=-1)
+
+
+def circular_mean(theta, weights=None, axis=None):
+    """Weighted circular mean of angles (rad): atan2(Σ w sin θ, Σ w cos θ), wrapped to (-pi, pi].
+
+    With all weights zero (or an empty input) the result is NaN: there is no mean direction.
+    """
+    t = np.asarray(theta, dtype=np.float64)
+    w = np.ones_like(t) if weights is None else np.asarray(weights, dtype=np.float64)
+    s = np.sum(w * np.sin(t), axis=axis)
+    c = np.sum(w * np.cos(t), axis=axis)
+    out = np.arctan2(s, c)
+    out = np.where((s == 0) & (c == 0), np.nan, out)
+    return wrap_angle(out)
