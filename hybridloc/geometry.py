@@ -96,12 +96,14 @@ def transform_points(pose, points):
 def circular_mean(theta, weights=None, axis=None):
     """Weighted circular mean of angles (rad): atan2(Σ w sin θ, Σ w cos θ), wrapped to (-pi, pi].
 
-    With all weights zero (or an empty input) the result is NaN: there is no mean direction.
+    With all weights zero, an empty input or a vanishing resultant (e.g. 0 and pi) the result is NaN:
+    there is no mean direction.
     """
     t = np.asarray(theta, dtype=np.float64)
     w = np.ones_like(t) if weights is None else np.asarray(weights, dtype=np.float64)
     s = np.sum(w * np.sin(t), axis=axis)
     c = np.sum(w * np.cos(t), axis=axis)
     out = np.arctan2(s, c)
-    out = np.where((s == 0) & (c == 0), np.nan, out)
+    scale = np.sum(np.abs(w), axis=axis)
+    out = np.where(np.hypot(s, c) <= 1e-12 * np.maximum(scale, 1e-300), np.nan, out)
     return wrap_angle(out)
