@@ -1,0 +1,221 @@
+"""FusionLoc-style pose network with heteroscedastic heads (seed paper, section 3.3).
+
+Layout (DESIGN.md 4.1)::
+
+    image (N,3,h,w) ─► CNN ─► spatial self-attention (AtLoc) ─► pool ─► token (N,D)
+    scan  (N,2,B)   ─► circular 1-D CNN (channels: range/range_max, valid) ─► pool ─► token (N,D)
+    tokens (N,M,D) + modality embedding ─► multi-head self-attention (+ residual, LayerNorm)
+        ─► z = flatten (N, M·D) ─► MC dropout ─► position head [x, y, s_p]
+                                               └► orientation head [cos θ, sin θ, s_q]
+
+The only dropout sits on z, after every encoder and after the attention, so
+``heads(dropout(encode(x)))`` equals the full forward pass: the predictor runs :meth:`encode` once
+and the dropout + heads T times (exact, see tests/net/test_mc_dropout.py).
+Positions are in normalized units (see :class:`hybridloc.net.data.PoseNormalizer`);
+s = log σ² is clamped to [log_var_min, log_var_max] (normalized units).
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from hybridloc.net.params import ModelParams
+
+__all__ = ["FusionLocNet", "MaskedDropout", "NetOutput"]
+
+
+class MaskedDropout(nn.Module):
+    """Inverted dropout that can also take an explicit keep-mask.
+
+    ``forward(x, mask)``: with a mask (same shape as x, 1 = keep) returns x·mask/(1−p) in any mode;
+    without one it is ordinary dropout in train mode and the identity in eval mode.
+    """
+
+    def __init__(self, p: float):
+        super().__init__()
+        self.p = float(p)
+
+    def forward(self, x: torch.Tensor, mask: torch.Tensor | None = None) -> torch.Tensor:
+        if mask is not None:
+            return x * mask.to(x.dtype) / (1.0 - self.p)
+        return F.dropout(x, self.p, self.training)
+
+    def sample_mask(self, shape, generator: torch.Generator | None = None, device=None) -> torch.Tensor:
+        """Keep-mask (float 0/1) of ``shape`` drawn from ``generator``."""
+        return (torch.rand(shape, generator=generator, device=device) >= self.p).float()
+
+
+class NetOutput(tuple):
+    """(p (N,2), s_p (N,), q (N,2), s_q (N,)) in normalized units."""
+
+    __slots__ = ()
+
+    def __new__(cls, p, s_p, q, s_q):
+        return super().__new__(cls, (p, s_p, q, s_q))
+
+    p = property(lambda self: self[0])
+    s_p = property(lambda self: self[1])
+    q = property(lambda self: self[2])
+    s_q = property(lambda self: self[3])
+
+
+def _conv_bn(cin, cout, k, stride, dims=2, circular=False):
+    if dims == 2:
+        conv = nn.Conv2d(cin, cout, k, stride, padding=k // 2, bias=False)
+        bn = nn.BatchNorm2d(cout)
+    else:
+        conv = nn.Conv1d(cin, cout, k, stride, padding=k // 2, bias=False,
+                         padding_mode="circular" if circular else "zeros")
+        bn = nn.BatchNorm1d(cout)
+    return nn.Sequential(conv, bn, nn.ReLU(inplace=True))
+
+
+class BasicBlock(nn.Module):
+    """ResNet BasicBlock (He et al. 2016)."""
+
+    def __init__(self, cin, cout, stride):
+        super().__init__()
+        self.conv1 = nn.Conv2d(cin, cout, 3, stride, 1, bias=False)
+        self.bn1 = nn.BatchNorm2d(cout)
+        self.conv2 = nn.Conv2d(cout, cout, 3, 1, 1, bias=False)
+        self.bn2 = nn.BatchNorm2d(cout)
+        self.down = None
+        if stride != 1 or cin != cout:
+            self.down = nn.Sequential(nn.Conv2d(cin, cout, 1, stride, bias=False), nn.BatchNorm2d(cout))
+
+    def forward(self, x):
+        y = F.relu(self.bn1(self.conv1(x)), inplace=True)
+        y = self.bn2(self.conv2(y))
+        return F.relu(y + (x if self.down is None else self.down(x)), inplace=True)
+
+
+def resnet34_trunk() -> tuple[nn.Module, int]:
+    """ResNet-34 without the classifier (stages [3, 4, 6, 3], 64…512 channels); random init."""
+    layers = [nn.Conv2d(3, 64, 7, 2, 3, bias=False), nn.BatchNorm2d(64), nn.ReLU(inplace=True),
+              nn.MaxPool2d(3, 2, 1)]
+    cin = 64
+    for cout, n, stride in ((64, 3, 1), (128, 4, 2), (256, 6, 2), (512, 3, 2)):
+        for i in range(n):
+            layers.append(BasicBlock(cin, cout, stride if i == 0 else 1))
+            cin = cout
+    return nn.Sequential(*layers), 512
+
+
+class SpatialSelfAttention(nn.Module):
+    """Non-local self-attention over the H·W positions of a feature map (AtLoc), with residual."""
+
+    def __init__(self, c: int):
+        super().__init__()
+        ci = max(c // 2, 1)
+        self.theta = nn.Conv2d(c, ci, 1)
+        self.phi = nn.Conv2d(c, ci, 1)
+        self.g = nn.Conv2d(c, ci, 1)
+        self.out = nn.Conv2d(ci, c, 1)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, x):
+        n, c, h, w = x.shape
+        t = self.theta(x).flatten(2).transpose(1, 2)  # N, HW, ci
+        p = self.phi(x).flatten(2)  # N, ci, HW
+        g = self.g(x).flatten(2).transpose(1, 2)  # N, HW, ci
+        a = torch.softmax(t @ p / t.shape[-1] ** 0.5, dim=-1)  # N, HW, HW
+        y = (a @ g).transpose(1, 2).reshape(n, -1, h, w)
+        return x + self.out(y)
+
+
+class ImageEncoder(nn.Module):
+    """AtLoc-style: CNN trunk, spatial self-attention, global average pool, linear to a token (N, D)."""
+
+    def __init__(self, mp: ModelParams):
+        super().__init__()
+        if mp.image_encoder == "resnet34":
+            self.trunk, c = resnet34_trunk()
+        else:
+            layers, cin = [], 3
+            for c in mp.image_channels:
+                layers.append(_conv_bn(cin, c, 3, 2))
+                cin = c
+            self.trunk, c = nn.Sequential(*layers), cin
+        self.attn = SpatialSelfAttention(c)
+        self.fc = nn.Linear(c, mp.token_dim)
+
+    def forward(self, img):  # img (N, 3, h, w) float, normalized
+        f = self.attn(self.trunk(img))
+        return F.relu(self.fc(f.mean(dim=(2, 3))))
+
+
+class ScanEncoder(nn.Module):
+    """Circular 1-D CNN over the beams (the scan wraps around 360°), then mean+max pool → token (N, D).
+
+    Input (N, 2, B): channel 0 = range / range_max with no-return beams set to 0, channel 1 = valid (0/1).
+    """
+
+    def __init__(self, mp: ModelParams):
+        super().__init__()
+        layers, cin = [], 2
+        for c in mp.scan_channels:
+            layers.append(_conv_bn(cin, c, mp.scan_kernel, 2, dims=1, circular=True))
+            cin = c
+        self.cnn = nn.Sequential(*layers)
+        self.fc = nn.Linear(2 * cin, mp.token_dim)
+
+    def forward(self, scan):
+        f = self.cnn(scan)
+        return F.relu(self.fc(torch.cat([f.mean(-1), f.amax(-1)], dim=1)))
+
+
+class FusionLocNet(nn.Module):
+    """The network. ``forward(image, scan, mask=None) -> NetOutput`` (normalized units).
+
+    Shapes: image (N, 3, h, w) float (see data.preprocess_images) or None in 'scan' mode;
+    scan (N, 2, B) float (data.preprocess_scans) or None in 'image' mode.
+    """
+
+    def __init__(self, mp: ModelParams):
+        super().__init__()
+        self.params = mp
+        self.mode = mp.mode
+        d = mp.token_dim
+        self.image_encoder = ImageEncoder(mp) if mp.mode in ("fusion", "image") else None
+        self.scan_encoder = ScanEncoder(mp) if mp.mode in ("fusion", "scan") else None
+        self.num_tokens = 2 if mp.mode == "fusion" else 1
+        self.modality_embed = nn.Parameter(torch.zeros(self.num_tokens, d))
+        self.attn = nn.MultiheadAttention(d, mp.attention_heads, dropout=0.0, batch_first=True)
+        self.norm = nn.LayerNorm(d)
+        self.z_dim = self.num_tokens * d
+        self.dropout = MaskedDropout(mp.dropout_p)
+        self.pos_head = self._mlp(self.z_dim, mp.head_hidden, 3)
+        self.ori_head = self._mlp(self.z_dim, mp.head_hidden, 3)
+
+    @staticmethod
+    def _mlp(cin, hidden, cout):
+        layers = []
+        for h in hidden:
+            layers += [nn.Linear(cin, h), nn.ReLU(inplace=True)]
+            cin = h
+        layers.append(nn.Linear(cin, cout))
+        return nn.Sequential(*layers)
+
+    def encode(self, image, scan) -> torch.Tensor:
+        """Everything before the dropout: z (N, z_dim)."""
+        tokens = []
+        if self.image_encoder is not None:
+            tokens.append(self.image_encoder(image))
+        if self.scan_encoder is not None:
+            tokens.append(self.scan_encoder(scan))
+        t = torch.stack(tokens, dim=1) + self.modality_embed  # N, M, D
+        a, _ = self.attn(t, t, t, need_weights=False)
+        return self.norm(t + a).flatten(1)
+
+    def heads(self, z: torch.Tensor) -> NetOutput:
+        """Regression branches on (dropped-out) z (..., z_dim) → NetOutput with leading dims kept."""
+        lo, hi = self.params.log_var_min, self.params.log_var_max
+        hp = self.pos_head(z)
+        hq = self.ori_head(z)
+        return NetOutput(hp[..., :2], hp[..., 2].clamp(lo, hi), hq[..., :2], hq[..., 2].clamp(lo, hi))
+
+    def forward(self, image, scan, mask: torch.Tensor | None = None) -> NetOutput:
+        return self.heads(self.dropout(self.encode(image, scan), mask))

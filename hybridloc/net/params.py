@@ -1,0 +1,144 @@
+"""Parameters of the network, its data pipeline and its training (one YAML file per configuration).
+
+Two configurations ship in ``configs/net/``: ``small`` (trains on a 2-core CPU in minutes) and
+``faithful`` (a ResNet-34 image encoder as in AtLoc / FusionLoc). Both are :class:`NetParams`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from dataclasses import dataclass, field
+
+from hybridloc.config import load_params, params_to_dict
+from hybridloc.errors import ConfigError
+
+__all__ = ["ModelParams", "TrainParams", "NetParams", "load_net_params", "params_hash"]
+
+MODES = ("fusion", "scan", "image")
+
+
+@dataclass
+class ModelParams:
+    """Architecture.
+
+    Attributes:
+        mode: 'fusion' (image + scan tokens), 'scan' (scan only) or 'image' (image only).
+        image_encoder: 'small' (a few strided conv layers) or 'resnet34' (BasicBlocks [3, 4, 6, 3]).
+        image_width_px, image_height_px: the size images are resized to in the data pipeline (px).
+        image_channels: channel widths of the small image CNN (ignored by resnet34).
+        scan_channels: channel widths of the circular 1-D scan CNN (each layer halves the beam count).
+        scan_kernel: kernel size of the scan convolutions (odd).
+        token_dim: D, size of each modality token.
+        attention_heads: heads of the fusion multi-head self-attention.
+        dropout_p: MC-dropout probability on the attention output (the only dropout).
+        head_hidden: hidden widths of each regression branch (MLP).
+        log_var_min, log_var_max: clamp range of s = log sigma^2 in normalized units.
+    """
+
+    mode: str = "fusion"
+    image_encoder: str = "small"
+    image_width_px: int = 64
+    image_height_px: int = 48
+    image_channels: tuple = (16, 32, 64)
+    scan_channels: tuple = (16, 32, 64, 64)
+    scan_kernel: int = 5
+    token_dim: int = 128
+    attention_heads: int = 4
+    dropout_p: float = 0.2
+    head_hidden: tuple = (128,)
+    log_var_min: float = -10.0
+    log_var_max: float = 6.0
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise ConfigError(f"model.mode: expected one of {MODES}, got {self.mode!r}")
+        if self.image_encoder not in ("small", "resnet34"):
+            raise ConfigError(f"model.image_encoder: expected 'small' or 'resnet34', got {self.image_encoder!r}")
+        if not 0.0 < self.dropout_p < 1.0:
+            raise ConfigError(f"model.dropout_p must be in (0, 1) for MC dropout, got {self.dropout_p}")
+        if self.token_dim % self.attention_heads:
+            raise ConfigError(f"model.token_dim ({self.token_dim}) must be divisible by attention_heads "
+                              f"({self.attention_heads})")
+        if self.scan_kernel % 2 != 1:
+            raise ConfigError(f"model.scan_kernel must be odd, got {self.scan_kernel}")
+        if not self.log_var_min < self.log_var_max:
+            raise ConfigError("model.log_var_min must be < log_var_max")
+        if self.image_width_px < 16 or self.image_height_px < 16:
+            raise ConfigError("model.image_width_px/image_height_px must be >= 16")
+        self.image_channels = tuple(int(c) for c in self.image_channels)
+        self.scan_channels = tuple(int(c) for c in self.scan_channels)
+        self.head_hidden = tuple(int(c) for c in self.head_hidden)
+        if not self.scan_channels or not self.image_channels:
+            raise ConfigError("model.scan_channels/image_channels must not be empty")
+
+
+@dataclass
+class TrainParams:
+    """Optimisation and augmentation.
+
+    Attributes:
+        epochs: number of epochs.
+        batch_size: per process.
+        lr: Adam learning rate; weight_decay: L2 (AdamW).
+        warmup_epochs: first epochs trained without the variance terms (plain squared error).
+        frame_stride: use every k-th training frame (1 = all).
+        jitter_brightness, jitter_contrast, jitter_saturation: colour jitter strengths (0 = off).
+        scan_noise_m: std of Gaussian noise added to valid ranges (m).
+        beam_drop_max: each training scan loses a random share in [0, beam_drop_max] of its beams.
+        num_threads: torch threads per process.
+        time_budget_min: stop after the epoch that crosses this wall-clock budget (0 = none).
+    """
+
+    epochs: int = 12
+    batch_size: int = 64
+    lr: float = 1e-3
+    weight_decay: float = 1e-4
+    warmup_epochs: int = 1
+    frame_stride: int = 1
+    jitter_brightness: float = 0.3
+    jitter_contrast: float = 0.3
+    jitter_saturation: float = 0.3
+    scan_noise_m: float = 0.02
+    beam_drop_max: float = 0.1
+    num_threads: int = 2
+    time_budget_min: float = 0.0
+
+    def __post_init__(self):
+        if self.epochs < 1 or self.batch_size < 1:
+            raise ConfigError("train.epochs and train.batch_size must be >= 1")
+        if self.lr <= 0:
+            raise ConfigError(f"train.lr must be > 0, got {self.lr}")
+        if not 0 <= self.beam_drop_max < 1:
+            raise ConfigError(f"train.beam_drop_max must be in [0, 1), got {self.beam_drop_max}")
+        if self.frame_stride < 1:
+            raise ConfigError("train.frame_stride must be >= 1")
+
+
+@dataclass
+class NetParams:
+    """A network configuration: ``model`` and ``train`` sections."""
+
+    model: ModelParams = field(default_factory=ModelParams)
+    train: TrainParams = field(default_factory=TrainParams)
+    name: str = "custom"
+
+
+def load_net_params(source=None, **overrides) -> NetParams:
+    """Load a :class:`NetParams` from a YAML path or mapping (ConfigError naming the field)."""
+    return load_params(NetParams, source, **overrides)
+
+
+def params_hash(model: ModelParams) -> str:
+    """Short hash of the architecture; a checkpoint is only loadable into the same hash."""
+    d = params_to_dict(model)
+    return hashlib.sha1(json.dumps(d, sort_keys=True).encode()).hexdigest()[:12]
+
+
+def model_from_dict(d: dict) -> ModelParams:
+    return load_params(ModelParams, dict(d), "checkpoint model config")
+
+
+def replace_model(p: NetParams, **kw) -> NetParams:
+    return dataclasses.replace(p, model=dataclasses.replace(p.model, **kw))

@@ -1,0 +1,247 @@
+"""Training: seeded, resumable, checkpoint every epoch, best on validation kept, DDP-ready.
+
+``train(data, params, out)`` loads the dataset's train/val splits and calls :func:`train_arrays`,
+which a notebook or a test can call on in-memory :class:`FrameArrays`.
+
+- Pose normalization is fitted on the training split and stored in each checkpoint.
+- Epochs < ``warmup_epochs`` use the loss without variance terms; later epochs the paper's loss.
+- Every epoch: RUN/last.pt (with optimizer and RNG state) and RUN/train_log.csv; RUN/best.pt when the
+  validation loss (the paper's loss, dropout off) improves (warm-up epochs only count when every
+  epoch is warm-up). All writes are atomic. At the end RUN/gate.json is fitted on validation.
+- ``resume=True`` continues from RUN/last.pt (same config required).
+- Under ``torchrun`` (WORLD_SIZE > 1) it joins a gloo process group, each rank takes its share of
+  each epoch's permutation, gradients are averaged by DistributedDataParallel and rank 0 writes files.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import logging
+import math
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import yaml
+
+from hybridloc.config import params_to_dict
+from hybridloc.errors import CheckpointError, InputError
+from hybridloc.io_utils import atomic_write_text
+from hybridloc.net.checkpoint import load_checkpoint, read_run_config, save_checkpoint
+from hybridloc.net.data import (
+    FrameArrays,
+    PoseNormalizer,
+    augment_batch,
+    image_tensor,
+    load_split,
+    pose_targets,
+    scan_tensor,
+)
+from hybridloc.net.gate import fit_gate_file
+from hybridloc.net.losses import heteroscedastic_loss
+from hybridloc.net.model import FusionLocNet
+from hybridloc.net.params import NetParams, params_hash
+
+__all__ = ["train", "train_arrays", "build_model"]
+
+log = logging.getLogger(__name__)
+_LOG_FIELDS = ["epoch", "train_loss", "val_loss", "val_pos_err_m", "val_ori_err_deg", "lr", "use_variance",
+               "seconds"]
+
+
+def build_model(params: NetParams, seed: int) -> FusionLocNet:
+    """Model with weights initialized from ``seed`` (global torch RNG forked and restored)."""
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(int(seed))
+        return FusionLocNet(params.model)
+
+
+def _dist():
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    if world <= 1:
+        return 1, 0
+    import torch.distributed as dist
+
+    if not dist.is_initialized():
+        dist.init_process_group("gloo")
+    return dist.get_world_size(), dist.get_rank()
+
+
+def _batch(arr: FrameArrays, idx, norm, mode):
+    img = image_tensor(torch.from_numpy(arr.images[idx])) if mode != "scan" else None
+    rng = torch.from_numpy(np.asarray(arr.ranges[idx], dtype=np.float32))
+    p, q = pose_targets(arr.poses[idx], norm)
+    return img, rng, p, q
+
+
+@torch.no_grad()
+def evaluate_loss(model: FusionLocNet, arr: FrameArrays, norm: PoseNormalizer, batch_size: int = 128) -> dict:
+    """Validation: paper loss, mean position error (m), mean orientation error (deg); eval mode, no dropout."""
+    was = model.training
+    model.eval()
+    tot, n, pe, oe = 0.0, 0, 0.0, 0.0
+    lid = arr.lidar
+    for i0 in range(0, len(arr), batch_size):
+        idx = np.arange(i0, min(len(arr), i0 + batch_size))
+        img, rng, p, q = _batch(arr, idx, norm, model.mode)
+        o = model(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m))
+        tot += float(heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q)) * len(idx)
+        n += len(idx)
+        pe += float(((o.p - p).norm(dim=1) * norm.scale).sum())
+        dth = torch.atan2(o.q[:, 1], o.q[:, 0]) - torch.atan2(q[:, 1], q[:, 0])
+        oe += float(torch.rad2deg(torch.atan2(torch.sin(dth), torch.cos(dth)).abs()).sum())
+    model.train(was)
+    return {"val_loss": tot / n, "val_pos_err_m": pe / n, "val_ori_err_deg": oe / n}
+
+
+def _write_log(out: Path, history: list[dict]) -> None:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=_LOG_FIELDS)
+    w.writeheader()
+    for row in history:
+        w.writerow({k: row.get(k) for k in _LOG_FIELDS})
+    atomic_write_text(out / "train_log.csv", buf.getvalue())
+
+
+def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: NetParams, out,
+                 seed: int = 0, resume: bool = False, progress: bool = True, fit_gate: bool = True,
+                 gate_mc_samples: int = 32) -> dict:
+    """Train on in-memory arrays; writes the run folder ``out``. Returns a summary dict
+    (epochs_run, best_epoch, best_val_loss, seconds, history)."""
+    tp, mp = params.train, params.model
+    world, rank = _dist()
+    torch.set_num_threads(max(1, tp.num_threads))
+    out = Path(out)
+    if len(train_arr) == 0:
+        raise InputError("train split is empty")
+    if mp.mode != "scan" and train_arr.images is None:
+        raise InputError(f"model mode '{mp.mode}' needs images but the training data has none")
+    if val_arr is None or len(val_arr) == 0:
+        val_arr = train_arr
+        log.warning("no validation frames; validating on the training split")
+    norm = PoseNormalizer.fit(train_arr.poses)
+    model = build_model(params, seed)
+    opt = torch.optim.AdamW(model.parameters(), lr=tp.lr, weight_decay=tp.weight_decay)
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=tp.lr * 0.05)
+    gen = torch.Generator().manual_seed(int(seed) * 1000003 + 17)
+    start_epoch, best, best_epoch, history = 0, math.inf, -1, []
+    if resume and (out / "last.pt").is_file():
+        prev = read_run_config(out)
+        if params_hash(prev.model) != params_hash(mp):
+            raise CheckpointError(f"{out}: --resume with another model configuration than the run's config.yaml")
+        ck = load_checkpoint(out / "last.pt", expect=params)
+        model.load_state_dict(ck["state_dict"])
+        opt.load_state_dict(ck["optimizer"])
+        sched.load_state_dict(ck["scheduler"])
+        gen.set_state(ck["torch_rng"])
+        start_epoch = int(ck["epoch"]) + 1
+        best, best_epoch = float(ck["best_val_loss"]), int(ck.get("best_epoch", -1))
+        history = list(ck.get("history", []))
+        norm = PoseNormalizer.from_dict(ck["normalizer"])
+        log.info("resuming %s at epoch %d", out, start_epoch)
+    elif rank == 0:
+        out.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(out / "config.yaml", yaml.safe_dump(params_to_dict(params), sort_keys=False))
+    ddp = model
+    if world > 1:
+        from torch.nn.parallel import DistributedDataParallel
+
+        ddp = DistributedDataParallel(model)
+    base = {"net_params": params_to_dict(params), "model_hash": params_hash(mp), "normalizer": norm.to_dict(),
+            "lidar": train_arr.lidar.to_dict(),
+            "camera": train_arr.camera.to_dict() if train_arr.camera is not None else None}
+    lid = train_arr.lidar
+    t_start = time.monotonic()
+    n = len(train_arr)
+    epoch = start_epoch - 1
+    for epoch in range(start_epoch, tp.epochs):
+        t0 = time.monotonic()
+        use_var = epoch >= tp.warmup_epochs
+        model.train()
+        perm = torch.randperm(n, generator=gen).numpy()[::tp.frame_stride]
+        perm = perm[rank::world]
+        nb = max(1, len(perm) // tp.batch_size)  # drop the ragged last batch (BatchNorm on 1 sample)
+        it = range(nb)
+        if progress and rank == 0:
+            from tqdm import tqdm
+
+            it = tqdm(it, desc=f"epoch {epoch + 1}/{tp.epochs}", unit="batch", leave=False)
+        tot = 0.0
+        for b in it:
+            idx = np.sort(perm[b * tp.batch_size:(b + 1) * tp.batch_size]) if len(perm) >= tp.batch_size \
+                else np.sort(perm)
+            img, rng, p, q = _batch(train_arr, idx, norm, mp.mode)
+            img, rng = augment_batch(img, rng, tp, gen)
+            o = ddp(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m))
+            loss = heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q, use_variance=use_var)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            opt.step()
+            tot += float(loss)
+            if progress and rank == 0 and hasattr(it, "set_postfix"):
+                it.set_postfix(loss=f"{tot / (b + 1):.4f}")
+        lr = opt.param_groups[0]["lr"]
+        sched.step()
+        v = evaluate_loss(model, val_arr, norm)
+        row = {"epoch": epoch, "train_loss": tot / nb, **v, "lr": lr, "use_variance": int(use_var),
+               "seconds": round(time.monotonic() - t0, 2)}
+        history.append(row)
+        counts = use_var or tp.warmup_epochs >= tp.epochs
+        improved = counts and v["val_loss"] < best
+        if improved:
+            best, best_epoch = v["val_loss"], epoch
+        if rank == 0:
+            ck = dict(base, state_dict=model.state_dict(), epoch=epoch, val_loss=v["val_loss"], best_val_loss=best,
+                      best_epoch=best_epoch)
+            if improved:
+                save_checkpoint(out / "best.pt", ck)
+            save_checkpoint(out / "last.pt", dict(ck, optimizer=opt.state_dict(), scheduler=sched.state_dict(),
+                                                  torch_rng=gen.get_state(), history=history))
+            _write_log(out, history)
+            log.info("epoch %d: train %.4f val %.4f pos %.3f m ori %.2f deg", epoch, row["train_loss"],
+                     v["val_loss"], v["val_pos_err_m"], v["val_ori_err_deg"])
+            if progress:
+                print(f"epoch {epoch + 1}/{tp.epochs}: train_loss {row['train_loss']:.4f} val_loss "
+                      f"{v['val_loss']:.4f} val_pos {v['val_pos_err_m']:.3f} m val_ori "
+                      f"{v['val_ori_err_deg']:.2f} deg ({row['seconds']:.0f} s)", flush=True)
+        if tp.time_budget_min > 0 and time.monotonic() - t_start > tp.time_budget_min * 60:
+            log.warning("time budget of %.1f min reached after epoch %d", tp.time_budget_min, epoch)
+            break
+    if rank == 0 and fit_gate:
+        if not (out / "best.pt").is_file() and (out / "last.pt").is_file():
+            ck = load_checkpoint(out / "last.pt")
+            ck.pop("optimizer", None)
+            save_checkpoint(out / "best.pt", ck)
+        fit_gate_on(out, val_arr, gate_mc_samples, seed)
+    if world > 1:
+        import torch.distributed as dist
+
+        dist.barrier()
+    return {"epochs_run": epoch + 1, "best_epoch": best_epoch, "best_val_loss": best,
+            "seconds": time.monotonic() - t_start, "history": history}
+
+
+def fit_gate_on(run_dir, val_arr: FrameArrays, mc_samples: int = 32, seed: int = 0) -> Path:
+    """Predict the validation frames with RUN/best.pt and write RUN/gate.json."""
+    from hybridloc.net.predictor import Predictor
+
+    pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed, gate_percentile=None)
+    a = pred.predict_arrays(val_arr.images, val_arr.ranges, resized=True)
+    return fit_gate_file(run_dir, a["u_p"], a["u_q"], fitted_on="val")
+
+
+def train(data, params: NetParams, out, seed: int = 0, resume: bool = False, progress: bool = True) -> dict:
+    """Train on a dataset folder (formats.sequence.Dataset with train/val splits)."""
+    from hybridloc.formats.sequence import Dataset
+
+    tr = load_split(data, "train", params.model, progress=progress)
+    va = None
+    if Dataset(data).split_names("val"):
+        va = load_split(data, "val", params.model, progress=progress)
+    else:  # an empty val split is allowed (falls back to train, with a warning)
+        log.warning("%s: no validation sequences", data)
+    return train_arrays(tr, va, params, out, seed=seed, resume=resume, progress=progress)
