@@ -1,0 +1,110 @@
+"""Likelihood-field scan model (PR section 6.4) precomputed once per map.
+
+``LikelihoodField(grid, params)`` turns ``grid.distance_field()`` into a float32 per-cell
+log-likelihood ``log(z_hit * N(d; 0, sigma_hit) + z_rand / range_max)`` and evaluates scans for
+many particle poses with the numba kernel of :mod:`hybridloc.mcl.kernels`.
+
+Conventions:
+  * Beams are subsampled evenly to ``max_beams`` (over all beams, then no-return beams are
+    skipped), so the used set does not depend on which beams returned.
+  * A beam with no return (NaN, ±inf, <= range_min, >= range_max) is skipped.
+  * An endpoint outside the map gets ``off_map_log_lik = log(z_rand / range_max)``, the floor.
+  * The sensor's mounting pose (robot frame) is composed into the endpoints, so particles are robot
+    (base) poses.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hybridloc.errors import InputError
+from hybridloc.grid import OccupancyGrid
+from hybridloc.mcl.kernels import likelihood_field_numba, likelihood_field_numpy, log_likelihood_grid
+from hybridloc.mcl.params import LikelihoodFieldParams
+from hybridloc.sensors import Scan
+
+__all__ = ["LikelihoodField", "beam_subset"]
+
+
+def beam_subset(num_beams: int, max_beams: int) -> np.ndarray:
+    """Indices (K,) of ``max_beams`` beams spread evenly over ``num_beams`` (all if max_beams is 0)."""
+    if max_beams <= 0 or max_beams >= num_beams:
+        return np.arange(num_beams)
+    return np.unique(np.floor(np.arange(max_beams) * (num_beams / max_beams)).astype(np.int64))
+
+
+class LikelihoodField:
+    """Per-map log-likelihood grid and the scan update.
+
+    Args:
+        grid: the occupancy grid (its distance field is computed once and cached by the grid).
+        params: z_hit, z_rand, sigma_hit_m, max_distance_m, max_beams, beam_weight.
+        range_max_m: the sensor's maximum range (m) used in z_rand / range_max.
+
+    Attributes:
+        llf: (H, W) float32 per-cell log-likelihood, ``llf[iy, ix]``.
+        off_map_log_lik: value of an off-map endpoint, log(z_rand / range_max).
+    """
+
+    def __init__(self, grid: OccupancyGrid, params: LikelihoodFieldParams | None = None,
+                 range_max_m: float = 12.0):
+        self.grid = grid
+        self.params = params or LikelihoodFieldParams()
+        if not (math.isfinite(range_max_m) and range_max_m > 0):
+            raise InputError(f"range_max_m must be finite and > 0, got {range_max_m}")
+        self.range_max_m = float(range_max_m)
+        p = self.params
+        self.llf = np.ascontiguousarray(
+            log_likelihood_grid(grid.distance_field(), p.z_hit, p.z_rand, p.sigma_hit_m, self.range_max_m,
+                                p.max_distance_m)
+        )
+        self.off_map_log_lik = float(np.float32(math.log(p.z_rand / self.range_max_m)))
+        self._origin = (float(grid.origin[0]), float(grid.origin[1]))
+        self._inv_res = 1.0 / grid.resolution
+
+    # ------------------------------------------------------------------ endpoints
+    def endpoints(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)) -> np.ndarray:
+        """Used beam endpoints (K, 2) in the robot frame, metres (subsampled, no-returns skipped)."""
+        idx = beam_subset(scan.num_beams, self.params.max_beams)
+        idx = idx[scan.valid[idx]]
+        r = scan.ranges[idx].astype(np.float64)
+        a = scan.angle_min + scan.angle_increment * idx.astype(np.float64)
+        sx, sy = r * np.cos(a), r * np.sin(a)  # sensor frame
+        mx, my, mt = (float(v) for v in mount_pose)
+        cm, sm = math.cos(mt), math.sin(mt)
+        return np.column_stack([mx + cm * sx - sm * sy, my + sm * sx + cm * sy])
+
+    def _args(self, poses, endpoints_m):
+        poses = np.ascontiguousarray(poses, dtype=np.float64).reshape(-1, 3)
+        e = np.asarray(endpoints_m, dtype=np.float64).reshape(-1, 2)
+        bx = np.ascontiguousarray(e[:, 0] * self._inv_res)
+        by = np.ascontiguousarray(e[:, 1] * self._inv_res)
+        return (poses, bx, by, self.llf, self._origin[0], self._origin[1], self._inv_res,
+                np.float32(self.off_map_log_lik))
+
+    # ------------------------------------------------------------------ evaluation
+    def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False) -> np.ndarray:
+        """Σ_k beam_weight * llf(endpoint_k transformed by pose_i) for poses (N, 3): (N,) float64.
+
+        ``reference=True`` runs the plain NumPy kernel (same result, for tests and benchmarks).
+        Poses must be finite (the localizer guarantees it).
+        """
+        args = self._args(poses, endpoints_m)
+        if args[0].shape[0] == 0 or args[1].shape[0] == 0:
+            return np.zeros(args[0].shape[0])
+        fn = likelihood_field_numpy if reference else likelihood_field_numba
+        out = fn(*args)
+        if self.params.beam_weight != 1.0:
+            out *= self.params.beam_weight
+        return out
+
+    def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
+                       reference: bool = False) -> tuple[np.ndarray, int]:
+        """Scan log-likelihood of robot poses (N, 3): ((N,) float64, number of beams used K).
+
+        With no usable beam the log-likelihood is 0 for every pose and K = 0.
+        """
+        e = self.endpoints(scan, mount_pose)
+        return self.log_likelihood_endpoints(poses, e, reference=reference), int(e.shape[0])

@@ -1,0 +1,472 @@
+"""The Monte Carlo localizer: particles, motion update, likelihood-field scan update, resampling,
+KLD sampling, augmented-MCL injection and the heaviest-cluster estimate.
+
+Filter step (``update``): propagate -> reweight -> normalize -> maybe resample -> estimate, run when
+the odometry has moved more than ``update_min_d_m`` / ``update_min_a_rad`` since the last filter
+step (as amcl; the first scan after an initialization always runs). Between filter steps the
+reported pose is the last estimate moved by the odometry since then.
+
+Conditions that do not raise but are reported in ``Estimate.flags`` (the flags of the latest call):
+
+* ``odom_invalid``: odometry with NaN/inf -> ignored (no motion applied).
+* ``odom_jump``: one odometry step longer than ``max_step_d_m`` or turning more than
+  ``max_step_a_rad`` -> that step is not applied; later steps are relative to the new odometry.
+* ``time_backwards``: a scan stamped earlier than the previous one -> the whole update is skipped.
+* ``no_valid_beams``: no beam of the scan has a return -> the scan update is skipped.
+* ``all_weights_-inf``: every log-weight became -inf (or NaN) -> weights reset to uniform over
+  the current particles.
+* ``nan_log_lik``: ``reweight`` received NaN values -> counted as -inf.
+* ``injected``: augmented MCL replaced some particles with uniform free-space poses.
+* ``resampled``: the set was resampled.
+* ``uninitialized``: an update before any initialization (only the odometry is tracked).
+
+Particles always stay inside the map bounds: after every motion update x and y are clipped to the
+map rectangle (particles that walk into walls are left to the scan update to discount).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hybridloc.errors import InputError, MapError
+from hybridloc.geometry import compose, inverse, relative, wrap_angle
+from hybridloc.grid import OccupancyGrid
+from hybridloc.mcl.cluster import heaviest_cluster
+from hybridloc.mcl.kld import kld_prefix_size
+from hybridloc.mcl.likelihood import LikelihoodField
+from hybridloc.mcl.motion import sample_odometry_motion
+from hybridloc.mcl.params import MCLParams
+from hybridloc.mcl.resampling import RESAMPLERS, normalize_log_weights
+from hybridloc.sensors import LidarSpec, Scan
+
+__all__ = ["MonteCarloLocalizer", "Estimate"]
+
+_UNINIT_COV = np.diag([1e6, 1e6, math.pi**2 / 3.0])
+
+
+@dataclass
+class Estimate:
+    """What the localizer believes after a step.
+
+    Attributes:
+        pose: (3,) robot pose (m, m, rad), the mean of the heaviest cluster (zeros if uninitialized).
+        cov: (3, 3) covariance of that cluster (m², m·rad, rad²), symmetric PSD; a huge diagonal if
+            uninitialized.
+        status: 'uninitialized' | 'tracking' | 'lost' (fit below ``cluster.lost_fit``) |
+            'recovering' (augmented MCL injecting, or the heaviest cluster holds < 50 % of the weight).
+        n_particles: current particle count; ess: effective sample size 1 / Σ w² (before resampling).
+        fit: mean per-beam log-likelihood of the scan at ``pose`` (NaN-free; -inf never; the
+            off-map floor log(z_rand / range_max) at worst; 0.0 before the first scan).
+        reason: why the particles were last (re-)initialized ('init_gaussian', 'init_uniform',
+            'inject', 'all_weights_-inf') or None.
+        flags: conditions seen during the latest call (see the module docstring).
+        timings_ms: time per stage of the latest filter step (motion, scan, resample, estimate).
+        stamp: the scan stamp (s) or None.
+    """
+
+    pose: np.ndarray
+    cov: np.ndarray
+    status: str
+    n_particles: int
+    ess: float
+    fit: float
+    reason: str | None = None
+    flags: tuple[str, ...] = ()
+    timings_ms: dict[str, float] = field(default_factory=dict)
+    stamp: float | None = None
+    cluster_weight: float = 0.0
+
+
+class MonteCarloLocalizer:
+    """Occupancy-grid MCL with a likelihood-field scan model.
+
+    Args:
+        grid: the map.
+        params: :class:`~hybridloc.mcl.MCLParams` (defaults if None).
+        rng: the one ``numpy.random.Generator`` every random draw of this localizer uses.
+        lidar: the sensor description; gives the mounting pose and the beam count that scans are
+            checked against (InputError on mismatch). Without it scans are used as they come and
+            the sensor sits at the robot origin.
+    """
+
+    def __init__(self, grid: OccupancyGrid, params: MCLParams | None = None,
+                 rng: np.random.Generator | None = None, lidar: LidarSpec | None = None):
+        if not isinstance(grid, OccupancyGrid):
+            raise InputError(f"grid: expected an OccupancyGrid, got {type(grid).__name__}")
+        if not isinstance(rng, np.random.Generator):
+            raise InputError("rng: pass a numpy.random.Generator (e.g. np.random.default_rng(seed))")
+        self.grid = grid
+        self.params = params or MCLParams()
+        self.rng = rng
+        self.lidar = lidar
+        self._mount = tuple(lidar.mount_pose) if lidar is not None else (0.0, 0.0, 0.0)
+        self._fields: dict[float, LikelihoodField] = {}
+        if lidar is not None:
+            self.field_for(lidar.range_max_m)
+        x0, y0, x1, y1 = grid.bounds
+        self._lo = np.array([x0, y0])
+        self._hi = np.array([x1, y1]) - 1e-6 * grid.resolution
+        self._poses = np.zeros((0, 3))
+        self._log_w = np.zeros(0)
+        self._odom_ref: np.ndarray | None = None  # odometry at the last filter step
+        self._odom_last: np.ndarray | None = None  # latest accepted odometry
+        self._stamp_last: float | None = None
+        self._force = False
+        self._reason: str | None = None
+        self._flags: list[str] = []
+        self._timings: dict[str, float] = {}
+        self._ess = 0.0
+        self._fit = 0.0
+        self._injected = 0
+        self._log_w_slow: float | None = None
+        self._log_w_fast: float | None = None
+        self._est: Estimate | None = None
+
+    # ------------------------------------------------------------------ state
+    @property
+    def poses(self) -> np.ndarray:
+        """(N, 3) particle poses (read-only view)."""
+        v = self._poses.view()
+        v.flags.writeable = False
+        return v
+
+    @property
+    def log_weights(self) -> np.ndarray:
+        """(N,) normalized log-weights (log-sum-exp = 0; read-only view)."""
+        v = self._log_w.view()
+        v.flags.writeable = False
+        return v
+
+    @property
+    def n(self) -> int:
+        """Current particle count N."""
+        return int(self._poses.shape[0])
+
+    @property
+    def initialized(self) -> bool:
+        return self.n > 0
+
+    def field_for(self, range_max_m: float) -> LikelihoodField:
+        """The likelihood field for a sensor range (built once per map and range, then cached)."""
+        key = float(range_max_m)
+        if key not in self._fields:
+            self._fields[key] = LikelihoodField(self.grid, self.params.likelihood, key)
+        return self._fields[key]
+
+    # ------------------------------------------------------------------ initialization
+    def _n(self, n) -> int:
+        n = self.params.n_particles if n is None else n
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise InputError(f"n: expected a particle count >= 1, got {n!r}")
+        return int(n)
+
+    def _set(self, poses: np.ndarray, log_w: np.ndarray | None, reason: str) -> None:
+        self._poses = np.ascontiguousarray(poses, dtype=np.float64)
+        self._poses[:, 2] = wrap_angle(self._poses[:, 2])
+        self._log_w = np.full(self.n, -math.log(self.n)) if log_w is None else np.asarray(log_w, float)
+        self._normalize()
+        self._reason = reason
+        self._force = True
+        self._est = None
+        self._log_w_slow = self._log_w_fast = None
+        self._ess = self.n_eff()
+
+    def init_gaussian(self, mean, cov, n: int | None = None) -> None:
+        """Spread n particles as N(mean (3,), cov (3, 3)), full covariance (x-θ terms kept).
+
+        Draws that fall outside free space are redrawn (up to 20 rounds), then replaced by copies
+        of accepted draws; if none is free, they are kept, clipped to the map bounds.
+        """
+        n = self._n(n)
+        mean = np.asarray(mean, dtype=np.float64)
+        cov = np.asarray(cov, dtype=np.float64)
+        if mean.shape != (3,) or not np.all(np.isfinite(mean)):
+            raise InputError(f"init_gaussian: mean must be 3 finite numbers, got {mean!r}")
+        if cov.shape != (3, 3) or not np.all(np.isfinite(cov)):
+            raise InputError(f"init_gaussian: cov must be a finite (3, 3) matrix, got shape {cov.shape}")
+        cov = 0.5 * (cov + cov.T)
+        lam, vec = np.linalg.eigh(cov)
+        if lam.min() < -1e-9 * max(1.0, abs(lam.max())):
+            raise InputError(f"init_gaussian: cov is not positive semi-definite (eigenvalues {lam})")
+        root = vec * np.sqrt(np.clip(lam, 0.0, None))
+        poses = mean + self.rng.standard_normal((n, 3)) @ root.T
+        ok = self.grid.is_free(poses[:, :2])
+        for _ in range(20):
+            if ok.all():
+                break
+            bad = np.nonzero(~ok)[0]
+            poses[bad] = mean + self.rng.standard_normal((bad.size, 3)) @ root.T
+            ok[bad] = self.grid.is_free(poses[bad, :2])
+        if not ok.all() and ok.any():
+            bad = np.nonzero(~ok)[0]
+            good = np.nonzero(ok)[0]
+            poses[bad] = poses[self.rng.choice(good, size=bad.size)]
+        poses[:, :2] = np.clip(poses[:, :2], self._lo, self._hi)
+        self._set(poses, None, "init_gaussian")
+
+    def init_uniform(self, n: int | None = None) -> None:
+        """Global localization: n particles uniform over free space (area-uniform, θ uniform)."""
+        n = self._n(n)
+        try:
+            poses = self.grid.sample_free_poses(n, self.rng, self.params.init_clearance_m)
+        except MapError:
+            poses = self.grid.sample_free_poses(n, self.rng, 0.0)
+        self._set(poses, None, "init_uniform")
+
+    def inject(self, poses, log_weights=None, replace: bool = False) -> None:
+        """Add particles (M, 3) with log-weights (M,), or replace the whole set with them.
+
+        Added particles' log-weights are in the same units as :attr:`log_weights` (normalized
+        log-weights of the current set); by default each gets the mean current weight, log(1/N).
+        With ``replace=True`` they become the set (default: uniform weights). Poses are clipped to
+        the map bounds. The particle count returns to the target at the next resampling.
+        """
+        p = np.asarray(poses, dtype=np.float64)
+        if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] == 0 or not np.all(np.isfinite(p)):
+            raise InputError(f"inject: poses must be a finite (M, 3) array with M >= 1, got shape {p.shape}")
+        p = p.copy()
+        p[:, :2] = np.clip(p[:, :2], self._lo, self._hi)
+        if log_weights is not None:
+            lw = np.asarray(log_weights, dtype=np.float64)
+            if lw.shape != (p.shape[0],):
+                raise InputError(f"inject: log_weights must have shape ({p.shape[0]},), got {lw.shape}")
+            lw = np.where(np.isnan(lw), -np.inf, lw)
+        if replace or not self.initialized:
+            self._set(p, None if log_weights is None else lw, "inject")
+            return
+        if log_weights is None:
+            lw = np.full(p.shape[0], -math.log(self.n))
+        self._poses = np.concatenate([self._poses, p])
+        self._poses[:, 2] = wrap_angle(self._poses[:, 2])
+        self._log_w = np.concatenate([self._log_w, lw])
+        self._normalize()
+        self._reason = "inject"
+        self._ess = self.n_eff()
+
+    # ------------------------------------------------------------------ odometry
+    def _accept_odom(self, odom) -> bool:
+        """Validate odometry (3,), handle NaN and jumps; True if it is usable."""
+        o = np.asarray(odom, dtype=np.float64) if odom is not None else None
+        if o is None or o.shape != (3,):
+            raise InputError(f"odom: expected a pose of shape (3,), got {None if o is None else o.shape}")
+        if not np.all(np.isfinite(o)):
+            self._flag("odom_invalid")
+            return False
+        o = o.copy()
+        o[2] = wrap_angle(o[2])
+        if self._odom_last is None:
+            self._odom_ref = self._odom_last = o
+            return True
+        step = relative(self._odom_last, o)
+        mp = self.params.motion
+        if math.hypot(step[0], step[1]) > mp.max_step_d_m or abs(step[2]) > mp.max_step_a_rad:
+            self._flag("odom_jump")
+            pending = relative(self._odom_ref, self._odom_last)
+            self._odom_ref = compose(o, inverse(pending))  # keep the motion before the jump, drop the jump
+        self._odom_last = o
+        return True
+
+    def _update_due(self) -> bool:
+        if not self.initialized:
+            self._flag("uninitialized")
+            return False
+        d = relative(self._odom_ref, self._odom_last)
+        mp = self.params.motion
+        return self._force or math.hypot(d[0], d[1]) >= mp.update_min_d_m or abs(d[2]) >= mp.update_min_a_rad
+
+    def _propagate(self) -> None:
+        if self.n and not np.array_equal(self._odom_ref, self._odom_last):
+            self._poses = sample_odometry_motion(self._poses, self._odom_ref, self._odom_last,
+                                                 self.params.motion, self.rng)
+            np.clip(self._poses[:, :2], self._lo, self._hi, out=self._poses[:, :2])
+        self._odom_ref = self._odom_last
+
+    def predict(self, odom) -> None:
+        """Motion update only: move the particles by the odometry since the last step (no thresholds)."""
+        self._begin()
+        if self._accept_odom(odom):
+            self._propagate()
+
+    # ------------------------------------------------------------------ measurements
+    def _check_scan(self, scan) -> Scan:
+        if not isinstance(scan, Scan):
+            raise InputError(f"scan: expected a hybridloc.sensors.Scan, got {type(scan).__name__}")
+        if self.lidar is not None and scan.num_beams != self.lidar.num_beams:
+            raise InputError(f"scan.ranges: {scan.num_beams} beams but the LidarSpec has {self.lidar.num_beams}")
+        return scan
+
+    def _scan_field(self, scan: Scan) -> LikelihoodField:
+        rmax = self.lidar.range_max_m if self.lidar is not None else scan.range_max
+        if not (math.isfinite(rmax) and rmax > 0):
+            raise InputError(f"scan.range_max must be finite and > 0, got {rmax}")
+        return self.field_for(rmax)
+
+    def correct(self, scan: Scan) -> None:
+        """Scan update: add the likelihood-field log-likelihood of every particle, then normalize."""
+        scan = self._check_scan(scan)
+        if not self.initialized:
+            self._flag("uninitialized")
+            return
+        lf = self._scan_field(scan)
+        e = lf.endpoints(scan, self._mount)
+        self._last_endpoints = (lf, e)
+        if e.shape[0] == 0:
+            self._flag("no_valid_beams")
+            return
+        ll = lf.log_likelihood_endpoints(self._poses, e)
+        self._augmented_track(ll, e.shape[0])
+        self._log_w = self._log_w + ll
+        self._normalize()
+        self._force = False
+
+    def reweight(self, log_lik) -> None:
+        """Extra measurement update: log-weights += log_lik (N,) (e.g. the network pose), normalize."""
+        ll = np.asarray(log_lik, dtype=np.float64)
+        if ll.shape != (self.n,):
+            raise InputError(f"reweight: log_lik must have shape ({self.n},), got {ll.shape}")
+        if np.isnan(ll).any():
+            self._flag("nan_log_lik")
+            ll = np.where(np.isnan(ll), -np.inf, ll)
+        self._log_w = self._log_w + ll
+        self._normalize()
+
+    def _normalize(self) -> None:
+        self._log_w, total = normalize_log_weights(self._log_w)
+        if total == -np.inf and self.n:
+            self._flag("all_weights_-inf")
+            self._reason = "all_weights_-inf"
+
+    def _augmented_track(self, ll: np.ndarray, k: int) -> None:
+        """w_slow / w_fast (PR table 8.3) in the log domain, on the per-beam average likelihood."""
+        ap = self.params.augmented
+        if not ap.enabled:
+            return
+        lw_avg = float(np.logaddexp.reduce(self._log_w + ll)) / k  # log of Σ w p(z|x), per beam
+        if self._log_w_slow is None:
+            self._log_w_slow = self._log_w_fast = lw_avg
+            return
+        self._log_w_slow = float(np.logaddexp(math.log1p(-ap.alpha_slow) + self._log_w_slow,
+                                              math.log(ap.alpha_slow) + lw_avg))
+        self._log_w_fast = float(np.logaddexp(math.log1p(-ap.alpha_fast) + self._log_w_fast,
+                                              math.log(ap.alpha_fast) + lw_avg))
+
+    def inject_probability(self) -> float:
+        """max(0, 1 - w_fast / w_slow), capped at ``augmented.max_inject_fraction`` (0 when off)."""
+        ap = self.params.augmented
+        if not ap.enabled or self._log_w_slow is None:
+            return 0.0
+        return float(min(ap.max_inject_fraction, max(0.0, 1.0 - math.exp(self._log_w_fast - self._log_w_slow))))
+
+    # ------------------------------------------------------------------ resampling
+    def n_eff(self) -> float:
+        """Effective sample size 1 / Σ w² of the current weights."""
+        return float(1.0 / np.sum(np.exp(2.0 * self._log_w))) if self.n else 0.0
+
+    def resample(self) -> None:
+        """Resample now (KLD-adapted count if enabled; augmented-MCL injection if enabled)."""
+        rp, kp = self.params.resampling, self.params.kld
+        w = np.exp(self._log_w)
+        pick = RESAMPLERS[rp.method]
+        if kp.enabled:
+            cand = self._poses[pick(w, self.rng, kp.max_particles)]
+            cand = cand[self.rng.permutation(cand.shape[0])]
+            poses = cand[: kld_prefix_size(cand, kp)]
+        else:
+            poses = self._poses[pick(w, self.rng, self.params.n_particles)]
+        p_inj = self.inject_probability()
+        self._injected = int(self.rng.binomial(poses.shape[0], p_inj)) if p_inj > 0 else 0
+        if self._injected:
+            where = self.rng.choice(poses.shape[0], size=self._injected, replace=False)
+            try:
+                fresh = self.grid.sample_free_poses(self._injected, self.rng, self.params.augmented.clearance_m)
+            except MapError:
+                fresh = self.grid.sample_free_poses(self._injected, self.rng, 0.0)
+            poses[where] = fresh
+            self._flag("injected")
+            # PR table 8.3: after an injection the averages restart from the current level
+        self._poses = np.ascontiguousarray(poses)
+        self._log_w = np.full(self.n, -math.log(self.n))
+        self._flag("resampled")
+
+    def _maybe_resample(self) -> None:
+        self._ess = self.n_eff()
+        if (self._ess < self.params.resampling.ess_fraction * self.n or self.inject_probability() > 0
+                or (not self.params.kld.enabled and self.n != self.params.n_particles)):
+            self.resample()
+        else:
+            self._injected = 0
+
+    # ------------------------------------------------------------------ estimate
+    def _refresh_estimate(self) -> None:
+        cp = self.params.cluster
+        c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
+        self._fit = self.fit_at(c.pose)
+        if self._fit < cp.lost_fit:
+            status = "lost"
+        elif self._injected > 0 or c.weight < 0.5:
+            status = "recovering"
+        else:
+            status = "tracking"
+        self._est = Estimate(c.pose, c.cov, status, self.n, self._ess, self._fit, self._reason,
+                             cluster_weight=c.weight)
+
+    def fit_at(self, pose) -> float:
+        """Mean per-beam log-likelihood (beam_weight not applied) of the last scan at a pose (3,)."""
+        lf_e = getattr(self, "_last_endpoints", None)
+        if lf_e is None or lf_e[1].shape[0] == 0:
+            return self._fit
+        lf, e = lf_e
+        s = lf.log_likelihood_endpoints(np.asarray(pose, dtype=np.float64).reshape(1, 3), e)[0]
+        bw = lf.params.beam_weight
+        return float(s / (bw * e.shape[0])) if bw > 0 else float(s / e.shape[0])
+
+    def estimate(self) -> Estimate:
+        """The current estimate: the last filter step's cluster estimate moved by the odometry since."""
+        flags, timings = tuple(dict.fromkeys(self._flags)), dict(self._timings)
+        if not self.initialized:
+            return Estimate(np.zeros(3), _UNINIT_COV.copy(), "uninitialized", 0, 0.0, 0.0, self._reason,
+                            flags, timings, self._stamp_last)
+        if self._est is None:
+            self._refresh_estimate()
+        e = self._est
+        pose = e.pose
+        if self._odom_ref is not None and self._odom_last is not None:
+            pose = compose(e.pose, relative(self._odom_ref, self._odom_last))
+        return Estimate(pose.copy(), e.cov.copy(), e.status, self.n, e.ess, e.fit, self._reason, flags, timings,
+                        self._stamp_last, e.cluster_weight)
+
+    # ------------------------------------------------------------------ the filter step
+    def _flag(self, name: str) -> None:
+        self._flags.append(name)
+
+    def _begin(self, scan: Scan | None = None) -> bool:
+        """Start a call: clear flags and timings; False (flag) if the scan goes back in time."""
+        self._flags, self._timings = [], {}
+        if scan is None:
+            return True
+        self._check_scan(scan)
+        st = scan.stamp
+        if st is not None and self._stamp_last is not None and st < self._stamp_last:
+            self._flag("time_backwards")
+            return False
+        if st is not None:
+            self._stamp_last = float(st)
+        return True
+
+    def _timed(self, name: str, fn, *args) -> None:
+        t0 = time.perf_counter()
+        fn(*args)
+        self._timings[name] = (time.perf_counter() - t0) * 1e3
+
+    def update(self, odom, scan: Scan) -> Estimate:
+        """One filter step from the cumulative odometry pose (3,) and a scan: returns the Estimate."""
+        if self._begin(scan) and self._accept_odom(odom) and self._update_due():
+            self._timed("motion", self._propagate)
+            self._timed("scan", self.correct, scan)
+            self._timed("resample", self._maybe_resample)
+            self._timed("estimate", self._refresh_estimate)
+        return self.estimate()

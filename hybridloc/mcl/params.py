@@ -1,0 +1,213 @@
+"""Parameters of the Monte Carlo localizer, one dataclass per model (units in the names).
+
+Each field's docstring gives the symbol of Probabilistic Robotics (Thrun, Burgard, Fox 2005;
+"PR") or of the ROS amcl parameter it corresponds to. YAML files in ``configs/mcl/`` are read with
+:func:`hybridloc.config.load_params` (``load_params(MCLParams, "configs/mcl/default.yaml")``);
+nested sections map to the nested dataclasses.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from hybridloc.errors import ConfigError
+
+__all__ = [
+    "MotionParams",
+    "LikelihoodFieldParams",
+    "ResamplingParams",
+    "KLDParams",
+    "AugmentedParams",
+    "ClusterParams",
+    "MCLParams",
+]
+
+RESAMPLERS = ("systematic", "stratified", "residual", "multinomial")
+
+
+def _check(cond: bool, where: str, msg: str) -> None:
+    if not cond:
+        raise ConfigError(f"{where}: {msg}")
+
+
+def _finite_nonneg(obj, names: tuple[str, ...], where: str) -> None:
+    for n in names:
+        v = getattr(obj, n)
+        _check(isinstance(v, (int, float)) and math.isfinite(v) and v >= 0, f"{where}.{n}",
+               f"must be a finite number >= 0, got {v!r}")
+
+
+@dataclass
+class MotionParams:
+    """Odometry motion model (PR table 5.6, sample_motion_model_odometry) and update thresholds.
+
+    Attributes:
+        alpha1: rotation noise from rotation (PR alpha_1, amcl ``odom_alpha1``), rad²/rad².
+        alpha2: rotation noise from translation (PR alpha_2, ``odom_alpha2``), rad²/m².
+        alpha3: translation noise from translation (PR alpha_3, ``odom_alpha3``), m²/m².
+        alpha4: translation noise from rotation (PR alpha_4, ``odom_alpha4``), m²/rad².
+        update_min_d_m: travelled distance that triggers a filter update (amcl ``update_min_d``).
+        update_min_a_rad: rotation that triggers a filter update (amcl ``update_min_a``).
+        max_step_d_m / max_step_a_rad: an odometry step larger than this between two consecutive
+            odometry poses is a jump: it is not applied and the Estimate carries ``odom_jump``.
+    """
+
+    alpha1: float = 0.2
+    alpha2: float = 0.2
+    alpha3: float = 0.2
+    alpha4: float = 0.2
+    update_min_d_m: float = 0.05
+    update_min_a_rad: float = 0.05
+    max_step_d_m: float = 5.0
+    max_step_a_rad: float = 2.0
+
+    def __post_init__(self):
+        _finite_nonneg(self, ("alpha1", "alpha2", "alpha3", "alpha4", "update_min_d_m", "update_min_a_rad"),
+                       "motion")
+        _check(self.max_step_d_m > 0 and self.max_step_a_rad > 0, "motion.max_step_d_m/max_step_a_rad",
+               "must be > 0")
+
+
+@dataclass
+class LikelihoodFieldParams:
+    """Likelihood-field scan model (PR table 6.3) in the log domain.
+
+    Attributes:
+        z_hit: weight of the Gaussian hit term (PR z_hit, amcl ``laser_z_hit``).
+        z_rand: weight of the uniform random term (PR z_rand, ``laser_z_rand``); z_rand / range_max
+            is the density floor and also the value of an off-map endpoint.
+        sigma_hit_m: std of the hit Gaussian (PR sigma_hit, ``laser_sigma_hit``), m.
+        max_distance_m: distances are capped here (amcl ``laser_likelihood_max_dist``), m.
+        max_beams: beams used per scan, subsampled evenly (amcl ``laser_max_beams``); 0 = all.
+        beam_weight: every per-beam log-likelihood is multiplied by this (1 = the book's product of
+            independent beams; < 1 tempers the over-confidence of correlated beams).
+    """
+
+    z_hit: float = 0.95
+    z_rand: float = 0.05
+    sigma_hit_m: float = 0.2
+    max_distance_m: float = 2.0
+    max_beams: int = 60
+    beam_weight: float = 1.0
+
+    def __post_init__(self):
+        _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight"), "likelihood")
+        _check(self.z_rand > 0, "likelihood.z_rand", "must be > 0 (it is the log floor)")
+        _check(self.sigma_hit_m > 0, "likelihood.sigma_hit_m", f"must be > 0, got {self.sigma_hit_m}")
+        _check(self.max_distance_m > 0, "likelihood.max_distance_m", "must be > 0")
+        _check(isinstance(self.max_beams, int) and self.max_beams >= 0, "likelihood.max_beams",
+               f"must be an integer >= 0, got {self.max_beams!r}")
+
+
+@dataclass
+class ResamplingParams:
+    """When and how to resample.
+
+    Attributes:
+        method: 'systematic' (low variance, PR table 4.4), 'stratified', 'residual' or 'multinomial'.
+        ess_fraction: resample when ESS = 1 / Σ w² drops below this fraction of N (0 never, 1 always).
+    """
+
+    method: str = "systematic"
+    ess_fraction: float = 0.5
+
+    def __post_init__(self):
+        _check(self.method in RESAMPLERS, "resampling.method", f"must be one of {RESAMPLERS}, got {self.method!r}")
+        _check(0.0 <= self.ess_fraction <= 1.0, "resampling.ess_fraction", "must be in [0, 1]")
+
+
+@dataclass
+class KLDParams:
+    """KLD-sampling (Fox 2003): adapt the particle count at each resampling.
+
+    Attributes:
+        enabled: off = fixed particle count ``MCLParams.n_particles``.
+        min_particles / max_particles: bounds of the count (amcl ``min_particles``/``max_particles``).
+        bin_x_m, bin_y_m, bin_theta_rad: histogram bin size (amcl uses 0.5 m, 0.5 m, 10°).
+        epsilon: KL bound (amcl ``kld_err``), delta_quantile: 1 - δ (amcl ``kld_z`` = 0.99; here it is
+            turned into the normal quantile z_{1-δ} = 2.326 as in Fox 2003, where amcl uses 0.99 as z).
+    """
+
+    enabled: bool = False
+    min_particles: int = 500
+    max_particles: int = 5000
+    bin_x_m: float = 0.5
+    bin_y_m: float = 0.5
+    bin_theta_rad: float = math.radians(10.0)
+    epsilon: float = 0.05
+    delta_quantile: float = 0.99
+
+    def __post_init__(self):
+        _check(1 <= self.min_particles <= self.max_particles, "kld.min_particles/max_particles",
+               f"need 1 <= min <= max, got {self.min_particles}, {self.max_particles}")
+        _check(self.bin_x_m > 0 and self.bin_y_m > 0 and self.bin_theta_rad > 0, "kld.bin_*", "must be > 0")
+        _check(0 < self.epsilon < 1 and 0.5 < self.delta_quantile < 1, "kld.epsilon/delta_quantile",
+               "need 0 < epsilon < 1 and 0.5 < delta_quantile < 1")
+
+
+@dataclass
+class AugmentedParams:
+    """Augmented MCL (PR table 8.3): random injection when short-term fit drops below long-term fit.
+
+    Attributes:
+        enabled: off by default (as in amcl, where recovery_alpha_* = 0).
+        alpha_slow, alpha_fast: decay rates of w_slow and w_fast (PR alpha_slow, alpha_fast;
+            amcl ``recovery_alpha_slow`` 0.001 and ``recovery_alpha_fast`` 0.1), 0 < slow << fast.
+        clearance_m: injected poses are drawn uniformly over free cells at least this far from walls.
+        max_inject_fraction: at most this fraction of the particles is replaced per resampling.
+    """
+
+    enabled: bool = False
+    alpha_slow: float = 0.001
+    alpha_fast: float = 0.1
+    clearance_m: float = 0.1
+    max_inject_fraction: float = 0.5
+
+    def __post_init__(self):
+        _check(0 < self.alpha_slow < self.alpha_fast <= 1, "augmented.alpha_slow/alpha_fast",
+               f"need 0 < alpha_slow < alpha_fast <= 1, got {self.alpha_slow}, {self.alpha_fast}")
+        _check(0 <= self.max_inject_fraction <= 1, "augmented.max_inject_fraction", "must be in [0, 1]")
+
+
+@dataclass
+class ClusterParams:
+    """Clustering of particles for the estimate: KLD-style bins joined into connected components.
+
+    Attributes:
+        bin_xy_m, bin_theta_rad: bin size of the cluster histogram (amcl's pf kd-tree uses 0.5 m, 10°).
+        lost_fit: status 'lost' when the estimate's mean per-beam log-likelihood is below this.
+    """
+
+    bin_xy_m: float = 0.5
+    bin_theta_rad: float = math.radians(10.0)
+    lost_fit: float = -2.5
+
+    def __post_init__(self):
+        _check(self.bin_xy_m > 0 and self.bin_theta_rad > 0, "cluster.bin_*", "must be > 0")
+
+
+@dataclass
+class MCLParams:
+    """Everything the :class:`~hybridloc.mcl.MonteCarloLocalizer` needs.
+
+    Attributes:
+        n_particles: M, particle count (fixed unless KLD sampling is on; then the initial count).
+        motion, likelihood, resampling, kld, augmented, cluster: the model parameters.
+        init_clearance_m: uniform / Gaussian initialization keeps poses in free cells at least this
+            far from obstacles (the Gaussian falls back to any free cell, then to the map bounds).
+    """
+
+    n_particles: int = 2000
+    motion: MotionParams = field(default_factory=MotionParams)
+    likelihood: LikelihoodFieldParams = field(default_factory=LikelihoodFieldParams)
+    resampling: ResamplingParams = field(default_factory=ResamplingParams)
+    kld: KLDParams = field(default_factory=KLDParams)
+    augmented: AugmentedParams = field(default_factory=AugmentedParams)
+    cluster: ClusterParams = field(default_factory=ClusterParams)
+    init_clearance_m: float = 0.1
+
+    def __post_init__(self):
+        _check(isinstance(self.n_particles, int) and self.n_particles >= 1, "n_particles",
+               f"must be an integer >= 1, got {self.n_particles!r}")
+        _check(self.init_clearance_m >= 0, "init_clearance_m", "must be >= 0")

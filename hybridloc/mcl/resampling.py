@@ -1,0 +1,187 @@
+"""Log-weight arithmetic and resamplers (systematic, stratified, residual, multinomial).
+
+Every resampler takes non-negative weights (N,) (normalized or not) or, through :func:`resample`,
+log-weights, plus a caller-provided ``numpy.random.Generator``, and returns indices (M,) int64 into
+the particles. The ``*_from_uniforms`` variants take the uniforms explicitly; with the uniforms that
+filterpy draws they reproduce ``filterpy.monte_carlo`` (tests/mcl/test_resampling.py).
+
+Round-off guard (filterpy PR #186): the cumulative sum is divided by its last element, its last
+element is then forced to exactly 1 and every index is clipped to [0, N-1], so no uniform can fall
+past the end. A zero-weight particle is never selected (searches take the first cumulative sum
+strictly above the position). Weights that sum to zero, or are not finite, fall back to uniform
+weights (the caller records the condition).
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from hybridloc.errors import InputError
+
+__all__ = [
+    "normalize_log_weights",
+    "effective_sample_size",
+    "systematic_resample",
+    "stratified_resample",
+    "residual_resample",
+    "multinomial_resample",
+    "systematic_from_uniforms",
+    "stratified_from_uniforms",
+    "residual_from_uniforms",
+    "multinomial_from_uniforms",
+    "resample",
+    "RESAMPLERS",
+]
+
+
+def normalize_log_weights(log_weights: np.ndarray) -> tuple[np.ndarray, float]:
+    """Log-sum-exp normalization: (log w - logsumexp(log w), logsumexp(log w)).
+
+    NaN and +inf log-weights (never produced by a likelihood) count as -inf. If every weight
+    is -inf the result is uniform (-log N each) and the returned total is -inf, which callers
+    report as 'all_weights_-inf'.
+    """
+    lw = np.asarray(log_weights, dtype=np.float64)
+    n = lw.shape[0]
+    if n == 0:
+        return lw.copy(), -np.inf
+    lw = np.where(np.isnan(lw) | (lw == np.inf), -np.inf, lw) if not np.all(np.isfinite(lw)) else lw
+    m = float(np.max(lw))
+    if m == -np.inf:
+        return np.full(n, -np.log(n)), -np.inf
+    total = m + float(np.log(np.sum(np.exp(lw - m))))
+    return lw - total, total
+
+
+def effective_sample_size(log_weights: np.ndarray) -> float:
+    """ESS = 1 / Σ w_i² of the normalized weights (between 1 and N); 0 for an empty set."""
+    lw, _ = normalize_log_weights(log_weights)
+    if lw.shape[0] == 0:
+        return 0.0
+    return float(1.0 / np.sum(np.exp(2.0 * lw)))
+
+
+def _cdf(weights) -> np.ndarray:
+    w = np.asarray(weights, dtype=np.float64).reshape(-1)
+    if w.shape[0] == 0:
+        raise InputError("weights: need at least one particle to resample")
+    if np.any(w < 0):
+        raise InputError("weights: must be non-negative (pass log-weights to resample())")
+    c = np.cumsum(w)
+    total = c[-1]
+    if not (np.isfinite(total) and total > 0):
+        c = np.arange(1, w.shape[0] + 1, dtype=np.float64)
+        total = c[-1]
+    c = c / total
+    c[-1] = 1.0
+    return c
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _merge_sorted(cdf, positions):
+    """For sorted positions in [0, 1): first j with cdf[j] > position (clipped to N-1)."""
+    n = cdf.shape[0]
+    m = positions.shape[0]
+    out = np.empty(m, dtype=np.int64)
+    j = 0
+    for i in range(m):
+        p = positions[i]
+        while j < n - 1 and cdf[j] <= p:
+            j += 1
+        out[i] = j
+    return out
+
+
+def _search(cdf, u):
+    idx = np.searchsorted(cdf, u, side="right")
+    return np.minimum(idx, cdf.shape[0] - 1).astype(np.int64)
+
+
+def systematic_from_uniforms(weights, u0: float, n_out: int | None = None) -> np.ndarray:
+    """Systematic (low-variance) resampling with positions (u0 + k) / M, u0 in [0, 1)."""
+    cdf = _cdf(weights)
+    m = cdf.shape[0] if n_out is None else int(n_out)
+    positions = (float(u0) + np.arange(m)) / m
+    return _merge_sorted(cdf, positions)
+
+
+def stratified_from_uniforms(weights, u: np.ndarray) -> np.ndarray:
+    """Stratified resampling with positions (u_k + k) / M for uniforms u (M,) in [0, 1)."""
+    cdf = _cdf(weights)
+    u = np.asarray(u, dtype=np.float64).reshape(-1)
+    positions = (u + np.arange(u.shape[0])) / u.shape[0]
+    return _merge_sorted(cdf, positions)
+
+
+def multinomial_from_uniforms(weights, u: np.ndarray) -> np.ndarray:
+    """Multinomial resampling: index of each uniform u (M,) in the cumulative sum."""
+    return _search(_cdf(weights), np.asarray(u, dtype=np.float64).reshape(-1))
+
+
+def _residual_copies(weights, n_out: int | None = None) -> np.ndarray:
+    """Residual copies floor(M w_i) (N,) int64, normalized weights (N,) and M."""
+    w = np.asarray(weights, dtype=np.float64).reshape(-1)
+    cdf = _cdf(w)  # validates; uniform fallback for a zero / non-finite sum
+    wn = np.diff(cdf, prepend=0.0)
+    m = w.shape[0] if n_out is None else int(n_out)
+    return np.floor(m * wn).astype(np.int64), wn, m
+
+
+def residual_from_uniforms(weights, u: np.ndarray, n_out: int | None = None) -> np.ndarray:
+    """Residual resampling (Liu & Chen 1998): floor(M w_i) copies, then multinomial on the residuals.
+
+    ``u`` holds at least ``M - Σ floor(M w_i)`` uniforms; the first ones are used. Unlike
+    ``filterpy.monte_carlo.residual_resample``, the residual is M·w - floor(M·w) (filterpy subtracts
+    the copies from w itself, which makes residuals negative).
+    """
+    copies, wn, m = _residual_copies(weights, n_out)
+    det = np.repeat(np.arange(wn.shape[0], dtype=np.int64), copies)
+    k = m - det.shape[0]
+    if k <= 0:
+        return det[:m]
+    res = np.maximum(m * wn - copies, 0.0)
+    u = np.asarray(u, dtype=np.float64).reshape(-1)
+    if u.shape[0] < k:
+        raise InputError(f"residual_from_uniforms: need {k} uniforms, got {u.shape[0]}")
+    return np.concatenate([det, _search(_cdf(res), u[:k])])
+
+
+def systematic_resample(weights, rng: np.random.Generator, n_out: int | None = None) -> np.ndarray:
+    """Systematic resampling (PR table 4.4, low-variance sampler): indices (M,) sorted."""
+    return systematic_from_uniforms(weights, rng.random(), n_out)
+
+
+def stratified_resample(weights, rng: np.random.Generator, n_out: int | None = None) -> np.ndarray:
+    """Stratified resampling: one uniform per stratum [k/M, (k+1)/M); indices (M,) sorted."""
+    m = len(weights) if n_out is None else int(n_out)
+    return stratified_from_uniforms(weights, rng.random(m))
+
+
+def multinomial_resample(weights, rng: np.random.Generator, n_out: int | None = None) -> np.ndarray:
+    """Multinomial (independent draws) resampling: indices (M,)."""
+    m = len(weights) if n_out is None else int(n_out)
+    return multinomial_from_uniforms(weights, rng.random(m))
+
+
+def residual_resample(weights, rng: np.random.Generator, n_out: int | None = None) -> np.ndarray:
+    """Residual resampling: indices (M,)."""
+    m = len(weights) if n_out is None else int(n_out)
+    return residual_from_uniforms(weights, rng.random(m), m)
+
+
+RESAMPLERS = {
+    "systematic": systematic_resample,
+    "stratified": stratified_resample,
+    "residual": residual_resample,
+    "multinomial": multinomial_resample,
+}
+
+
+def resample(log_weights, rng: np.random.Generator, method: str = "systematic",
+             n_out: int | None = None) -> np.ndarray:
+    """Resample from log-weights (N,): indices (M,) int64 in [0, N). All -inf -> uniform."""
+    if method not in RESAMPLERS:
+        raise InputError(f"resampling method must be one of {sorted(RESAMPLERS)}, got {method!r}")
+    lw, _ = normalize_log_weights(log_weights)
+    return RESAMPLERS[method](np.exp(lw), rng, n_out)
