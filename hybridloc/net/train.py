@@ -175,13 +175,14 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
                 else np.sort(perm)
             img, rng, p, q = _batch(train_arr, idx, norm, mp.mode)
             img, rng = augment_batch(img, rng, tp, gen)
-            o = ddp(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m))
+            mask = model.dropout.sample_mask((len(idx), model.z_dim), gen)  # dropout from our generator
+            o = ddp(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m), mask)
             loss = heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q, use_variance=use_var)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             opt.step()
-            tot += float(loss)
+            tot += float(loss.detach())
             if progress and rank == 0 and hasattr(it, "set_postfix"):
                 it.set_postfix(loss=f"{tot / (b + 1):.4f}")
         lr = opt.param_groups[0]["lr"]

@@ -1,0 +1,72 @@
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from hybridloc.errors import CheckpointError
+from hybridloc.net import Gate, Predictor
+from hybridloc.net.train import train, train_arrays
+
+
+def test_tiny_model_overfits_tiny_dataset(tiny_params, room_arrays, tmp_path):
+    """32 frames, no augmentation, squared-error loss: it falls by at least 5x in 40 epochs
+    (measured 1.19 -> 0.17 with dropout 0.25 still on), the validation position error by 2.5x."""
+    params = tiny_params("fusion", epochs=40, warmup_epochs=40, batch_size=8, lr=1e-2, jitter_brightness=0,
+                         jitter_contrast=0, jitter_saturation=0, scan_noise_m=0, beam_drop_max=0)
+    arr = room_arrays(32, seed=0)
+    res = train_arrays(arr, arr, params, tmp_path / "run", seed=0, progress=False, fit_gate=False)
+    first, last = res["history"][0]["train_loss"], res["history"][-1]["train_loss"]
+    assert last < first / 5, (first, last)
+    assert res["history"][-1]["val_pos_err_m"] < res["history"][0]["val_pos_err_m"] / 2.5
+
+
+def test_training_is_seeded(tiny_params, room_arrays, tmp_path):
+    params = tiny_params("scan", epochs=1)
+    arr = room_arrays(16, images=False)
+    a = train_arrays(arr, arr, params, tmp_path / "a", seed=5, progress=False, fit_gate=False)
+    b = train_arrays(arr, arr, params, tmp_path / "b", seed=5, progress=False, fit_gate=False)
+    c = train_arrays(arr, arr, params, tmp_path / "c", seed=6, progress=False, fit_gate=False)
+    assert a["history"][0]["train_loss"] == b["history"][0]["train_loss"]
+    assert a["history"][0]["train_loss"] != c["history"][0]["train_loss"]
+
+
+def test_train_on_dataset_writes_run_and_resumes(tiny_params, room_dataset, tmp_path):
+    data = room_dataset(24)
+    out = tmp_path / "run"
+    params = tiny_params("fusion", epochs=2)
+    res = train(data, params, out, seed=0, progress=False)
+    assert res["epochs_run"] == 2
+    for f in ("config.yaml", "best.pt", "last.pt", "gate.json", "train_log.csv"):
+        assert (out / f).is_file(), f
+    assert len((out / "train_log.csv").read_text().strip().splitlines()) == 3
+    # checkpoint carries the training normalization
+    ck = torch.load(out / "best.pt", weights_only=True)
+    assert set(ck["normalizer"]) == {"mean", "scale"} and ck["normalizer"]["scale"] > 0
+    assert "optimizer" not in ck
+    # resume to 3 epochs continues at epoch index 2
+    params3 = tiny_params("fusion", epochs=3)
+    res3 = train(data, params3, out, seed=0, resume=True, progress=False)
+    assert [h["epoch"] for h in res3["history"]] == [0, 1, 2]
+    g = json.loads((out / "gate.json").read_text())
+    th = g["thresholds"]
+    assert th["100"]["u_p"] is None and th["90"]["u_p"] >= th["80"]["u_p"] >= th["70"]["u_p"] > 0
+    assert g["n_frames"] == 24
+    # predictions and the gate load back
+    pred = Predictor.load(out, mc_samples=8)
+    assert pred.gate is not None and pred.gate.percentile == 70
+    gate = Gate.load(out, 90)
+    assert gate.u_p_max == pytest.approx(th["90"]["u_p"])
+    # resume with another architecture is refused
+    other = tiny_params("scan", epochs=3)
+    with pytest.raises(CheckpointError, match="another model configuration"):
+        train(data, other, out, seed=0, resume=True, progress=False)
+
+
+def test_gate_fit_keeps_the_stated_share():
+    g = np.random.default_rng(0)
+    u_p, u_q = g.exponential(size=1000), g.exponential(size=1000)
+    gate = Gate.fit(u_p, u_q, 70)
+    assert np.mean(u_p <= gate.u_p_max) == pytest.approx(0.70, abs=0.002)
+    both = gate.accept_arrays(u_p, u_q).mean()
+    assert 0.40 <= both <= 0.70
