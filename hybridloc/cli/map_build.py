@@ -1,0 +1,51 @@
+"""``hybridloc map build``: occupancy map from a sequence's ground-truth poses (log-odds ray casting).
+
+``register(map_subparsers)`` is called by :mod:`hybridloc.cli.map` with the ``map`` command's
+sub-subparsers; this module is not a top-level command (see :func:`register`).
+"""
+
+from __future__ import annotations
+
+
+def register(msub) -> None:
+    """Add ``build`` to the ``map`` command's sub-subparsers.
+
+    ``hybridloc.cli.main`` also calls every CLI module's ``register`` with the top-level
+    subparsers; that call is recognised (its ``dest`` is ``command``) and ignored, so ``build`` is
+    never a top-level command.
+    """
+    if getattr(msub, "dest", None) != "map_command":
+        return
+    b = msub.add_parser("build", help="build a map_server map from a sequence by log-odds ray casting from gt poses")
+    b.add_argument("--sequence", required=True, help="hybridloc sequence with ground truth")
+    b.add_argument("--resolution", type=float, default=0.05, help="cell size in metres (default 0.05)")
+    b.add_argument("--out", required=True, help="map YAML to write (the PGM goes beside it)")
+    b.add_argument("--max-usable-range", type=float, default=30.0,
+                   help="longer returns only clear free space (m, default 30)")
+    b.add_argument("--every", type=int, default=1, help="use every N-th frame (default 1)")
+    b.add_argument("--min-hits", type=int, default=1, help="end points an occupied cell needs (default 1)")
+    b.set_defaults(func=cmd_build, command="map build")
+
+
+def cmd_build(args) -> int:
+    import numpy as np
+
+    from hybridloc.errors import InputError, SequenceError
+    from hybridloc.formats.sequence import read_sequence
+    from hybridloc.mapping import MapBuildParams, build_map
+
+    seq = read_sequence(args.sequence)
+    if seq.gt is None:
+        raise SequenceError(f"{args.sequence}: sequence has no ground truth poses to build a map from")
+    if args.every < 1:
+        raise InputError(f"--every must be >= 1, got {args.every}")
+    params = MapBuildParams(resolution_m=args.resolution, max_usable_range_m=args.max_usable_range,
+                            min_hits=args.min_hits)
+    sl = slice(None, None, args.every)
+    grid = build_map(np.asarray(seq.gt[sl]), np.asarray(seq.ranges[sl]), seq.lidar, params, progress=True)
+    grid.save(args.out)
+    info = grid.info()
+    print(f"{args.out}: {info['width_cells']} x {info['height_cells']} cells at {info['resolution_m']} m, "
+          f"free {info['free_area_m2']:.1f} m2, occupied {info['occupied_area_m2']:.1f} m2, "
+          f"from {len(range(len(seq))[sl])} scans")
+    return 0
