@@ -1,0 +1,201 @@
+"""The kidnapping-recovery experiment: several methods on the same kidnaps, seeded, in parallel.
+
+A *trial* is one :func:`~hybridloc.eval.streams.kidnap_stream` over the test split with
+``kidnaps_per_trial`` teleports. Every method runs on the same stream with the same cached
+network predictions, so the comparison is paired. Trials run in a process pool (``workers``) or on
+Ray (``backend='ray'``); trial ``i`` uses seed ``seed + i`` whatever the backend, so the results
+are the same.
+
+Per method (issue 6): recovery rate within the budget, time to recover (median, p90), error after
+recovery, false re-initializations per 1,000 steady steps, tracking error before the first kidnap,
+and the time to a first correct estimate from a cold start (a separate cold-start run per trial:
+``hybrid`` starts uninitialized, ``amcl`` starts uniform, ``mcl`` is given the start).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from hybridloc.errors import ConfigError
+from hybridloc.eval.methods import METHODS, make_method
+from hybridloc.eval.replay import run_stream, score_run
+from hybridloc.eval.streams import kidnap_stream
+
+__all__ = ["KidnapConfig", "run_trial", "run_experiment", "summarize", "summary_markdown"]
+
+
+@dataclass
+class KidnapConfig:
+    """Settings of the kidnapping experiment.
+
+    Attributes:
+        methods: which of METHODS to run.
+        trials: number of trials; kidnaps_per_trial teleports each.
+        segment_s: time between kidnaps (s); must exceed budget_s + hold_s.
+        budget_s: recovery budget (s); hold_s: how long the error must stay below tolerance.
+        min_jump_m: each teleport moves the robot at least this far.
+        seed: trial i uses seed + i.
+        cold_start: also run each method from a cold start to time the first correct estimate.
+    """
+
+    methods: tuple = METHODS
+    trials: int = 10
+    kidnaps_per_trial: int = 10
+    segment_s: float = 15.0
+    budget_s: float = 10.0
+    hold_s: float = 2.0
+    min_jump_m: float = 3.0
+    seed: int = 0
+    cold_start: bool = True
+    mcl_config: dict = field(default_factory=dict)
+    hybrid_config: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        bad = [m for m in self.methods if m not in METHODS]
+        if bad:
+            raise ConfigError(f"unknown method(s) {bad}; choose from {', '.join(METHODS)}")
+        if self.segment_s < self.budget_s + self.hold_s:
+            raise ConfigError(f"segment_s ({self.segment_s}) must be >= budget_s + hold_s "
+                              f"({self.budget_s + self.hold_s})")
+        if self.trials < 1 or self.kidnaps_per_trial < 0:
+            raise ConfigError("trials must be >= 1 and kidnaps_per_trial >= 0")
+
+
+def _params(cfg: KidnapConfig):
+    from hybridloc.config import load_params
+    from hybridloc.hybrid import HybridParams
+    from hybridloc.mcl import MCLParams
+
+    return (load_params(MCLParams, dict(cfg.mcl_config), where="mcl"),
+            load_params(HybridParams, dict(cfg.hybrid_config), where="hybrid"))
+
+
+def run_trial(trial: int, cfg: KidnapConfig, grid, sequences, cache, lidar) -> dict:
+    """One trial: build the stream from seed + trial, run every method on it, score each."""
+    mcl_params, hybrid_params = _params(cfg)
+    seed = cfg.seed + trial
+    stream = kidnap_stream(sequences, cfg.kidnaps_per_trial, np.random.default_rng(seed), cfg.segment_s,
+                           cfg.min_jump_m)
+    out = {"trial": trial, "seed": seed, "steps": len(stream), "kidnap_steps": list(stream.kidnap_steps),
+           "methods": {}}
+    for k, name in enumerate(cfg.methods):
+        rng = np.random.default_rng([seed, k])
+        m = make_method(name, grid, lidar, rng, cache=cache, mcl_params=mcl_params, hybrid_params=hybrid_params,
+                        start_pose=stream.gt[0])
+        res = score_run(run_stream(m, name, stream), stream, cfg.budget_s, cfg.hold_s)
+        if cfg.cold_start and name != "mcl":
+            cold_stream = kidnap_stream(sequences, 0, np.random.default_rng([seed, 99]), cfg.segment_s * 2,
+                                        cfg.min_jump_m)
+            mc = make_method(name, grid, lidar, np.random.default_rng([seed, k, 1]), cache=cache,
+                             mcl_params=mcl_params, hybrid_params=hybrid_params, start_pose=None, cold=True)
+            res["cold_start_s"] = score_run(run_stream(mc, name, cold_stream), cold_stream, cfg.budget_s,
+                                            cfg.hold_s)["time_to_first_correct_s"]
+        out["methods"][name] = res
+    return out
+
+
+_WORKER: dict = {}
+
+
+def _init_worker(cfg, map_path, seq_paths, cache, lidar):
+    from hybridloc.formats import read_sequence
+    from hybridloc.grid import load_map
+
+    _WORKER.update(cfg=cfg, grid=load_map(map_path), seqs=[read_sequence(p) for p in seq_paths], cache=cache,
+                   lidar=lidar)
+
+
+def _worker_trial(trial: int) -> dict:
+    w = _WORKER
+    return run_trial(trial, w["cfg"], w["grid"], w["seqs"], w["cache"], w["lidar"])
+
+
+def run_experiment(cfg: KidnapConfig, map_path, sequences, cache, lidar, workers: int = 2, backend: str = "process",
+                   progress: bool = True) -> list[dict]:
+    """Run ``cfg.trials`` trials; returns one dict per trial (ordered by trial index)."""
+    from tqdm import tqdm
+
+    seq_paths = [str(s.path) for s in sequences]
+    trials = list(range(cfg.trials))
+    if backend == "ray":
+        from hybridloc.eval.ray_backend import run_trials_ray
+
+        return run_trials_ray(cfg, str(map_path), seq_paths, cache, lidar, trials, progress)
+    if backend != "process":
+        raise ConfigError(f"unknown backend {backend!r}: use 'process' or 'ray'")
+    if workers <= 1:
+        _init_worker(cfg, str(map_path), seq_paths, cache, lidar)
+        return [_worker_trial(i) for i in tqdm(trials, desc="trials", disable=not progress)]
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(workers, initializer=_init_worker, initargs=(cfg, str(map_path), seq_paths, cache, lidar)) as pool:
+        results = list(tqdm(pool.imap(_worker_trial, trials), total=len(trials), desc="trials", disable=not progress))
+    return sorted(results, key=lambda r: r["trial"])
+
+
+def _pct(v, q):
+    v = [x for x in v if np.isfinite(x)]
+    return float(np.percentile(v, q)) if v else float("nan")
+
+
+def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
+    """Aggregate trials per method."""
+    summary = {}
+    for name in cfg.methods:
+        runs = [r["methods"][name] for r in results]
+        events = [e for r in runs for e in r["events"]]
+        ttr = [e["time_to_recover_s"] for e in events if e["recovered"]]
+        err_after = [e["error_after_m"] for e in events if e["recovered"]]
+        steady = sum(r["steady_steps"] for r in runs)
+        nfalse = sum(r["false_reinits"] for r in runs)
+        track = [r["tracking_error_m"]["mean"] for r in runs if r["tracking_error_m"]["count"]]
+        cold = [r.get("cold_start_s", float("nan")) for r in runs]
+        step_med = [r["step_ms"]["median"] for r in runs]
+        summary[name] = {
+            "kidnaps": len(events),
+            "recovered": int(sum(e["recovered"] for e in events)),
+            "recovery_rate": (sum(e["recovered"] for e in events) / len(events)) if events else float("nan"),
+            "time_to_recover_median_s": _pct(ttr, 50),
+            "time_to_recover_p90_s": _pct(ttr, 90),
+            "error_after_recovery_m": float(np.mean(err_after)) if err_after else float("nan"),
+            "false_reinits": nfalse,
+            "steady_steps": steady,
+            "false_reinits_per_1000_steps": 1000.0 * nfalse / max(steady, 1),
+            "tracking_error_mean_m": float(np.mean(track)) if track else float("nan"),
+            "cold_start_median_s": _pct(cold, 50),
+            "cold_start_found": int(sum(np.isfinite(c) for c in cold)),
+            "step_ms_median": float(np.median(step_med)),
+        }
+    return summary
+
+
+def _f(v, fmt="{:.2f}"):
+    return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
+
+
+def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping recovery") -> str:
+    lines = [f"# {title}", "",
+             f"{cfg.trials} trials x {cfg.kidnaps_per_trial} kidnaps, budget {cfg.budget_s:g} s, recovered = "
+             f"error < 0.5 m and 10 deg held {cfg.hold_s:g} s; seed {cfg.seed}.", "",
+             "| method | recovered | rate | TTR median (s) | TTR p90 (s) | error after (m) | false reinit / 1k steps "
+             "| tracking error (m) | cold start median (s) | step median (ms) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for name, s in summary.items():
+        lines.append(
+            f"| {name} | {s['recovered']}/{s['kidnaps']} | {_f(100 * s['recovery_rate'], '{:.1f} %')} | "
+            f"{_f(s['time_to_recover_median_s'])} | {_f(s['time_to_recover_p90_s'])} | "
+            f"{_f(s['error_after_recovery_m'], '{:.3f}')} | {_f(s['false_reinits_per_1000_steps'], '{:.3f}')} | "
+            f"{_f(s['tracking_error_mean_m'], '{:.3f}')} | {_f(s['cold_start_median_s'])} "
+            f"({s['cold_start_found']} found) | {_f(s['step_ms_median'], '{:.1f}')} |")
+    return "\n".join(lines) + "\n"
+
+
+def config_dict(cfg: KidnapConfig) -> dict:
+    d = asdict(cfg)
+    d["methods"] = list(cfg.methods)
+    return d
+

@@ -1,0 +1,135 @@
+"""Replay a stream through a method, score it, and write the results (the core of ``hybridloc replay``).
+
+:func:`run_stream` feeds a :class:`~hybridloc.eval.streams.ReplayStream` to a method and records
+what it answered; :func:`score_run` turns that into the metrics of DESIGN.md 4.4. Both are plain
+functions a notebook can call; :func:`replay` ties them together with files and figures.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from hybridloc.eval.trajectory import error_stats, first_correct_time, pose_errors, recovery_events
+
+__all__ = ["RunResult", "run_stream", "score_run", "false_reinits"]
+
+
+@dataclass
+class RunResult:
+    """What a method answered over a stream.
+
+    Attributes:
+        method: name.
+        est: (S, 3) estimated poses.
+        status: (S,) status strings.
+        reinit_steps: steps at which the method (re-)initialized, with ``reasons``.
+        accepted: (S,) whether the network output was accepted (False where none).
+        step_ms: (S,) wall time of each step (ms); ``timings``: per-stage lists.
+    """
+
+    method: str
+    est: np.ndarray
+    status: list
+    reinit_steps: list = field(default_factory=list)
+    reasons: list = field(default_factory=list)
+    accepted: np.ndarray | None = None
+    step_ms: np.ndarray | None = None
+    timings: dict = field(default_factory=dict)
+
+
+def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
+    """Feed every step of ``stream`` to ``method`` (see :mod:`hybridloc.eval.methods`)."""
+    from tqdm import tqdm
+
+    n = len(stream)
+    est = np.zeros((n, 3))
+    status, reinit, reasons = [], [], []
+    acc = np.zeros(n, dtype=bool)
+    step_ms = np.zeros(n)
+    timings: dict[str, list] = {}
+    for k in tqdm(range(n), desc=name, unit="step", disable=not progress, leave=False):
+        img, scan, odom, _gt, t = stream.frame(k)
+        ref = (int(stream.refs[k, 0]), int(stream.refs[k, 1]))
+        t0 = time.perf_counter()
+        out = method.step(ref, img, scan, odom, t)
+        step_ms[k] = (time.perf_counter() - t0) * 1e3
+        est[k] = out.pose
+        status.append(out.status)
+        acc[k] = bool(out.network_accepted)
+        if out.reinit:
+            reinit.append(k)
+            reasons.append(out.reason)
+        for key, v in (out.timings_ms or {}).items():
+            timings.setdefault(key, []).append(v)
+    return RunResult(name, est, status, reinit, reasons, acc, step_ms, timings)
+
+
+def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float) -> int:
+    """Re-initializations outside every [kidnap, kidnap + budget] window, the cold start excluded."""
+    t = np.asarray(t)
+    n = 0
+    for r in reinit_steps:
+        if r == 0:
+            continue
+        if not any(k <= r and t[r] - t[k] <= budget_s for k in kidnap_steps):
+            n += 1
+    return n
+
+
+def _not_kidnapped_mask(t, kidnap_steps, budget_s: float) -> np.ndarray:
+    m = np.ones(len(t), dtype=bool)
+    for k in kidnap_steps:
+        m[(np.arange(len(t)) >= k) & (t - t[k] <= budget_s)] = False
+    return m
+
+
+def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.0) -> dict:
+    """Metrics of one run: error statistics, recovery events, false re-initializations, timing."""
+    pos, yaw = pose_errors(run.est, stream.gt)
+    t = stream.t
+    ev = recovery_events(t, pos, yaw, stream.kidnap_steps, budget_s, hold_s)
+    steady = _not_kidnapped_mask(t, stream.kidnap_steps, budget_s)
+    cold = first_correct_time(t, pos, yaw, hold_s)
+    first_seg_end = stream.kidnap_steps[0] if stream.kidnap_steps else len(t)
+    seg = np.arange(len(t)) < first_seg_end
+    if np.isfinite(cold):
+        seg &= t >= t[0] + cold
+    n_steady = int(steady.sum())
+    nfalse = false_reinits(run.reinit_steps, stream.kidnap_steps, t, budget_s)
+    return {
+        "method": run.method,
+        "steps": len(t),
+        "position_error_m": error_stats(pos),
+        "orientation_error_deg": error_stats(yaw),
+        "tracking_error_m": error_stats(pos[seg]),
+        "kidnaps": len(ev),
+        "recovered": int(sum(e.recovered for e in ev)),
+        "events": [e.to_dict() for e in ev],
+        "time_to_first_correct_s": cold,
+        "reinits": len(run.reinit_steps),
+        "reinit_reasons": run.reasons,
+        "false_reinits": nfalse,
+        "steady_steps": n_steady,
+        "false_reinits_per_1000_steps": 1000.0 * nfalse / max(n_steady, 1),
+        "network_accept_rate": float(run.accepted.mean()) if run.accepted is not None else None,
+        "step_ms": error_stats(run.step_ms) | {"p95": float(np.percentile(run.step_ms, 95))},
+        "stage_ms_median": {k: float(np.median(v)) for k, v in run.timings.items()},
+    }
+
+
+def write_json(path, obj) -> None:
+    from hybridloc.io_utils import atomic_write_text
+
+    def default(o):
+        if isinstance(o, (np.floating, np.integer)):
+            return o.item()
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        raise TypeError(type(o).__name__)
+
+    atomic_write_text(Path(path), json.dumps(obj, indent=2, default=default, allow_nan=True))

@@ -1,0 +1,191 @@
+"""``replay(...)``: one sequence through one method, with files and figures (what ``hybridloc replay`` runs).
+
+Writes to ``out``:
+
+* ``estimate.tum``, ``groundtruth.tum`` — TUM trajectories (``t x y z qx qy qz qw``), readable by evo;
+* ``metrics.json`` — see :func:`hybridloc.eval.replay.score_run` (keys documented in docs/metrics.md);
+* ``trajectory.png`` (map, ground truth, estimate, accepted / rejected network poses, kidnaps),
+  ``errors.png`` (error and status over time), and ``particles.gif`` with ``animate=True``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from hybridloc.errors import ConfigError, SequenceError
+
+__all__ = ["replay", "ReplayReport", "load_localization_config"]
+
+
+@dataclass
+class ReplayReport:
+    """What replay() returns: the metrics dict, the run, the stream and the output folder."""
+
+    metrics: dict
+    run: object
+    stream: object
+    out: Path
+
+    def summary_text(self) -> str:
+        m = self.metrics
+        pe, oe = m["position_error_m"], m["orientation_error_deg"]
+        lines = [f"method {m['method']}: {m['steps']} steps",
+                 f"  position error: mean {pe['mean']:.3f} m, median {pe['median']:.3f} m, max {pe['max']:.3f} m",
+                 f"  heading error:  mean {oe['mean']:.2f} deg, median {oe['median']:.2f} deg"]
+        if m["kidnaps"]:
+            ttr = [e["time_to_recover_s"] for e in m["events"] if e["recovered"]]
+            lines.append(f"  kidnaps: {m['recovered']}/{m['kidnaps']} recovered"
+                         + (f", median time to recover {np.median(ttr):.2f} s" if ttr else ""))
+        lines.append(f"  re-initializations: {m['reinits']} ({m['false_reinits']} outside kidnap windows)")
+        lines.append(f"  step time: median {m['step_ms']['median']:.1f} ms, p95 {m['step_ms']['p95']:.1f} ms")
+        return "\n".join(lines)
+
+
+def load_localization_config(config):
+    """(MCLParams, HybridParams) from a YAML with 'mcl:' and 'hybrid:' sections (defaults if None)."""
+    from hybridloc.config import load_params, read_yaml
+    from hybridloc.hybrid import HybridParams
+    from hybridloc.mcl import MCLParams
+
+    if config is None:
+        default = Path(__file__).resolve().parents[2] / "configs" / "hybrid" / "default.yaml"
+        config = default if default.is_file() else None
+    cfg = read_yaml(config) if config else {}
+    unknown = set(cfg) - {"mcl", "hybrid"}
+    if unknown:
+        raise ConfigError(f"{config}: unknown section(s) {sorted(unknown)}; expected 'mcl' and 'hybrid'")
+    where = str(config) if config else "config"
+    return (load_params(MCLParams, cfg.get("mcl") or {}, where=f"{where}: mcl"),
+            load_params(HybridParams, cfg.get("hybrid") or {}, where=f"{where}: hybrid"))
+
+
+def _siblings(seq):
+    """Other sequences of the same dataset folder (for kidnaps into another sequence)."""
+    from hybridloc.formats import is_sequence_dir, read_sequence
+
+    out = []
+    for p in sorted(Path(seq.path).parent.iterdir()):
+        if p.name != Path(seq.path).name and not p.name.startswith(".") and is_sequence_dir(p):
+            try:
+                s = read_sequence(p)
+            except SequenceError:
+                continue
+            if s.gt is not None and s.lidar == seq.lidar and s.map_path == seq.map_path:
+                out.append(s)
+    return out
+
+
+def replay(sequence, out, method: str | None = None, map_path=None, model=None, config=None, kidnaps: int = 0,
+           seed: int = 0, mc_samples: int = 32, animate: bool = False, progress: bool = True,
+           figures: bool = True) -> ReplayReport:
+    """Replay ``sequence`` (path or SequenceReader) through ``method`` and write the report to ``out``."""
+    from hybridloc.eval.methods import NEEDS_NETWORK, PredictionCache, make_method
+    from hybridloc.eval.replay import run_stream, score_run, write_json
+    from hybridloc.eval.streams import kidnap_stream, plain_stream
+    from hybridloc.formats import read_sequence
+    from hybridloc.formats.tum import write_tum
+    from hybridloc.grid import load_map
+
+    seq = read_sequence(sequence) if not hasattr(sequence, "ranges") else sequence
+    if seq.gt is None:
+        raise SequenceError(f"{seq.path}: replay needs ground truth to score the estimate")
+    method = method or ("hybrid" if model else "mcl")
+    mp = map_path or seq.map_path
+    if mp is None:
+        raise ConfigError(f"{seq.path}: the sequence names no map; pass --map MAP.yaml")
+    grid = load_map(mp)
+    mcl_params, hybrid_params = load_localization_config(config)
+    rng = np.random.default_rng(seed)
+    if kidnaps > 0:
+        pool = [seq] + _siblings(seq)
+        dur = float(seq.times[-1] - seq.times[0]) if len(seq) > 1 else 0.0
+        seg = max(dur / (kidnaps + 1), 12.5)
+        stream = kidnap_stream(pool, kidnaps, np.random.default_rng([seed, 7]), segment_s=seg)
+    else:
+        stream = plain_stream(seq)
+    cache = None
+    if method in NEEDS_NETWORK:
+        if model is None:
+            raise ConfigError(f"method {method!r} needs --model RUN (a trained network)")
+        from hybridloc.net import Gate, Predictor
+
+        pred = Predictor.load(model, mc_samples=mc_samples, seed=seed)
+        gate = Gate.load(model, percentile=int(hybrid_params.gate_percentile))
+        cache = PredictionCache.build(pred, gate, stream.sequences, stream.refs, progress=progress)
+    m = make_method(method, grid, seq.lidar, rng, cache=cache, mcl_params=mcl_params, hybrid_params=hybrid_params,
+                    start_pose=stream.gt[0])
+    snaps = []
+    if animate and (hasattr(m, "loc") or hasattr(m, "mcl")):
+        mcl = m.loc.mcl if hasattr(m, "loc") else m.mcl
+        every = max(1, len(stream) // 120)
+        orig_step = m.step
+        count = 0
+
+        def step_and_snap(ref, img, scan, odom, t):
+            nonlocal count
+            o = orig_step(ref, img, scan, odom, t)
+            if count % every == 0 and mcl.n:
+                idx = np.linspace(0, mcl.n - 1, min(mcl.n, 1500)).astype(int)
+                snaps.append((count, mcl.poses[idx].copy()))
+            count += 1
+            return o
+
+        m.step = step_and_snap
+    run = run_stream(m, method, stream, progress=progress)
+    metrics = score_run(run, stream, budget_s=10.0)
+    metrics.update({"sequence": str(seq.path), "map": str(mp), "model": str(model) if model else None,
+                    "kidnap_steps": stream.kidnap_steps, "seed": seed})
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_tum(out / "estimate.tum", stream.t, run.est)
+    write_tum(out / "groundtruth.tum", stream.t, stream.gt)
+    write_json(out / "metrics.json", metrics)
+    if figures:
+        net_poses = None
+        if cache is not None:
+            net_poses = np.array([cache.preds[(int(s), int(i))].pose for s, i in stream.refs])
+        _figures(out, grid, stream, run, net_poses, snaps)
+    return ReplayReport(metrics, run, stream, out)
+
+
+def _figures(out: Path, grid, stream, run, net_poses, snaps) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from hybridloc.eval.plots import plot_error_status, plot_particles, plot_replay_trajectory
+    from hybridloc.eval.trajectory import pose_errors
+    from hybridloc.io_utils import atomic_path
+
+    w, h = grid.size_m
+    fig, ax = plt.subplots(figsize=(9, max(4, 9 * h / max(w, 1e-9))))
+    plot_replay_trajectory(ax, grid, stream.gt, run.est, net_poses, run.accepted, stream.kidnap_steps,
+                           title=f"{run.method}: estimate vs ground truth")
+    with atomic_path(out / "trajectory.png", ".png") as tmp:
+        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
+    plt.close(fig)
+    pos, yaw = pose_errors(run.est, stream.gt)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(10, 5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+    plot_error_status(a1, a2, stream.t, pos, yaw, run.status, stream.kidnap_steps, budget_s=10.0)
+    with atomic_path(out / "errors.png", ".png") as tmp:
+        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
+    plt.close(fig)
+    if snaps:
+        from matplotlib.animation import FuncAnimation, PillowWriter
+
+        fig, ax = plt.subplots(figsize=(7, max(3, 7 * h / max(w, 1e-9))))
+
+        def draw(i):
+            ax.clear()
+            k, poses = snaps[i]
+            plot_particles(ax, grid, poses, stream.gt[k], run.est[k])
+            ax.set_title(f"step {k}  t={stream.t[k]:.1f} s  {run.status[k]}")
+
+        anim = FuncAnimation(fig, draw, frames=len(snaps))
+        with atomic_path(out / "particles.gif", ".gif") as tmp:
+            anim.save(tmp, writer=PillowWriter(fps=8))
+        plt.close(fig)
