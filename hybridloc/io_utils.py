@@ -15,6 +15,17 @@ from pathlib import Path
 __all__ = ["atomic_write_bytes", "atomic_write_text", "atomic_path", "atomic_dir"]
 
 
+def _umask() -> int:
+    um = os.umask(0)
+    os.umask(um)
+    return um
+
+
+# mkstemp / mkdtemp create private (0600 / 0700) entries; the final files get the usual permissions
+_FILE_MODE = 0o666 & ~_umask()
+_DIR_MODE = 0o777 & ~_umask()
+
+
 def _fsync_dir(path: Path) -> None:
     with contextlib.suppress(OSError):
         fd = os.open(path, os.O_RDONLY)
@@ -36,6 +47,7 @@ def atomic_path(final_path, suffix: str = ""):
     fd, tmp = tempfile.mkstemp(prefix=f".{final_path.name}.", suffix=".tmp" + suffix, dir=final_path.parent)
     os.close(fd)
     tmp = Path(tmp)
+    os.chmod(tmp, _FILE_MODE)
     try:
         yield tmp
         with open(tmp, "rb+") as f:
@@ -70,6 +82,7 @@ def atomic_dir(final_dir):
     final_dir = Path(final_dir)
     final_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{final_dir.name}.", suffix=".partial", dir=final_dir.parent))
+    os.chmod(tmp, _DIR_MODE)
     try:
         yield tmp
         if final_dir.exists():
