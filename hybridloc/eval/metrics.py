@@ -19,7 +19,8 @@ from hybridloc.errors import InputError
 from hybridloc.geometry import angle_diff
 
 __all__ = ["position_errors", "orientation_errors_deg", "error_summary", "table2", "table2_protocols",
-           "spearman", "risk_coverage", "aurc", "calibration", "reduction", "percentile_thresholds"]
+           "spearman", "risk_coverage", "aurc", "calibration", "reduction", "percentile_thresholds",
+           "threshold_bands"]
 
 PERCENTILES = (100, 90, 80, 70)
 # fraction of a Gaussian's mass inside 1σ / 2σ: 2-D isotropic with total variance u (‖e‖² / (u/2) ~ χ²₂)
@@ -192,3 +193,11 @@ def reduction(full: dict, gated: dict) -> dict:
 
     return {"mean": rel(full["mean"], gated["mean"]), "max": rel(full["max"], gated["max"]),
             "median": rel(full["median"], gated["median"])}
+
+
+def threshold_bands(u, thresholds: dict) -> np.ndarray:
+    """Band index (N,) of each u against sorted finite thresholds {P: th}: 0 = below the smallest
+    threshold (kept at every level), …, len(finite thresholds) = above the largest (rejected first)."""
+    uu = _vec(u, "u")
+    ths = sorted(float(t) for t in thresholds.values() if np.isfinite(t))
+    return np.searchsorted(np.asarray(ths), uu, side="left").astype(np.int64)

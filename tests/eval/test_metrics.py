@@ -88,3 +88,9 @@ def test_empty_and_bad_input():
         M.table2(np.zeros(3), np.zeros(2), np.zeros(3), np.zeros(3), {100: np.inf}, {100: np.inf})
     with pytest.raises(InputError):
         M.percentile_thresholds([np.nan, 1.0])
+
+
+def test_threshold_bands():
+    u = np.array([0.5, 1.0, 1.5, 2.5, 3.5])
+    b = M.threshold_bands(u, {100: np.inf, 90: 3.0, 80: 2.0, 70: 1.0})
+    np.testing.assert_array_equal(b, [0, 0, 1, 2, 3])  # u == threshold is kept (band of that level)

@@ -1,0 +1,44 @@
+"""``hybridloc train``: train the FusionLoc network on a dataset (thin over hybridloc.net.train)."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("train", help="train the uncertainty-aware FusionLoc network on a dataset",
+                       description="Train on DATASET's train split, keep the best checkpoint on its val split, "
+                                   "fit the uncertainty gate. Works under torchrun (DDP, gloo).")
+    p.add_argument("--data", required=True, help="dataset folder (sequences + split.yaml)")
+    p.add_argument("--config", default="configs/net/small.yaml", help="network YAML (configs/net/*.yaml)")
+    p.add_argument("--out", required=True, help="run folder to write (config.yaml, best.pt, last.pt, gate.json)")
+    p.add_argument("--epochs", type=int, default=None, help="override train.epochs")
+    p.add_argument("--seed", type=int, default=0, help="seed of weights, batches, augmentation and dropout")
+    p.add_argument("--mode", choices=["fusion", "scan", "image"], default=None, help="override model.mode")
+    p.add_argument("--time-budget-min", type=float, default=None,
+                   help="stop after the epoch that crosses this many minutes (0 = no limit)")
+    p.add_argument("--threads", type=int, default=None, help="torch threads per process (default from config)")
+    p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_train)
+
+
+def cmd_train(args) -> int:
+    import dataclasses
+
+    from hybridloc.net.params import load_net_params
+    from hybridloc.net.train import train
+
+    params = load_net_params(args.config)
+    tr = {}
+    if args.epochs is not None:
+        tr["epochs"] = args.epochs
+    if args.time_budget_min is not None:
+        tr["time_budget_min"] = args.time_budget_min
+    if args.threads is not None:
+        tr["num_threads"] = args.threads
+    params = dataclasses.replace(params, train=dataclasses.replace(params.train, **tr))
+    if args.mode:
+        params = dataclasses.replace(params, model=dataclasses.replace(params.model, mode=args.mode))
+    res = train(args.data, params, args.out, seed=args.seed, resume=args.resume, progress=not args.quiet)
+    print(f"trained {res['epochs_run']} epochs in {res['seconds'] / 60:.1f} min; best epoch {res['best_epoch'] + 1} "
+          f"(val loss {res['best_val_loss']:.4f}); run in {args.out}")
+    return 0

@@ -1,0 +1,34 @@
+import json
+
+from hybridloc.cli.main import main
+
+
+def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
+    import yaml
+
+    from hybridloc.config import params_to_dict
+
+    data = room_dataset(20)
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(params_to_dict(tiny_params("fusion", epochs=2))))
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"]) == 0
+    rep = tmp_path / "rep"
+    assert main(["evaluate", "--run", str(run), "--data", str(data), "--out", str(rep), "--mc-samples", "8",
+                 "--quiet"]) == 0
+    m = json.loads((rep / "metrics.json").read_text())
+    assert m["n_frames"] == 20
+    t = m["table2"]["val_fit"]["position"]
+    assert set(t) == {"100", "90", "80", "70"} and t["100"]["n"] == 20
+    assert t["100"]["mean"] >= 0 and t["70"]["n"] <= 20
+    assert m["table2"]["test_percentile"]["position"]["70"]["n"] == 14  # u <= 70th percentile of 20 values
+    for f in ("report.md", "fig6_uncertainty_vs_error.png", "risk_coverage.png", "fig5_trajectory_00_te0.png"):
+        assert (rep / f).is_file(), f
+    assert "Table 2" in (rep / "report.md").read_text()
+
+
+def test_evaluate_missing_run_is_one_line_error(tmp_path, capsys, room_dataset):
+    data = room_dataset(4)
+    rc = main(["evaluate", "--run", str(tmp_path / "none"), "--data", str(data), "--out", str(tmp_path / "r")])
+    assert rc == 1
+    assert "no config.yaml" in capsys.readouterr().err
