@@ -21,13 +21,13 @@ __all__ = ["kld_bound", "bin_keys", "kld_prefix_size"]
 
 
 def kld_bound(k, epsilon: float = 0.05, delta_quantile: float = 0.99) -> np.ndarray:
-    """n(k) for bin counts k (any shape, int): required particles (float, 1 for k <= 1)."""
+    """n(k) for bin counts k (any shape, int): required particles (float; 0 for k <= 1, as Fox)."""
     k = np.asarray(k, dtype=np.float64)
     z = NormalDist().inv_cdf(delta_quantile)
     km1 = np.maximum(k - 1.0, 1.0)
     b = 2.0 / (9.0 * km1)
     n = km1 / (2.0 * epsilon) * (1.0 - b + np.sqrt(b) * z) ** 3
-    return np.where(k <= 1, 1.0, np.ceil(n))
+    return np.where(k <= 1, 0.0, np.ceil(n))
 
 
 def bin_keys(poses: np.ndarray, bin_x_m: float, bin_y_m: float, bin_theta_rad: float) -> np.ndarray:
@@ -54,6 +54,7 @@ def kld_prefix_size(poses: np.ndarray, params: KLDParams) -> int:
     new_bin[first] = 1
     k = np.cumsum(new_bin)  # bins occupied by the first i+1 samples
     need = kld_bound(k, params.epsilon, params.delta_quantile)
-    ok = np.nonzero(np.arange(1, m + 1) >= need)[0]
+    size = np.arange(1, m + 1)
+    ok = np.nonzero((size >= need) & (size >= params.min_particles))[0]  # Fox: until n >= n_chi and n_min
     n = int(ok[0]) + 1 if ok.size else m
     return int(min(max(n, params.min_particles), params.max_particles, m))

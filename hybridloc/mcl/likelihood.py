@@ -5,9 +5,9 @@ log-likelihood ``log(z_hit * N(d; 0, sigma_hit) + z_rand / range_max)`` and eval
 many particle poses with the numba kernel of :mod:`hybridloc.mcl.kernels`.
 
 Conventions:
-  * Beams are subsampled evenly to ``max_beams`` (over all beams, then no-return beams are
-    skipped), so the used set does not depend on which beams returned.
-  * A beam with no return (NaN, ±inf, <= range_min, >= range_max) is skipped.
+  * A beam with no return (NaN, ±inf, <= range_min, >= range_max) is skipped; the beams with a
+    return are then subsampled evenly to ``max_beams`` (amcl subsamples first and skips after, so
+    a scan with many dropouts can lose most of its beams; here it keeps ``max_beams`` if it has them).
   * An endpoint outside the map gets ``off_map_log_lik = log(z_rand / range_max)``, the floor.
   * The sensor's mounting pose (robot frame) is composed into the endpoints, so particles are robot
     (base) poses.
@@ -66,9 +66,9 @@ class LikelihoodField:
 
     # ------------------------------------------------------------------ endpoints
     def endpoints(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)) -> np.ndarray:
-        """Used beam endpoints (K, 2) in the robot frame, metres (subsampled, no-returns skipped)."""
-        idx = beam_subset(scan.num_beams, self.params.max_beams)
-        idx = idx[scan.valid[idx]]
+        """Used beam endpoints (K, 2) in the robot frame, metres (no-returns skipped, then subsampled)."""
+        idx = np.nonzero(scan.valid)[0]
+        idx = idx[beam_subset(idx.shape[0], self.params.max_beams)]
         r = scan.ranges[idx].astype(np.float64)
         a = scan.angle_min + scan.angle_increment * idx.astype(np.float64)
         sx, sy = r * np.cos(a), r * np.sin(a)  # sensor frame

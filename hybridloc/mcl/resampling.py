@@ -50,8 +50,9 @@ def normalize_log_weights(log_weights: np.ndarray) -> tuple[np.ndarray, float]:
     m = float(np.max(lw))
     if m == -np.inf:
         return np.full(n, -np.log(n)), -np.inf
-    total = m + float(np.log(np.sum(np.exp(lw - m))))
-    return lw - total, total
+    with np.errstate(over="ignore"):  # e.g. -1e308 - 1e308 -> -inf, which is the right answer
+        total = m + float(np.log(np.sum(np.exp(lw - m))))
+        return lw - total, total
 
 
 def effective_sample_size(log_weights: np.ndarray) -> float:
@@ -68,6 +69,9 @@ def _cdf(weights) -> np.ndarray:
         raise InputError("weights: need at least one particle to resample")
     if np.any(w < 0):
         raise InputError("weights: must be non-negative (pass log-weights to resample())")
+    top = w.max()
+    if np.isfinite(top) and top > 0:
+        w = w / top  # scale first: a cumulative sum of huge weights must not overflow to inf
     c = np.cumsum(w)
     total = c[-1]
     if not (np.isfinite(total) and total > 0):
@@ -78,6 +82,9 @@ def _cdf(weights) -> np.ndarray:
     return c
 
 
+_BELOW_ONE = 1.0 - 2.0**-53
+
+
 @nb.njit(cache=True, boundscheck=False)
 def _merge_sorted(cdf, positions):
     """For sorted positions in [0, 1): first j with cdf[j] > position (clipped to N-1)."""
@@ -86,7 +93,7 @@ def _merge_sorted(cdf, positions):
     out = np.empty(m, dtype=np.int64)
     j = 0
     for i in range(m):
-        p = positions[i]
+        p = min(positions[i], _BELOW_ONE)  # (u + k) / M can round up to exactly 1
         while j < n - 1 and cdf[j] <= p:
             j += 1
         out[i] = j
@@ -94,7 +101,7 @@ def _merge_sorted(cdf, positions):
 
 
 def _search(cdf, u):
-    idx = np.searchsorted(cdf, u, side="right")
+    idx = np.searchsorted(cdf, np.minimum(u, _BELOW_ONE), side="right")
     return np.minimum(idx, cdf.shape[0] - 1).astype(np.int64)
 
 

@@ -1,0 +1,104 @@
+"""Odometry motion model, KLD bound and heaviest-cluster estimate on hand-sized inputs."""
+
+import math
+
+import numpy as np
+import pytest
+
+from hybridloc.mcl import (
+    KLDParams,
+    MotionParams,
+    heaviest_cluster,
+    kld_bound,
+    kld_prefix_size,
+    odometry_delta,
+    sample_odometry_motion,
+)
+
+NOISELESS = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.0, alpha4=0.0)
+
+
+def test_odometry_delta_hand_values():
+    r1, t, r2 = odometry_delta([0, 0, 0], [1, 1, 0])
+    assert (r1, t, r2) == pytest.approx((math.pi / 4, math.sqrt(2), -math.pi / 4))
+    r1, t, r2 = odometry_delta([1, 2, math.pi / 2], [1, 2, math.pi])  # rotation in place
+    assert (r1, t, r2) == pytest.approx((0.0, 0.0, math.pi / 2))
+    r1, t, r2 = odometry_delta([0, 0, 0], [-1, 0, 0])  # straight back: rot1 = pi, rot2 = -pi
+    assert t == pytest.approx(1.0) and abs(r1) == pytest.approx(math.pi)
+    assert math.cos(r1 + r2) == pytest.approx(1.0)  # net heading change 0 (mod 2 pi)
+
+
+def test_noiseless_motion_moves_each_particle_in_its_frame():
+    poses = np.array([[2.0, 3.0, math.pi / 2], [0.0, 0.0, 0.0], [1.0, 1.0, -math.pi]])
+    out = sample_odometry_motion(poses, [5, 5, 0], [6, 5, math.pi / 2], NOISELESS, np.random.default_rng(0))
+    np.testing.assert_allclose(out, [[2.0, 4.0, math.pi], [1.0, 0.0, math.pi / 2], [0.0, 1.0, -math.pi / 2]],
+                               atol=1e-12)
+
+
+def test_translation_noise_statistics():
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0)
+    poses = np.zeros((200_000, 3))
+    out = sample_odometry_motion(poses, [0, 0, 0], [2, 0, 0], p, np.random.default_rng(1))
+    # trans ~ N(2, (sqrt(0.04) * 2)^2) = N(2, 0.4^2); no rotation noise
+    assert out[:, 0].mean() == pytest.approx(2.0, abs=0.005)
+    assert out[:, 0].std() == pytest.approx(0.4, rel=0.01)
+    np.testing.assert_allclose(out[:, 1:], 0.0, atol=1e-12)
+
+
+def test_rotation_noise_statistics_and_backward_motion_is_not_a_half_turn():
+    p = MotionParams(alpha1=0.01, alpha2=0.0, alpha3=0.0, alpha4=0.0)
+    poses = np.zeros((100_000, 3))
+    out = sample_odometry_motion(poses, [0, 0, 0], [-1, 0, 0], p, np.random.default_rng(2))
+    # reversing 1 m: rot1 = pi but its noise uses min(|rot1|, |pi - rot1|) = 0 -> no heading noise
+    np.testing.assert_allclose(out[:, 2], 0.0, atol=1e-9)
+    np.testing.assert_allclose(out[:, 0], -1.0, atol=1e-9)
+    out = sample_odometry_motion(poses, [0, 0, 0], [0, 0, 1.0], p, np.random.default_rng(3))
+    # in-place turn of 1 rad: sigma_rot2 = sqrt(0.01 * 1) = 0.1 rad
+    assert out[:, 2].std() == pytest.approx(0.1, rel=0.02)
+
+
+def test_same_seed_same_particles():
+    p = MotionParams()
+    poses = np.random.default_rng(0).normal(size=(100, 3))
+    a = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9))
+    b = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9))
+    np.testing.assert_array_equal(a, b)
+
+
+def test_kld_bound_hand_values():
+    # k = 2: 1/(2*0.05) * (1 - 2/9 + sqrt(2/9) * 2.3263)^3 = 10 * 1.8744^3 = 65.86 -> 66
+    # k = 100: 99/0.1 * (1 - 0.0022447 + 0.047380 * 2.3263)^3 = 990 * 1.10798^3 = 1346.5 -> 1347
+    np.testing.assert_array_equal(kld_bound([1, 2, 100]), [0, 66, 1347])
+
+
+def test_kld_prefix_size_tight_and_spread():
+    rng = np.random.default_rng(0)
+    p = KLDParams(enabled=True, min_particles=100, max_particles=5000)
+    tight = np.column_stack([rng.normal(1.2, 0.01, 5000), rng.normal(1.2, 0.01, 5000), rng.normal(0.05, 0.01, 5000)])
+    assert kld_prefix_size(tight, p) == 100  # one bin -> the minimum
+    spread = np.column_stack([rng.uniform(0, 40, 5000), rng.uniform(0, 40, 5000), rng.uniform(-3, 3, 5000)])
+    assert kld_prefix_size(spread, p) == 5000  # thousands of bins -> the maximum
+    mid = np.column_stack([rng.uniform(0, 2, 5000), rng.uniform(0, 2, 5000), rng.normal(0.05, 0.01, 5000)])
+    n = kld_prefix_size(mid, p)  # 16 bins -> about n(16) = 192 particles
+    assert n == int(kld_bound(16)[()])
+
+
+def test_heaviest_cluster_bimodal_and_theta_wrap():
+    rng = np.random.default_rng(0)
+    a = np.column_stack([rng.normal(1, 0.05, 600), rng.normal(1, 0.05, 600),
+                         math.pi + rng.normal(0, 0.05, 600)])  # straddles +-pi
+    a[:, 2] = (a[:, 2] + math.pi) % (2 * math.pi) - math.pi
+    b = np.column_stack([rng.normal(6, 0.05, 400), rng.normal(1, 0.05, 400), rng.normal(0, 0.05, 400)])
+    poses = np.vstack([a, b])
+    c = heaviest_cluster(poses, np.ones(1000))
+    assert c.n_clusters == 2
+    assert c.weight == pytest.approx(0.6)
+    assert np.hypot(c.pose[0] - 1, c.pose[1] - 1) < 0.01  # not the mean of both modes (3, 1)
+    assert abs(abs(c.pose[2]) - math.pi) < 0.01
+    assert c.cov[2, 2] == pytest.approx(0.05**2, rel=0.15)  # wrapped residuals, not ~pi^2
+    np.testing.assert_allclose(c.cov, c.cov.T)
+    assert np.linalg.eigvalsh(c.cov).min() >= 0
+    # weights decide: give the second mode 3x the weight per particle
+    w = np.r_[np.ones(600), 3 * np.ones(400)]
+    c2 = heaviest_cluster(poses, w)
+    assert np.hypot(c2.pose[0] - 6, c2.pose[1] - 1) < 0.01 and c2.weight == pytest.approx(1200 / 1800)

@@ -1,0 +1,158 @@
+"""Resamplers against filterpy (same uniforms), the PR #186 round-off guard, adversarial weights."""
+
+import math
+
+import filterpy.monte_carlo.resampling as fp
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.special import logsumexp
+
+from hybridloc.errors import InputError
+from hybridloc.mcl import effective_sample_size, normalize_log_weights, resample
+from hybridloc.mcl.resampling import (
+    _residual_copies,
+    multinomial_from_uniforms,
+    residual_from_uniforms,
+    stratified_from_uniforms,
+    systematic_from_uniforms,
+    systematic_resample,
+)
+
+
+def _drive_filterpy(monkeypatch, u):
+    """filterpy draws from numpy.random.random; hand it our uniforms instead (no global seeding)."""
+    u = np.asarray(u, dtype=np.float64)
+    monkeypatch.setattr(fp, "random", lambda *size: u.reshape(-1)[: size[0]].copy() if size else float(u))
+
+
+def _weights(seed, n):
+    w = np.random.default_rng(seed).random(n) ** 3
+    return w / w.sum()
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_systematic_equals_filterpy_with_same_uniform(seed, monkeypatch):
+    w = _weights(seed, 500)
+    u0 = np.random.default_rng(seed).random()
+    _drive_filterpy(monkeypatch, u0)
+    ref = fp.systematic_resample(w)
+    np.testing.assert_array_equal(systematic_from_uniforms(w, u0), ref)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_stratified_equals_filterpy_with_same_uniforms(seed, monkeypatch):
+    w = _weights(seed, 400)
+    u = np.random.default_rng(seed).random(400)
+    _drive_filterpy(monkeypatch, u)
+    ref = fp.stratified_resample(w)
+    np.testing.assert_array_equal(stratified_from_uniforms(w, u), ref)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_multinomial_equals_filterpy_with_same_uniforms(seed, monkeypatch):
+    w = _weights(seed, 300)
+    u = np.random.default_rng(seed).random(300)
+    _drive_filterpy(monkeypatch, u)
+    ref = fp.multinomial_resample(w)
+    np.testing.assert_array_equal(multinomial_from_uniforms(w, u), ref)
+
+
+def test_residual_deterministic_part_equals_filterpy_and_counts_are_unbiased(monkeypatch):
+    w = _weights(3, 200)
+    _drive_filterpy(monkeypatch, np.random.default_rng(0).random(200))
+    ref = fp.residual_resample(w)
+    copies, _, _ = _residual_copies(w)
+    k = int(copies.sum())
+    ours = residual_from_uniforms(w, np.random.default_rng(0).random(200))
+    np.testing.assert_array_equal(ours[:k], ref[:k])  # floor(N w) copies, in order
+    # the residual draw: E[count_i] = N w_i (filterpy's residual w - copies is biased, see module doc)
+    rng = np.random.default_rng(1)
+    counts = np.zeros(200)
+    reps = 2000
+    for _ in range(reps):
+        counts += np.bincount(residual_from_uniforms(w, rng.random(200)), minlength=200)
+    np.testing.assert_allclose(counts / reps, 200 * w, atol=0.08)
+
+
+def test_round_off_guard_pr186(monkeypatch):
+    # ten weights of 0.1: the cumulative sum ends at 0.9999999999999999 < 1
+    w = np.full(10, 0.1)
+    assert np.cumsum(w)[-1] < 1.0
+    u0 = 1.0 - 2**-53  # the largest uniform below 1
+    _drive_filterpy(monkeypatch, u0)  # the same uniform makes filterpy run off the end
+    with pytest.raises(IndexError):
+        fp.systematic_resample(w)
+    idx = systematic_from_uniforms(w, u0)
+    assert idx.shape == (10,) and idx[-1] == 9 and np.all(np.diff(idx) >= 0)
+    assert np.bincount(idx, minlength=10).max() <= 2  # ties at the float boundaries move one index at most
+
+
+finite_w = st.floats(min_value=0.0, max_value=1e300, allow_nan=False, allow_infinity=False)
+weird_w = st.sampled_from([0.0, 5e-324, 1e-310, 1e-300, 1e-16, 1.0, 1e300, 1.7976931348623157e308])
+
+
+@settings(max_examples=300, deadline=None)
+@given(w=st.lists(st.one_of(finite_w, weird_w), min_size=1, max_size=60),
+       u=st.floats(min_value=0.0, max_value=1.0 - 2**-53),
+       method=st.sampled_from(["systematic", "stratified", "residual", "multinomial"]),
+       n_out=st.one_of(st.none(), st.integers(1, 120)))
+def test_indices_always_in_range_and_never_pick_zero_weight(w, u, method, n_out):
+    w = np.asarray(w)
+    m = len(w) if n_out is None else n_out
+    if method == "systematic":
+        idx = systematic_from_uniforms(w, u, n_out)
+    elif method == "stratified":
+        idx = stratified_from_uniforms(w, np.full(m, u))
+    elif method == "multinomial":
+        idx = multinomial_from_uniforms(w, np.full(m, u))
+    else:
+        idx = residual_from_uniforms(w, np.full(m, u), n_out)
+    assert idx.shape == (m,) and idx.dtype == np.int64
+    assert np.all((idx >= 0) & (idx < len(w)))
+    if np.any(w > 0):
+        assert np.all(w[idx] > 0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(lw=st.lists(st.one_of(st.floats(allow_nan=True, allow_infinity=True),
+                             st.sampled_from([-np.inf, -1e308, 700.0, -745.0])), min_size=1, max_size=50),
+       seed=st.integers(0, 2**32 - 1))
+def test_resample_from_any_log_weights(lw, seed):
+    lw = np.asarray(lw)
+    idx = resample(lw, np.random.default_rng(seed), "systematic")
+    assert idx.shape == lw.shape and np.all((idx >= 0) & (idx < lw.shape[0]))
+    norm, _ = normalize_log_weights(lw)
+    assert not np.any(np.isnan(norm))
+
+
+def test_same_seed_same_indices():
+    w = _weights(0, 1000)
+    a = systematic_resample(w, np.random.default_rng(5))
+    b = systematic_resample(w, np.random.default_rng(5))
+    c = systematic_resample(w, np.random.default_rng(6))
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_normalize_and_ess():
+    lw = np.array([-1000.0, -1001.0, -1002.5, -np.inf])
+    norm, total = normalize_log_weights(lw)
+    assert total == pytest.approx(logsumexp(lw))
+    assert logsumexp(norm) == pytest.approx(0.0, abs=1e-12)
+    assert effective_sample_size(np.zeros(8)) == pytest.approx(8.0)
+    assert effective_sample_size(np.array([0.0, -np.inf, -np.inf])) == pytest.approx(1.0)
+    # two equal weights out of three particles: ESS 2
+    assert effective_sample_size(np.array([math.log(0.5), math.log(0.5), -np.inf])) == pytest.approx(2.0)
+    norm, total = normalize_log_weights(np.full(4, -np.inf))
+    assert total == -np.inf and np.allclose(norm, -math.log(4))
+
+
+def test_bad_weights_raise_input_error():
+    with pytest.raises(InputError):
+        systematic_from_uniforms(np.array([0.5, -0.1]), 0.3)
+    with pytest.raises(InputError):
+        systematic_from_uniforms(np.array([]), 0.3)
+    with pytest.raises(InputError):
+        resample(np.zeros(3), np.random.default_rng(0), "bogus")
