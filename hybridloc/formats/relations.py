@@ -66,15 +66,16 @@ def read_relations(path) -> Relations:
     except UnicodeDecodeError:
         raise LogFormatError(f"{path}: not a text relations file") from None
     rows = []
-    for no, line in enumerate(text.splitlines(), start=1):
+    lines = text.splitlines()
+    for no, line in enumerate(lines, start=1):
         s = line.strip()
         if not s or s.startswith("#"):
             continue
         toks = s.split()
         if len(toks) != 8:
             raise LogFormatError(f"{path}:{no}: expected 8 fields 't1 t2 dx dy dz roll pitch yaw', got {len(toks)}"
-                                 + ("" if line is not text.splitlines()[-1] or text.endswith("\n")
-                                    else " (truncated last line)"))
+                                 + (" (truncated last line)" if no == len(lines) and not text.endswith("\n")
+                                    else ""))
         try:
             v = [float(x) for x in toks]
         except ValueError:

@@ -268,6 +268,10 @@ def write_bag(path, data: BagData, ros_version: int = 1, scan_topic: str = "/sca
         from rosbags.rosbag1 import Writer
 
         store = get_typestore(Stores.ROS1_NOETIC)
+        if TF_T not in store.types:  # noetic's store lacks tf2_msgs; its definition is one line
+            from rosbags.typesys import get_types_from_msg
+
+            store.register(get_types_from_msg("geometry_msgs/TransformStamped[] transforms", TF_T))
         writer = Writer(path)
         ser = store.serialize_ros1
     elif ros_version == 2:
