@@ -23,6 +23,7 @@ def register(sub) -> None:
 
 def cmd_train(args) -> int:
     import dataclasses
+    import os
 
     from hybridloc.net.params import load_net_params
     from hybridloc.net.train import train
@@ -39,6 +40,8 @@ def cmd_train(args) -> int:
     if args.mode:
         params = dataclasses.replace(params, model=dataclasses.replace(params.model, mode=args.mode))
     res = train(args.data, params, args.out, seed=args.seed, resume=args.resume, progress=not args.quiet)
+    if os.environ.get("RANK", "0") != "0":
+        return 0
     print(f"trained {res['epochs_run']} epochs in {res['seconds'] / 60:.1f} min; best epoch {res['best_epoch'] + 1} "
           f"(val loss {res['best_val_loss']:.4f}); run in {args.out}")
     return 0

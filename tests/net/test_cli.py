@@ -1,5 +1,7 @@
 import json
 
+import pytest
+
 from hybridloc.cli.main import main
 
 
@@ -32,3 +34,31 @@ def test_evaluate_missing_run_is_one_line_error(tmp_path, capsys, room_dataset):
     rc = main(["evaluate", "--run", str(tmp_path / "none"), "--data", str(data), "--out", str(tmp_path / "r")])
     assert rc == 1
     assert "no config.yaml" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_train_under_torchrun_two_processes(room_dataset, tmp_path, tiny_params):
+    """DDP with gloo on CPU: two ranks, rank 0 writes the run (about 10 s)."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import yaml
+
+    from hybridloc.config import params_to_dict
+
+    torchrun = Path(sys.executable).with_name("torchrun")
+    if not torchrun.exists():
+        torchrun = shutil.which("torchrun")
+    data = room_dataset(16)
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(params_to_dict(tiny_params("fusion", epochs=2))))
+    run = tmp_path / "run"
+    r = subprocess.run([str(torchrun), "--nproc_per_node", "2", "--master_port", "29531", "-m", "hybridloc", "train",
+                        "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"],
+                       capture_output=True, text=True, timeout=180)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.count("trained 2 epochs") == 1
+    assert (run / "best.pt").is_file() and (run / "gate.json").is_file()
+    assert len((run / "train_log.csv").read_text().strip().splitlines()) == 3
