@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff, circular_mean
@@ -79,28 +80,126 @@ def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
     return lab[c[:, 0], c[:, 1], c[:, 2]]
 
 
+@nb.njit(cache=True)
+def _bins(poses, bin_xy_m, bin_theta_rad, n_theta):
+    """Bin indices (N, 3) int64 (ix, iy, itheta) and their per-axis minimum (3,) and maximum (3,)."""
+    n = poses.shape[0]
+    out = np.empty((n, 3), dtype=np.int64)
+    lo = np.full(3, np.iinfo(np.int64).max)
+    hi = np.full(3, np.iinfo(np.int64).min)
+    for i in range(n):
+        c0 = int(math.floor(poses[i, 0] / bin_xy_m))
+        c1 = int(math.floor(poses[i, 1] / bin_xy_m))
+        c2 = int(math.floor((poses[i, 2] + math.pi) / bin_theta_rad))
+        c2 = min(max(c2, 0), n_theta - 1)
+        out[i, 0] = c0
+        out[i, 1] = c1
+        out[i, 2] = c2
+        for a, v in ((0, c0), (1, c1), (2, c2)):
+            lo[a] = min(lo[a], v)
+            hi[a] = max(hi[a], v)
+    return out, lo, hi
+
+
+@nb.njit(cache=True)
+def _member_stats(poses, w, lab, best):
+    """Weighted mean (circular θ) and covariance of the particles with lab == best."""
+    sw = 0.0
+    sx = 0.0
+    sy = 0.0
+    ss = 0.0
+    sc = 0.0
+    cnt = 0
+    for i in range(poses.shape[0]):
+        if lab[i] == best:
+            wi = w[i]
+            sw += wi
+            sx += wi * poses[i, 0]
+            sy += wi * poses[i, 1]
+            ss += wi * math.sin(poses[i, 2])
+            sc += wi * math.cos(poses[i, 2])
+            cnt += 1
+    uniform = not (sw > 0.0)
+    if uniform:  # all member weights zero: equal weights
+        sw = float(cnt)
+        sx = 0.0
+        sy = 0.0
+        ss = 0.0
+        sc = 0.0
+        for i in range(poses.shape[0]):
+            if lab[i] == best:
+                sx += poses[i, 0]
+                sy += poses[i, 1]
+                ss += math.sin(poses[i, 2])
+                sc += math.cos(poses[i, 2])
+    mean = np.empty(3)
+    mean[0] = sx / sw
+    mean[1] = sy / sw
+    mean[2] = math.atan2(ss, sc) if (ss != 0.0 or sc != 0.0) else 0.0
+    if mean[2] <= -math.pi:
+        mean[2] = math.pi
+    cov = np.zeros((3, 3))
+    d = np.empty(3)
+    for i in range(poses.shape[0]):
+        if lab[i] == best:
+            wi = 1.0 if uniform else w[i]
+            d[0] = poses[i, 0] - mean[0]
+            d[1] = poses[i, 1] - mean[1]
+            a = poses[i, 2] - mean[2]
+            while a > math.pi:
+                a -= 2.0 * math.pi
+            while a <= -math.pi:
+                a += 2.0 * math.pi
+            d[2] = a
+            for r in range(3):
+                for c in range(3):
+                    cov[r, c] += wi * d[r] * d[c]
+    for r in range(3):
+        for c in range(3):
+            cov[r, c] /= sw
+    return mean, cov
+
+
+_DENSE_MAX_BINS = 8_000_000
+
+
 def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0.5,
                      bin_theta_rad: float = math.radians(10.0)) -> ClusterEstimate:
-    """Cluster poses (N, 3) with weights (N,) >= 0 and return the heaviest cluster's estimate."""
+    """Cluster poses (N, 3) with weights (N,) >= 0 and return the heaviest cluster's estimate.
+
+    The occupied bins are found with a dense bin count over their bounding box (no sort) when
+    that box has at most 8 M bins (a 140 × 140 m map at 0.5 m × 10°), else with a sort.
+    """
+    poses = np.ascontiguousarray(poses, dtype=np.float64)
+    w = np.ascontiguousarray(weights, dtype=np.float64)
     n_theta = max(1, int(math.ceil(2.0 * math.pi / bin_theta_rad)))
-    ix = np.floor(poses[:, 0] / bin_xy_m).astype(np.int64)
-    iy = np.floor(poses[:, 1] / bin_xy_m).astype(np.int64)
-    it = np.clip(np.floor((poses[:, 2] + math.pi) / bin_theta_rad).astype(np.int64), 0, n_theta - 1)
-    ox, oy = int(ix.min()), int(iy.min())
-    ny = int(iy.max()) - oy + 1
-    keys = ((ix - ox) * ny + (iy - oy)) * n_theta + it  # one int64 per bin: faster than unique(axis=0)
-    ukeys, inv = np.unique(keys, return_inverse=True)
-    inv = inv.reshape(-1)
-    uniq = np.column_stack([ukeys // (ny * n_theta) + ox, (ukeys // n_theta) % ny + oy, ukeys % n_theta])
+    cells, lo, hi = _bins(poses, float(bin_xy_m), float(bin_theta_rad), n_theta)
+    shape = hi - lo + 1
+    size = int(shape[0]) * int(shape[1]) * int(shape[2])
+    if size <= _DENSE_MAX_BINS:
+        c = cells - lo
+        keys = (c[:, 0] * shape[1] + c[:, 1]) * shape[2] + c[:, 2]
+        occ = np.bincount(keys, minlength=size) > 0
+        occ_idx = np.nonzero(occ)[0]
+        uniq = np.column_stack(np.unravel_index(occ_idx, tuple(int(v) for v in shape))) + lo
+        pos = np.zeros(size, dtype=np.int64)
+        pos[occ_idx] = np.arange(occ_idx.shape[0])
+        inv = pos[keys]
+    else:
+        ox, oy = int(lo[0]), int(lo[1])
+        ny = int(shape[1])
+        keys = ((cells[:, 0] - ox) * ny + (cells[:, 1] - oy)) * n_theta + cells[:, 2]
+        ukeys, inv = np.unique(keys, return_inverse=True)
+        inv = inv.reshape(-1)
+        uniq = np.column_stack([ukeys // (ny * n_theta) + ox, (ukeys // n_theta) % ny + oy, ukeys % n_theta])
     bin_label = _label_bins(uniq, n_theta)
-    lab = bin_label[inv]
-    _, lab = np.unique(lab, return_inverse=True)
-    lab = lab.reshape(-1)
-    w = np.asarray(weights, dtype=np.float64)
+    _, bin_label = np.unique(bin_label, return_inverse=True)
+    lab = bin_label.reshape(-1)[inv]
     tot = np.bincount(lab, weights=w)
     best = int(np.argmax(tot))
+    mean, cov = _member_stats(poses, w, lab, best)
+    cov = 0.5 * (cov + cov.T)
     members = lab == best
-    mean, cov = weighted_mean_cov(poses[members], w[members])
     s = float(w.sum())
     frac = float(tot[best] / s) if s > 0 else float(members.mean())
     return ClusterEstimate(mean, cov, frac, members, int(tot.shape[0]))

@@ -16,9 +16,10 @@ from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
 
-from hybridloc.geometry import angle_diff, relative, wrap_angle
+from hybridloc.geometry import angle_diff, relative
 from hybridloc.mcl.params import MotionParams
 
 __all__ = ["odometry_delta", "sample_odometry_motion"]
@@ -57,12 +58,28 @@ def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: Motio
 
         return compose(poses, relative(odom_prev, odom_now))
     z = rng.standard_normal((3, n))
-    r1 = rot1 - s_r1 * z[0]
-    t = trans - s_t * z[1]
-    r2 = rot2 - s_r2 * z[2]
-    heading = poses[:, 2] + r1
+    return _apply_motion(np.ascontiguousarray(poses, dtype=np.float64), z, rot1, trans, rot2, s_r1, s_t, s_r2)
+
+
+@nb.njit(cache=True)
+def _apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2):
+    """PR table 5.6 lines 5-10 per particle with the standard normals z (3, N); theta wrapped.
+
+    Serial on purpose: about 3 ms for 100k particles here, while a 2-thread OpenMP region measured
+    5x slower whenever the two cores are shared with other processes (benchmarks/bench_mcl.py).
+    """
+    n = poses.shape[0]
     out = np.empty_like(poses)
-    out[:, 0] = poses[:, 0] + t * np.cos(heading)
-    out[:, 1] = poses[:, 1] + t * np.sin(heading)
-    out[:, 2] = wrap_angle(heading + r2)
+    two_pi = 2.0 * math.pi
+    for i in range(n):
+        h = poses[i, 2] + (rot1 - s_r1 * z[0, i])
+        t = trans - s_t * z[1, i]
+        out[i, 0] = poses[i, 0] + t * math.cos(h)
+        out[i, 1] = poses[i, 1] + t * math.sin(h)
+        a = h + (rot2 - s_r2 * z[2, i])
+        while a > math.pi:  # |a| stays within a few pi: two loops beat a float modulo
+            a -= two_pi
+        while a <= -math.pi:
+            a += two_pi
+        out[i, 2] = a
     return out

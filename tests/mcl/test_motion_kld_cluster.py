@@ -102,3 +102,26 @@ def test_heaviest_cluster_bimodal_and_theta_wrap():
     w = np.r_[np.ones(600), 3 * np.ones(400)]
     c2 = heaviest_cluster(poses, w)
     assert np.hypot(c2.pose[0] - 6, c2.pose[1] - 1) < 0.01 and c2.weight == pytest.approx(1200 / 1800)
+
+
+def test_cluster_stats_equal_numpy_reference_and_both_bin_paths(monkeypatch):
+    import hybridloc.mcl.cluster as cl
+    from hybridloc.mcl import weighted_mean_cov
+
+    rng = np.random.default_rng(4)
+    poses = np.vstack([
+        np.column_stack([rng.normal(3, 0.2, 3000), rng.normal(-2, 0.2, 3000), rng.normal(3.0, 0.3, 3000)]),
+        np.column_stack([rng.uniform(10, 30, 500), rng.uniform(10, 30, 500), rng.uniform(-3, 3, 500)]),
+    ])
+    poses[:, 2] = (poses[:, 2] + math.pi) % (2 * math.pi) - math.pi
+    w = rng.random(poses.shape[0])
+    dense = heaviest_cluster(poses, w)
+    mean, cov = weighted_mean_cov(poses[dense.members], w[dense.members])
+    np.testing.assert_allclose(dense.pose, mean, atol=1e-12)
+    np.testing.assert_allclose(dense.cov, cov, atol=1e-12)
+    assert dense.members[:3000].all() and dense.members.sum() < 3100
+    monkeypatch.setattr(cl, "_DENSE_MAX_BINS", 10)  # force the sort path
+    sparse = heaviest_cluster(poses, w)
+    np.testing.assert_array_equal(sparse.members, dense.members)
+    np.testing.assert_allclose(sparse.pose, dense.pose, atol=1e-12)
+    assert sparse.n_clusters == dense.n_clusters

@@ -1,0 +1,31 @@
+"""Benchmarks callable from ``hybridloc bench <target>`` and from ``benchmarks/*.py``.
+
+Each target is a module ``hybridloc/bench/<target>.py`` that defines
+
+* ``HELP``: one line for ``hybridloc bench --help``;
+* ``add_arguments(parser)``: its options on an argparse parser;
+* ``run(args) -> int``: runs the benchmark, prints its figures, returns an exit code.
+
+:func:`targets` discovers them, so adding ``grid``, ``sim``, ``net`` or ``hybrid`` is adding a module.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+
+__all__ = ["targets"]
+
+
+def targets() -> dict:
+    """{name: module} of every benchmark target in this package (modules with ``run``)."""
+    import hybridloc.bench as pkg
+
+    out = {}
+    for m in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda m: m.name):
+        if m.name.startswith("_"):
+            continue
+        mod = importlib.import_module(f"hybridloc.bench.{m.name}")
+        if hasattr(mod, "run") and hasattr(mod, "add_arguments"):
+            out[m.name] = mod
+    return out
