@@ -2,8 +2,9 @@
 
 Layout (DESIGN.md 4.1)::
 
-    image (N,3,h,w) ─► CNN ─► spatial self-attention (AtLoc) ─► pool ─► token (N,D)
-    scan  (N,2,B)   ─► circular 1-D CNN (channels: range/range_max, valid) ─► pool ─► token (N,D)
+    image (N,3,h,w) ─► CNN ─► spatial self-attention (AtLoc) ─► global + 3×4 grid pool ─► token (N,D)
+    scan  (N,2,B)   ─► circular 1-D CNN (channels: range/range_max, valid) ─► mean, max + 32 sector
+                       pool ─► token (N,D)
     tokens (N,M,D) + modality embedding ─► multi-head self-attention (+ residual, LayerNorm)
         ─► z = flatten (N, M·D) ─► MC dropout ─► position head [x, y, s_p]
                                                └► orientation head [cos θ, sin θ, s_q]
@@ -127,7 +128,7 @@ class SpatialSelfAttention(nn.Module):
 
 
 class ImageEncoder(nn.Module):
-    """AtLoc-style: CNN trunk, spatial self-attention, global average pool, linear to a token (N, D)."""
+    """AtLoc-style: CNN trunk, spatial self-attention, global + 3×4 grid average pool, linear → token (N, D)."""
 
     def __init__(self, mp: ModelParams):
         super().__init__()
@@ -140,15 +141,19 @@ class ImageEncoder(nn.Module):
                 cin = c
             self.trunk, c = nn.Sequential(*layers), cin
         self.attn = SpatialSelfAttention(c)
-        self.fc = nn.Linear(c, mp.token_dim)
+        self.pool = nn.AdaptiveAvgPool2d(self.GRID)
+        self.fc = nn.Linear(c * (1 + self.GRID[0] * self.GRID[1]), mp.token_dim)
+
+    GRID = (3, 4)  # coarse spatial layout kept in the token (global pooling alone would lose it)
 
     def forward(self, img):  # img (N, 3, h, w) float, normalized
         f = self.attn(self.trunk(img))
-        return F.relu(self.fc(f.mean(dim=(2, 3))))
+        return F.relu(self.fc(torch.cat([f.mean(dim=(2, 3)), self.pool(f).flatten(1)], dim=1)))
 
 
 class ScanEncoder(nn.Module):
-    """Circular 1-D CNN over the beams (the scan wraps around 360°), then mean+max pool → token (N, D).
+    """Circular 1-D CNN over the beams (the scan wraps around 360°), then mean, max and 32-sector pooling
+    → token (N, D).
 
     Input (N, 2, B): channel 0 = range / range_max with no-return beams set to 0, channel 1 = valid (0/1).
     """
@@ -160,11 +165,16 @@ class ScanEncoder(nn.Module):
             layers.append(_conv_bn(cin, c, mp.scan_kernel, 2, dims=1, circular=True))
             cin = c
         self.cnn = nn.Sequential(*layers)
-        self.fc = nn.Linear(2 * cin, mp.token_dim)
+        self.pool = nn.AdaptiveAvgPool1d(self.SECTORS)
+        self.fc = nn.Linear(cin * (2 + self.SECTORS), mp.token_dim)
+
+    # features averaged over 32 angular sectors keep the phase of the scan (the heading): global
+    # pooling alone is rotation invariant and could not give θ in scan-only mode
+    SECTORS = 32
 
     def forward(self, scan):
         f = self.cnn(scan)
-        return F.relu(self.fc(torch.cat([f.mean(-1), f.amax(-1)], dim=1)))
+        return F.relu(self.fc(torch.cat([f.mean(-1), f.amax(-1), self.pool(f).flatten(1)], dim=1)))
 
 
 class FusionLocNet(nn.Module):
