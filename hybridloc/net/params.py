@@ -130,9 +130,12 @@ def load_net_params(source=None, **overrides) -> NetParams:
     return load_params(NetParams, source, **overrides)
 
 
+ARCH_VERSION = 2  # bump when the network code changes shape for the same ModelParams
+
+
 def params_hash(model: ModelParams) -> str:
-    """Short hash of the architecture; a checkpoint is only loadable into the same hash."""
-    d = params_to_dict(model)
+    """Short hash of the architecture (ModelParams + ARCH_VERSION); a checkpoint loads only into the same hash."""
+    d = dict(params_to_dict(model), arch_version=ARCH_VERSION)
     return hashlib.sha1(json.dumps(d, sort_keys=True).encode()).hexdigest()[:12]
 
 
