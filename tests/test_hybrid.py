@@ -1,0 +1,126 @@
+"""HybridLocalizer parts that need no trained network: the network terms, the mixture proposal and
+the MCL path with hostile inputs. The network-driven behaviour is in tests/test_hybrid_network.py."""
+
+import math
+
+import numpy as np
+import pytest
+
+from hybridloc.errors import InputError
+from hybridloc.geometry import compose
+from hybridloc.grid import load_map
+from hybridloc.hybrid import HybridLocalizer, HybridParams, prediction_covariance
+from hybridloc.mcl import MCLParams
+from hybridloc.net import Prediction
+from hybridloc.sensors import LidarSpec, Scan
+
+LIDAR = LidarSpec(num_beams=180, angle_min_rad=-math.pi, angle_increment_rad=2 * math.pi / 180, range_max_m=12.0)
+
+
+def _pred(pose, u_p=0.08, u_q=0.01):
+    return Prediction(np.asarray(pose, float), u_p, u_q, u_p / 2, u_p / 2, u_q / 2, u_q / 2, u_q)
+
+
+def test_prediction_covariance_units_and_floors():
+    c = prediction_covariance(_pred([0, 0, 0], u_p=0.08, u_q=0.01))
+    np.testing.assert_allclose(np.diag(c), [0.04, 0.04, 0.01])  # u_p is x + y variance
+    c = prediction_covariance(_pred([0, 0, 0], u_p=0.08, u_q=0.01), inflation=2.0, pos_floor_m=0.5)
+    np.testing.assert_allclose(np.diag(c), [0.25, 0.25, 0.04])
+
+
+def _loc(grid, **kw):
+    return HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=1000), HybridParams(**kw),
+                           np.random.default_rng(0))
+
+
+def test_heavy_tailed_network_likelihood_hand_value(lab_map_path):
+    grid = load_map(lab_map_path)
+    loc = _loc(grid, net_outlier_eps=0.2)
+    cov = np.diag([0.1, 0.1, 0.05])
+    x = np.array([[1.0, 1.0, 0.0], [1.3, 1.0, 0.1], [9.0, 4.0, 3.0]])
+    mean = np.array([1.0, 1.0, 0.0])
+    got = loc._net_loglik(x.copy(), mean, cov)
+    d = x - mean
+    gauss = np.exp(-0.5 * np.sum(d**2 / np.diag(cov), axis=1)) / np.sqrt((2 * np.pi) ** 3 * np.prod(np.diag(cov)))
+    area = grid.free_mask.sum() * grid.resolution**2
+    expect = np.log(0.8 * gauss + 0.2 / (area * 2 * np.pi))
+    np.testing.assert_allclose(got, expect, rtol=1e-9)
+    # heavy tail: far away the penalty is bounded by the uniform floor
+    assert got[2] == pytest.approx(np.log(0.2 / (area * 2 * np.pi)), rel=1e-6)
+
+
+def test_mixture_proposal_divides_out_the_proposal(lab_map_path):
+    """Injected particles must not drag the weighted cloud toward the network pose by themselves:
+    with no measurement the weighted mean after injection stays at the prior's mean."""
+    grid = load_map(lab_map_path)
+    prior_mean = np.array([2.0, 3.0, 0.0])
+    net_mean = np.array([2.4, 3.0, 0.0])
+    shifts_corrected, shifts_naive = [], []
+    for seed in range(5):
+        loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=4000),
+                              HybridParams(inject_fraction=0.5, kidnap_prior=1e-6, kde_bandwidth_m=0.1,
+                                           kde_bandwidth_rad=0.05), np.random.default_rng(seed))
+        loc.mcl.init_gaussian(prior_mean, np.diag([0.2**2, 0.2**2, 0.05**2]))
+        before = loc.mcl.poses.copy()
+        loc._inject(net_mean, np.diag([0.2**2, 0.2**2, 0.05**2]))
+        w = np.exp(loc.mcl.log_weights)
+        shifts_corrected.append(np.sum(w * loc.mcl.poses[:, 0]) / w.sum() - prior_mean[0])
+        # what a naive injection (equal weights, as als_ros) would give
+        naive = loc.mcl.poses[:, 0]
+        shifts_naive.append(naive.mean() - before[:, 0].mean())
+    assert abs(np.mean(shifts_corrected)) < 0.03
+    assert np.mean(shifts_naive) > 0.15
+
+
+def _scans_along(grid, poses):
+    r = grid.raycast_poses(poses, LIDAR.angles, LIDAR.range_max_m)
+    return [Scan.from_spec(x.astype(np.float32), LIDAR) for x in r]
+
+
+def _path(n=60):
+    poses = [np.array([1.0, 1.0, 0.0])]
+    for _ in range(n - 1):
+        poses.append(compose(poses[-1], np.array([0.08, 0.0, 0.02])))
+    return np.array(poses)
+
+
+def test_tracking_without_network_and_hostile_inputs(lab_map_path):
+    grid = load_map(lab_map_path)
+    gt = _path()
+    scans = _scans_along(grid, gt)
+    loc = _loc(grid)
+    e = loc.step(None, scans[0], gt[0])
+    assert e.status == "uninitialized" and np.all(np.isfinite(e.pose))
+    loc.initialize(gt[0], np.diag([0.01, 0.01, 0.005]))
+    errs = []
+    for k in range(1, len(gt)):
+        e = loc.step(None, scans[k], gt[k])  # perfect odometry in the map frame
+        errs.append(np.hypot(*(e.pose[:2] - gt[k, :2])))
+        assert np.all(np.isfinite(e.pose)) and np.all(np.isfinite(e.cov))
+    assert np.mean(errs) < 0.08
+    # hostile inputs: NaN ranges, no scan, NaN odometry, wrong beam count, wrong odometry shape
+    bad = scans[-1].ranges.copy()
+    bad[:] = np.nan
+    e = loc.step(None, bad, gt[-1])
+    assert "no_valid_beams" in e.flags and np.all(np.isfinite(e.pose))
+    e = loc.step(None, None, gt[-1])
+    assert "no_scan" in e.flags and np.all(np.isfinite(e.pose))
+    e = loc.step(None, scans[-1], np.array([np.nan, 0, 0]))
+    assert "bad_odom" in e.flags and np.all(np.isfinite(e.pose))
+    with pytest.raises(InputError, match="180 beams"):
+        loc.step(None, np.ones(90, np.float32), gt[-1])
+    with pytest.raises(InputError, match="odom"):
+        loc.step(None, scans[-1], np.zeros(2))
+    assert set(e.timings_ms) >= {"network_ms", "mcl_ms", "total_ms"}
+
+
+def test_same_seed_same_result(lab_map_path):
+    grid = load_map(lab_map_path)
+    gt = _path(20)
+    scans = _scans_along(grid, gt)
+    out = []
+    for _ in range(2):
+        loc = _loc(grid)
+        loc.initialize(gt[0], np.diag([0.05, 0.05, 0.01]))
+        out.append(np.array([loc.step(None, s, g).pose for s, g in zip(scans, gt)]))
+    np.testing.assert_array_equal(out[0], out[1])
