@@ -194,3 +194,75 @@ def run(args) -> int:
               f"{med.get('estimate', 0):5.1f} ms;  motion+scan+resample {core:5.1f} ms"
               + (f"  [goal < 50 ms: {'met' if core < 50 else 'NOT met'}]" if n == 100000 else ""))
     return 0
+
+
+# ====================================================================== accuracy on simulated data
+def tracking_accuracy(sequences, params=None, seed: int = 0, init_sigma=(0.02, 0.02, 0.01)) -> dict:
+    """Track every sequence from its true start pose with raw odometry and scans.
+
+    Returns {'mean_pos_m', 'rmse_pos_m', 'max_pos_m', 'mean_head_deg', 'frames', 'per_sequence'}
+    over all frames (errors of the estimate returned by ``update`` at every frame).
+    """
+    from hybridloc.geometry import angle_diff
+    from hybridloc.grid import load_map
+    from hybridloc.mcl import MCLParams, MonteCarloLocalizer
+    from hybridloc.sensors import Scan
+
+    params = params or MCLParams()
+    grids, ep, eh, per = {}, [], [], []
+    for k, s in enumerate(sequences):
+        grid = grids.setdefault(str(s.map_path), load_map(s.map_path))
+        loc = MonteCarloLocalizer(grid, params, np.random.default_rng(seed + k), s.lidar)
+        loc.init_gaussian(s.gt[0], np.diag(np.square(init_sigma)))
+        p, h = [], []
+        for i in range(len(s)):
+            e = loc.update(s.odom[i], Scan.from_spec(s.ranges[i], s.lidar, stamp=float(s.times[i])))
+            p.append(float(np.hypot(*(e.pose[:2] - s.gt[i, :2]))))
+            h.append(abs(float(angle_diff(e.pose[2], s.gt[i, 2]))))
+        per.append({"name": s.name, "frames": len(s), "mean_pos_m": float(np.mean(p)),
+                    "mean_head_deg": math.degrees(float(np.mean(h)))})
+        ep += p
+        eh += h
+    ep, eh = np.asarray(ep), np.asarray(eh)
+    return {"mean_pos_m": float(ep.mean()), "rmse_pos_m": float(np.sqrt(np.mean(ep**2))),
+            "max_pos_m": float(ep.max()), "mean_head_deg": math.degrees(float(eh.mean())), "frames": int(ep.size),
+            "per_sequence": per}
+
+
+def global_localization_trials(sequences, params=None, trials: int = 50, tol_m: float = 0.25,
+                               tol_rad: float = 0.25, progress: bool = True) -> dict:
+    """Seeded global-localization trials from a uniform start (trial k: sequence k mod S, seed k).
+
+    A trial converges when the estimate is within (tol_m, tol_rad) of the truth from some frame to
+    the end of the sequence (the ROS amcl global-localization test tolerance is 0.25 m / 0.25 rad);
+    its time to converge is that frame's time since the start. Returns the rate, times and the
+    per-trial records.
+    """
+    from tqdm import tqdm
+
+    from hybridloc.geometry import angle_diff
+    from hybridloc.grid import load_map
+    from hybridloc.mcl import MCLParams, MonteCarloLocalizer
+    from hybridloc.sensors import Scan
+
+    params = params or MCLParams()
+    grids, rec = {}, []
+    for k in tqdm(range(trials), desc="global localization", disable=not progress, leave=False):
+        s = sequences[k % len(sequences)]
+        grid = grids.setdefault(str(s.map_path), load_map(s.map_path))
+        loc = MonteCarloLocalizer(grid, params, np.random.default_rng(k), s.lidar)
+        loc.init_uniform()
+        since, t0 = None, time.perf_counter()
+        for i in range(len(s)):
+            e = loc.update(s.odom[i], Scan.from_spec(s.ranges[i], s.lidar, stamp=float(s.times[i])))
+            ok = (np.hypot(*(e.pose[:2] - s.gt[i, :2])) < tol_m and abs(angle_diff(e.pose[2], s.gt[i, 2])) < tol_rad)
+            since = (since if since is not None else i) if ok else None
+        rec.append({"trial": k, "sequence": s.name, "converged": since is not None,
+                    "time_to_converge_s": None if since is None else float(s.times[since] - s.times[0]),
+                    "frames_to_converge": since, "wall_s": time.perf_counter() - t0})
+    times = [r["time_to_converge_s"] for r in rec if r["converged"]]
+    return {"trials": trials, "converged": len(times), "rate": len(times) / trials,
+            "median_time_s": float(np.median(times)) if times else None,
+            "mean_time_s": float(np.mean(times)) if times else None,
+            "max_time_s": float(np.max(times)) if times else None,
+            "mean_wall_s": float(np.mean([r["wall_s"] for r in rec])), "records": rec}
