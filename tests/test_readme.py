@@ -1,8 +1,9 @@
 """The README's Quickstart and .ci/run must not drift apart."""
 
 import re
+from pathlib import Path
 
-from conftest import REPO
+REPO = Path(__file__).resolve().parents[1]
 
 
 def quickstart_commands():
