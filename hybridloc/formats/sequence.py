@@ -372,6 +372,9 @@ class SequenceReader:
         if not p.is_dir():
             raise SequenceError(f"{p}: not a sequence directory")
         hp = p / HEADER_NAME
+        for parent in p.resolve().parents:
+            if parent.name.startswith(".") and parent.name.endswith(".partial"):
+                raise SequenceError(f"{p}: lies inside {parent}, an unfinished (cut off) dataset write")
         if not hp.is_file():
             hint = " (a '.partial' directory is a write that was cut off)" if p.name.endswith(".partial") else ""
             raise SequenceError(f"{p}: incomplete sequence: no {HEADER_NAME} (writing was cut off or this is "

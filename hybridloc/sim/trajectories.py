@@ -231,6 +231,8 @@ def _pattern_actions(pattern: str, planner: Planner, rng, start_xy):
             wps = np.roll(wps, -j, axis=0)
             spin_at = set(rng.choice(len(wps), size=min(len(wps), int(rng.integers(2, 4))), replace=False).tolist()) \
                 if pattern == "rotations" else set()
+            if pattern == "rotations":
+                yield ("spin", float(rng.choice([-1, 1]) * 2 * np.pi))  # a full turn where it stands
             for i, w in enumerate(wps):
                 yield ("goto", w)
                 if i in spin_at:
@@ -256,7 +258,12 @@ def _pattern_actions(pattern: str, planner: Planner, rng, start_xy):
             yield ("goto", goal)
             pos = goal
         elif pattern == "back_and_forth":
-            other = planner.random_point_near(rng, pos, 1.5, 3.5)
+            other = None
+            for _ in range(20):  # a point in sight: back and forth in one confined area
+                q = planner.random_point_near(rng, pos, 1.5, 3.5)
+                if q is not None and planner.line_free(pos, q):
+                    other = q
+                    break
             if other is not None:
                 for _ in range(int(rng.integers(2, 5))):
                     yield ("goto", other)
@@ -312,7 +319,7 @@ class _Unicycle:
                 d = (q[0] - self.x) ** 2 + (q[1] - self.y) ** 2
                 if d < best:
                     best, best_s, seg_best = d, cum[k] + t * lens[k], k
-            if best_s >= s_pos:
+            if s_pos <= best_s <= s_pos + 0.5:  # progress is continuous: no jumps across a folded path
                 s_pos, seg = best_s, seg_best
             remaining = total - s_pos
             end_d = math.hypot(pts[-1][0] - self.x, pts[-1][1] - self.y)
