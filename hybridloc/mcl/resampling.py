@@ -51,8 +51,9 @@ def normalize_log_weights(log_weights: np.ndarray) -> tuple[np.ndarray, float]:
     if m == -np.inf:
         return np.full(n, -np.log(n)), -np.inf
     with np.errstate(over="ignore"):  # e.g. -1e308 - 1e308 -> -inf, which is the right answer
-        total = m + float(np.log(np.sum(np.exp(lw - m))))
-        return lw - total, total
+        d = lw - m  # subtract the max first: lw - total loses the small differences when |m| is huge
+        log_z = float(np.log(np.sum(np.exp(d))))
+        return d - log_z, m + log_z
 
 
 def effective_sample_size(log_weights: np.ndarray) -> float:
