@@ -148,8 +148,8 @@ class Scan:
         r = np.asarray(self.ranges)
         if r.ndim != 1 or r.size == 0:
             raise InputError(f"scan.ranges: expected a non-empty 1-D array, got shape {r.shape}")
-        if not np.issubdtype(r.dtype, np.number):
-            raise InputError(f"scan.ranges: expected numbers, got dtype {r.dtype}")
+        if not np.issubdtype(r.dtype, np.number) or np.issubdtype(r.dtype, np.complexfloating):
+            raise InputError(f"scan.ranges: expected real numbers, got dtype {r.dtype}")
         self.ranges = r.astype(np.float32, copy=False)
 
     @classmethod
