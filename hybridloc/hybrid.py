@@ -352,7 +352,10 @@ class HybridLocalizer:
         if odom is None:
             flags.append("no_odom")
             return None
-        o = np.asarray(odom, dtype=np.float64)
+        try:
+            o = np.asarray(odom, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise InputError(f"odom: expected 3 numbers (x, y, theta), got {odom!r:.80}") from None
         if o.shape != (3,):
             raise InputError(f"odom: expected a (3,) pose (x, y, theta), got shape {o.shape}")
         if not np.all(np.isfinite(o)):
