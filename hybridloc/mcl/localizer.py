@@ -250,7 +250,10 @@ class MonteCarloLocalizer:
     # ------------------------------------------------------------------ odometry
     def _accept_odom(self, odom) -> bool:
         """Validate odometry (3,), handle NaN and jumps; True if it is usable."""
-        o = np.asarray(odom, dtype=np.float64) if odom is not None else None
+        try:
+            o = np.asarray(odom, dtype=np.float64) if odom is not None else None
+        except (TypeError, ValueError):
+            raise InputError(f"odom: expected 3 numbers (x, y, theta), got {odom!r:.80}") from None
         if o is None or o.shape != (3,):
             raise InputError(f"odom: expected a pose of shape (3,), got {None if o is None else o.shape}")
         if not np.all(np.isfinite(o)):
