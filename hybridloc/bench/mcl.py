@@ -94,14 +94,18 @@ def run(args) -> int:
 
     from hybridloc.geometry import compose
     from hybridloc.mcl import LikelihoodField, LikelihoodFieldParams, MCLParams, MonteCarloLocalizer
-    from hybridloc.mcl.kernels import likelihood_field_numba, likelihood_field_numpy
+    from hybridloc.mcl.kernels import likelihood_field_numba, likelihood_field_numba_serial, likelihood_field_numpy
     from hybridloc.mcl.resampling import systematic_from_uniforms
     from hybridloc.sensors import LidarSpec, Scan
 
     repeat = 5 if args.quick else args.repeat
     particles = [1000, 100000] if args.quick else args.particles
     beams = [60, 180] if args.quick else args.beams
+    import os
+
     rng = np.random.default_rng(args.seed)
+    print(f"load average before the run: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores "
+          "(timings on a shared machine vary with it)")
     grid = building_grid(seed=args.seed)
     t0 = time.perf_counter()
     lf_all = LikelihoodField(grid, LikelihoodFieldParams(max_beams=0), range_max_m=12.0)
@@ -110,10 +114,11 @@ def run(args) -> int:
 
     # ---------------------------------------------------------------- scan update on the map
     true_pose = np.array([12.3, 17.1, 0.4])
-    print("\nscan update (likelihood field, numba, prange over particles) on the building map")
+    print("\nscan update (LikelihoodField.log_likelihood_endpoints: 1 thread below "
+          f"{lf_all.params.parallel_min_evals} particle-beam evaluations, else 2) on the building map")
     print(f"{'N':>8} {'beams':>6} {'ms':>9} {'M beam-evals/s':>15}")
     rows = []
-    for b in tqdm(beams, desc="beams", leave=False):
+    for b in tqdm(beams, desc="beams", leave=False, disable=None):
         lidar = LidarSpec(num_beams=b, angle_min_rad=-math.pi, angle_increment_rad=2 * math.pi / b,
                           range_min_m=0.1, range_max_m=12.0)
         r = grid.raycast_poses(true_pose, lidar.angles, 11.9)[0].astype(np.float32)
@@ -134,17 +139,22 @@ def run(args) -> int:
               f"({n * b / ms_nb / 1e3:6.1f} M/s)   speed-up {ms_np / ms_nb:5.1f}x")
 
     # ---------------------------------------------------------------- C++ reference, same run
-    print("\nC++ reference kernel (../shared/bench/lf_ref.cpp, g++ -O3 -march=native -fopenmp), same input kind")
+    print("\nC++ reference kernel (../shared/bench/lf_ref.cpp, g++ -O3 -march=native -fopenmp), same input kind;")
+    print("  numba 2 threads (prange) and 1 thread, each timed right after the C++ run")
     for n, b in [(5000, 180), (100000, 60)]:
         ref = cpp_reference(args.cpp, n, b)
         args_k = _cpp_like_input(n, b, args.seed)
-        ms_nb = _median_ms(lambda a=args_k: likelihood_field_numba(*a), max(repeat, 20))
+        ms_par = _median_ms(lambda a=args_k: likelihood_field_numba(*a), max(repeat, 20))
+        ms_ser = _median_ms(lambda a=args_k: likelihood_field_numba_serial(*a), max(repeat, 20))
+        best = min(ms_par, ms_ser)
         if ref is None:
-            print(f"  {n} x {b}: C++ reference unavailable (no g++ or no {args.cpp}); numba {ms_nb:.3f} ms")
+            print(f"  {n} x {b}: C++ reference unavailable (no g++ or no {args.cpp}); numba {ms_par:.3f} ms "
+                  f"(2 threads), {ms_ser:.3f} ms (1 thread)")
             continue
-        ratio = ref["ms"] / ms_nb
-        print(f"  {n} x {b}: C++ {ref['ms']:.3f} ms ({ref['mevals']:.1f} M/s)   numba {ms_nb:.3f} ms "
-              f"({n * b / ms_nb / 1e3:.1f} M/s)   numba speed / C++ speed = {ratio:.2f}"
+        ratio = ref["ms"] / ms_par
+        print(f"  {n} x {b}: C++ {ref['ms']:.3f} ms ({ref['mevals']:.1f} M/s)   numba {ms_par:.3f} ms "
+              f"({n * b / ms_par / 1e3:.1f} M/s) 2 threads, {ms_ser:.3f} ms ({n * b / ms_ser / 1e3:.1f} M/s) 1 thread;"
+              f"  numba / C++ speed = {ratio:.2f} (2 threads), {ref['ms'] / best:.2f} (best)"
               + ("   [goal >= 0.5: met]" if ratio >= 0.5 else "   [goal >= 0.5: NOT met]") * (n == 5000))
 
     # ---------------------------------------------------------------- resamplers

@@ -24,7 +24,7 @@ import math
 import numba as nb
 import numpy as np
 
-__all__ = ["likelihood_field_numba", "likelihood_field_numpy", "log_likelihood_grid"]
+__all__ = ["likelihood_field_numba", "likelihood_field_numba_serial", "likelihood_field_numpy", "log_likelihood_grid"]
 
 
 def log_likelihood_grid(distance_m: np.ndarray, z_hit: float, z_rand: float, sigma_hit_m: float,
@@ -69,6 +69,37 @@ def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
             ey = gy + (s * bx[j] + c * by[j])
             if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
                 acc += llf[int(ey), int(ex)]  # int() truncates == floor for values >= 0
+            else:
+                acc += off_map
+        out[i] = acc
+    return out
+
+
+@nb.njit(cache=True, fastmath=True, boundscheck=False)
+def likelihood_field_numba_serial(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
+    """Single-threaded twin of :func:`likelihood_field_numba` (same loop, same result).
+
+    Used for small batches (N × B below ``LikelihoodFieldParams.parallel_min_evals``): on this
+    shared 2-core machine an OpenMP region costs about 15 ms whenever the cores are busy with other
+    processes, while 2k particles × 60 beams take 0.3 ms on one thread (hybridloc bench mcl).
+    """
+    n = poses.shape[0]
+    nb_ = bx.shape[0]
+    H, W = llf.shape
+    fw = float(W)
+    fh = float(H)
+    out = np.empty(n)
+    for i in range(n):
+        c = math.cos(poses[i, 2])
+        s = math.sin(poses[i, 2])
+        gx = (poses[i, 0] - origin_x) * inv_res
+        gy = (poses[i, 1] - origin_y) * inv_res
+        acc = np.float32(0.0)
+        for j in range(nb_):
+            ex = gx + (c * bx[j] - s * by[j])
+            ey = gy + (s * bx[j] + c * by[j])
+            if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
+                acc += llf[int(ey), int(ex)]
             else:
                 acc += off_map
         out[i] = acc

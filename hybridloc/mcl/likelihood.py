@@ -21,7 +21,12 @@ import numpy as np
 
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid
-from hybridloc.mcl.kernels import likelihood_field_numba, likelihood_field_numpy, log_likelihood_grid
+from hybridloc.mcl.kernels import (
+    likelihood_field_numba,
+    likelihood_field_numba_serial,
+    likelihood_field_numpy,
+    log_likelihood_grid,
+)
 from hybridloc.mcl.params import LikelihoodFieldParams
 from hybridloc.sensors import Scan
 
@@ -94,7 +99,12 @@ class LikelihoodField:
         args = self._args(poses, endpoints_m)
         if args[0].shape[0] == 0 or args[1].shape[0] == 0:
             return np.zeros(args[0].shape[0])
-        fn = likelihood_field_numpy if reference else likelihood_field_numba
+        if reference:
+            fn = likelihood_field_numpy
+        elif args[0].shape[0] * args[1].shape[0] < self.params.parallel_min_evals:
+            fn = likelihood_field_numba_serial
+        else:
+            fn = likelihood_field_numba
         out = fn(*args)
         if self.params.beam_weight != 1.0:
             out *= self.params.beam_weight

@@ -389,8 +389,7 @@ class MonteCarloLocalizer:
             except MapError:
                 fresh = self.grid.sample_free_poses(self._injected, self.rng, 0.0)
             poses[where] = fresh
-            self._flag("injected")
-            # PR table 8.3: after an injection the averages restart from the current level
+            self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
         self._poses = np.ascontiguousarray(poses)
         self._log_w = np.full(self.n, -math.log(self.n))
         self._flag("resampled")
@@ -465,11 +464,20 @@ class MonteCarloLocalizer:
         fn(*args)
         self._timings[name] = (time.perf_counter() - t0) * 1e3
 
-    def update(self, odom, scan: Scan) -> Estimate:
-        """One filter step from the cumulative odometry pose (3,) and a scan: returns the Estimate."""
+    def update(self, odom, scan: Scan, proposal=None, measurement=None) -> Estimate:
+        """One filter step from the cumulative odometry pose (3,) and a scan: returns the Estimate.
+
+        Optional hooks (used by the hybrid localizer): ``proposal()`` runs after the motion update
+        (e.g. to :meth:`inject` particles), ``measurement(poses (N, 3)) -> log_lik (N,)`` is an extra
+        measurement applied after the scan update.
+        """
         if self._begin(scan) and self._accept_odom(odom) and self._update_due():
             self._timed("motion", self._propagate)
+            if proposal is not None:
+                self._timed("inject", proposal)
             self._timed("scan", self.correct, scan)
+            if measurement is not None:
+                self._timed("network", lambda: self.reweight(measurement(self.poses)))
             self._timed("resample", self._maybe_resample)
             self._timed("estimate", self._refresh_estimate)
         return self.estimate()

@@ -82,6 +82,8 @@ class LikelihoodFieldParams:
         max_beams: beams used per scan, subsampled evenly (amcl ``laser_max_beams``); 0 = all.
         beam_weight: every per-beam log-likelihood is multiplied by this (1 = the book's product of
             independent beams; < 1 tempers the over-confidence of correlated beams).
+        parallel_min_evals: scan updates with fewer than this many particle × beam evaluations run
+            the single-threaded kernel (0 = always multi-threaded).
     """
 
     z_hit: float = 0.95
@@ -90,9 +92,12 @@ class LikelihoodFieldParams:
     max_distance_m: float = 2.0
     max_beams: int = 60
     beam_weight: float = 1.0
+    parallel_min_evals: int = 500_000
 
     def __post_init__(self):
         _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight"), "likelihood")
+        _check(isinstance(self.parallel_min_evals, int) and self.parallel_min_evals >= 0,
+               "likelihood.parallel_min_evals", f"must be an integer >= 0, got {self.parallel_min_evals!r}")
         _check(self.z_rand > 0, "likelihood.z_rand", "must be > 0 (it is the log floor)")
         _check(self.sigma_hit_m > 0, "likelihood.sigma_hit_m", f"must be > 0, got {self.sigma_hit_m}")
         _check(self.max_distance_m > 0, "likelihood.max_distance_m", "must be > 0")

@@ -15,6 +15,13 @@ ROOT = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.slow
 
 
+@pytest.fixture(autouse=True, scope="module")
+def _only_when_asked(request):
+    """Minutes of CPU: run only with ``pytest -m slow``."""
+    if "slow" not in (request.config.getoption("-m") or ""):
+        pytest.skip("slow: run with pytest -m slow")
+
+
 def _simulate(tmp_path_factory, world):
     from hybridloc.cli.main import main
     from hybridloc.formats.sequence import Dataset

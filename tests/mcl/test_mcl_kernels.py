@@ -7,7 +7,12 @@ import pytest
 
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl import LikelihoodField, LikelihoodFieldParams, beam_subset
-from hybridloc.mcl.kernels import likelihood_field_numba, likelihood_field_numpy, log_likelihood_grid
+from hybridloc.mcl.kernels import (
+    likelihood_field_numba,
+    likelihood_field_numba_serial,
+    likelihood_field_numpy,
+    log_likelihood_grid,
+)
 from hybridloc.sensors import Scan
 
 # 5 x 5 map, 1 m cells, origin (0, 0), one occupied cell (ix=2, iy=2) centred at (2.5, 2.5).
@@ -39,9 +44,11 @@ def test_grid_values_hand_computed():
 ENDPOINTS = np.array([[2.0, 0.0], [3.0, 0.0], [3.0, 1.0], [10.0, 0.0]])
 
 
-@pytest.mark.parametrize("reference", [False, True])
-def test_hand_computed_sum_and_theta_pm_pi(reference):
-    lf = LikelihoodField(five_by_five(), PARAMS, range_max_m=10.0)
+@pytest.mark.parametrize("reference,parallel_min_evals", [(False, 0), (False, 10**9), (True, 0)])
+def test_hand_computed_sum_and_theta_pm_pi(reference, parallel_min_evals):
+    from dataclasses import replace
+
+    lf = LikelihoodField(five_by_five(), replace(PARAMS, parallel_min_evals=parallel_min_evals), range_max_m=10.0)
     # facing +x from (0.5, 2.5); facing -x from (4.5, 2.5) with theta = +pi and theta = -pi
     # (mirrored: (3, 1) lands on (1.5, 1.5), also at distance sqrt 2)
     poses = np.array([[0.5, 2.5, 0.0], [4.5, 2.5, math.pi], [4.5, 2.5, -math.pi]])
@@ -74,9 +81,11 @@ def test_numba_equals_numpy_on_seeded_random_input():
     bx, by = rng.uniform(-80, 80, b), rng.uniform(-80, 80, b)
     args = (poses, bx, by, llf, -0.3, 0.2, 20.0, np.float32(math.log(0.05 / 12)))
     fast = likelihood_field_numba(*args)
+    serial = likelihood_field_numba_serial(*args)
     ref = likelihood_field_numpy(*args)
     assert fast.shape == (n,) and np.all(np.isfinite(fast))
     np.testing.assert_allclose(fast, ref, rtol=0, atol=2e-4)
+    np.testing.assert_allclose(serial, fast, rtol=0, atol=1e-4)
     assert np.ptp(ref) > 10  # the input spans many different cells
 
 

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from simhelp import LIDAR, lab_grid, noisy_odometry, scans, trajectory
+from mcl_simhelp import LIDAR, lab_grid, noisy_odometry, scans, trajectory
 
 from hybridloc.config import load_params
 from hybridloc.errors import ConfigError, InputError
