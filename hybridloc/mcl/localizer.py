@@ -48,6 +48,14 @@ __all__ = ["MonteCarloLocalizer", "Estimate"]
 _UNINIT_COV = np.diag([1e6, 1e6, math.pi**2 / 3.0])
 
 
+def _floats(x, name: str) -> np.ndarray:
+    """np.asarray(x, float64), with an InputError naming ``name`` instead of NumPy's TypeError/ValueError."""
+    try:
+        return np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected numbers, got {x!r:.80}") from None
+
+
 @dataclass
 class Estimate:
     """What the localizer believes after a step.
@@ -182,8 +190,8 @@ class MonteCarloLocalizer:
         of accepted draws; if none is free, they are kept, clipped to the map bounds.
         """
         n = self._n(n)
-        mean = np.asarray(mean, dtype=np.float64)
-        cov = np.asarray(cov, dtype=np.float64)
+        mean = _floats(mean, "init_gaussian: mean")
+        cov = _floats(cov, "init_gaussian: cov")
         if mean.shape != (3,) or not np.all(np.isfinite(mean)):
             raise InputError(f"init_gaussian: mean must be 3 finite numbers, got {mean!r}")
         if cov.shape != (3, 3) or not np.all(np.isfinite(cov)):
@@ -225,13 +233,13 @@ class MonteCarloLocalizer:
         With ``replace=True`` they become the set (default: uniform weights). Poses are clipped to
         the map bounds. The particle count returns to the target at the next resampling.
         """
-        p = np.asarray(poses, dtype=np.float64)
+        p = _floats(poses, "inject: poses")
         if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] == 0 or not np.all(np.isfinite(p)):
             raise InputError(f"inject: poses must be a finite (M, 3) array with M >= 1, got shape {p.shape}")
         p = p.copy()
         p[:, :2] = np.clip(p[:, :2], self._lo, self._hi)
         if log_weights is not None:
-            lw = np.asarray(log_weights, dtype=np.float64)
+            lw = _floats(log_weights, "inject: log_weights")
             if lw.shape != (p.shape[0],):
                 raise InputError(f"inject: log_weights must have shape ({p.shape[0]},), got {lw.shape}")
             lw = np.where(np.isnan(lw), -np.inf, lw)
@@ -328,7 +336,7 @@ class MonteCarloLocalizer:
 
     def reweight(self, log_lik) -> None:
         """Extra measurement update: log-weights += log_lik (N,) (e.g. the network pose), normalize."""
-        ll = np.asarray(log_lik, dtype=np.float64)
+        ll = _floats(log_lik, "reweight: log_lik")
         if ll.shape != (self.n,):
             raise InputError(f"reweight: log_lik must have shape ({self.n},), got {ll.shape}")
         if np.isnan(ll).any():

@@ -283,3 +283,12 @@ def test_params_yaml_round_trip(tmp_path):
     bad.write_text("resampling:\n  method: wheel\n")
     with pytest.raises(ConfigError, match="method"):
         load_params(MCLParams, bad)
+
+
+def test_non_numeric_inputs_are_input_errors(tracking_loc):
+    loc, _, _ = tracking_loc
+    for call in (lambda: loc.init_gaussian("abc", np.eye(3)), lambda: loc.init_gaussian([0, 0, 0], [["a"] * 3] * 3),
+                 lambda: loc.inject([["x", 1, 2]]), lambda: loc.inject([[1.0, 1.0, 0.0]], log_weights=["w"]),
+                 lambda: loc.reweight(["a"] * loc.n), lambda: loc.update(["x", 0, 0], scan(np.ones(360), 30))):
+        with pytest.raises(InputError):
+            call()
