@@ -29,6 +29,7 @@ from hybridloc.geometry import angle_diff, as_poses, compose, relative, wrap_ang
 __all__ = [
     "match_scans",
     "odom_at",
+    "clean_odometry",
     "dense_ground_truth",
     "RealLog",
     "build_intel",
@@ -115,6 +116,31 @@ def odom_at(odom_stamps, odom_poses, query) -> np.ndarray:
     xy = p[lo, :2] + a[:, None] * (p[hi, :2] - p[lo, :2])
     th = wrap_angle(p[lo, 2] + a * angle_diff(p[hi, 2], p[lo, 2]))
     return np.column_stack([xy, th])
+
+
+def clean_odometry(stamps, poses, spike_m: float = 0.1, max_rounds: int = 5) -> tuple[np.ndarray, np.ndarray]:
+    """Drop out-of-order odometry messages: ``(stamps (M',), poses (M', 3))``.
+
+    The Intel bag's ``/odom`` carries receive (ipc) stamps that arrive in bursts, so about 1 % of
+    the messages sit out of order: the pose jumps back by decimetres and forward again. A message
+    k is such a spike if the path through it is longer than the direct step from k-1 to k+1 by
+    more than ``spike_m`` (m); spikes are removed (repeatedly, up to ``max_rounds``).
+    """
+    t = np.asarray(stamps, dtype=np.float64).reshape(-1)
+    p = as_poses(poses).reshape(-1, 3)
+    keep = np.ones(t.shape[0], dtype=bool)
+    for _ in range(max_rounds):
+        idx = np.nonzero(keep)[0]
+        if idx.size < 3:
+            break
+        q = p[idx]
+        a, c, ac = relative(q[:-2], q[1:-1]), relative(q[1:-1], q[2:]), relative(q[:-2], q[2:])
+        detour = np.hypot(a[:, 0], a[:, 1]) + np.hypot(c[:, 0], c[:, 1]) - np.hypot(ac[:, 0], ac[:, 1])
+        spikes = np.nonzero(detour > spike_m)[0] + 1
+        if spikes.size == 0:
+            break
+        keep[idx[spikes]] = False
+    return t[keep], p[keep]
 
 
 def _path_param(odom: np.ndarray, rot_weight: float) -> np.ndarray:
@@ -212,7 +238,8 @@ class RealLog:
 
 def build_intel(bag_path, corrected_log_path, angle_increment_rad: float | None = None,
                 range_max_m: float | None = None,
-                rot_weight_m_per_rad: float = DEFAULT_ROT_WEIGHT_M_PER_RAD, progress: bool = False) -> RealLog:
+                rot_weight_m_per_rad: float = DEFAULT_ROT_WEIGHT_M_PER_RAD, clean_odom: bool = False,
+                progress: bool = False) -> RealLog:
     """Join a raw bag with a gmapping-corrected CARMEN log (e.g. the Intel Research Lab data).
 
     Args:
@@ -223,6 +250,9 @@ def build_intel(bag_path, corrected_log_path, angle_increment_rad: float | None 
             poses), which the bag's own header (pi/179) contradicts; see docs/real_data.md.
         range_max_m: "no return" threshold; None: the smaller of the bag's range_max and 81.83 m.
         rot_weight_m_per_rad: see :func:`dense_ground_truth`.
+        clean_odom: drop out-of-order odometry messages first (:func:`clean_odometry`). Off by default:
+            on the Intel data it drops 234 of 26,915 messages but makes the dense ground truth
+            slightly worse on the relations (0.0437 m against 0.0424 m).
     """
     from hybridloc.formats.carmen import NO_RETURN_CARMEN_M, flaser_angles, read_carmen
     from hybridloc.formats.rosbag import read_bag
@@ -243,7 +273,8 @@ def build_intel(bag_path, corrected_log_path, angle_increment_rad: float | None 
     if np.any(np.diff(idx[order]) == 0):
         raise LogFormatError(f"{corrected_log_path}: two corrected scans match the same raw scan")
     key_idx, key_poses = idx[order], arr["laser_poses"][order]
-    odom = odom_at(bag.odom_stamps, bag.odom_poses, bag.scan_stamps)
+    ot, op = clean_odometry(bag.odom_stamps, bag.odom_poses) if clean_odom else (bag.odom_stamps, bag.odom_poses)
+    odom = odom_at(ot, op, bag.scan_stamps)
     gt, inside = dense_ground_truth(key_idx, key_poses, odom, bag.scan_stamps, rot_weight_m_per_rad)
     a0, da = flaser_angles(bag.lidar.num_beams)
     if angle_increment_rad is not None:
@@ -261,6 +292,7 @@ def build_intel(bag_path, corrected_log_path, angle_increment_rad: float | None 
         "gt_inside_first_last": [int(key_idx[0]), int(key_idx[-1])],
         "bag_angle_increment_rad": float(bag.lidar.angle_increment_rad),
         "rot_weight_m_per_rad": float(rot_weight_m_per_rad),
+        "odom_messages_dropped_out_of_order": int(bag.odom_stamps.shape[0] - ot.shape[0]),
     }
     return RealLog(bag.scan_stamps, bag.ranges, odom, gt, inside, key_idx, key_poses, lidar, meta)
 

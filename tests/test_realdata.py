@@ -11,7 +11,14 @@ from hybridloc.cli.main import main
 from hybridloc.errors import InputError, LogFormatError
 from hybridloc.formats.sequence import read_sequence
 from hybridloc.geometry import compose
-from hybridloc.realdata import build_intel, dense_ground_truth, keyframe_holdout_error, match_scans, odom_at
+from hybridloc.realdata import (
+    build_intel,
+    clean_odometry,
+    dense_ground_truth,
+    keyframe_holdout_error,
+    match_scans,
+    odom_at,
+)
 
 DATA = Path(__file__).resolve().parent / "data" / "intel"
 FULL = Path("/work/shared/data/intel")
@@ -37,6 +44,19 @@ def test_odom_at_interpolates_and_holds_ends():
     np.testing.assert_allclose(out, [[0, 0, 3.0], [0.5, 0, math.pi], [1.0, 1.0, -3.0], [1.0, 2.0, -3.0]])
     with pytest.raises(InputError, match="sorted"):
         odom_at(t[::-1], p, [0.5])
+
+
+def test_clean_odometry_drops_out_of_order_messages():
+    # straight drive at 0.03 m per message; message 5 carries the pose of message 0 (stamped late)
+    x = 0.03 * np.arange(12)
+    x[5] = 0.0
+    poses = np.column_stack([x, np.zeros(12), np.zeros(12)])
+    t, p = clean_odometry(np.arange(12.0), poses, spike_m=0.1)
+    assert t.tolist() == [0, 1, 2, 3, 4, 6, 7, 8, 9, 10, 11]
+    np.testing.assert_array_equal(p[:, 0], np.delete(x, 5))
+    # a 0.03 m wiggle is below the threshold and stays
+    poses[5, 0] = 0.03 * 5 - 0.03
+    assert clean_odometry(np.arange(12.0), poses, spike_m=0.1)[0].shape == (12,)
 
 
 def test_dense_ground_truth_undoes_a_scale_error():

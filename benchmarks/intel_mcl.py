@@ -1,0 +1,111 @@
+"""MCL tracking of the whole raw Intel Research Lab log (13,631 scans) on the built map, scan only.
+
+Run (from the repository root, it takes a few minutes on 2 cores)::
+
+    nice -n 10 .venv/bin/python benchmarks/intel_mcl.py [--particles 1000] [--out /tmp/intel_mcl.tum]
+
+Starts from the first dense ground-truth pose (known start, no recovery), feeds every raw scan and
+its raw odometry to :class:`hybridloc.mcl.MonteCarloLocalizer` on ``maps/intel.yaml``, and prints
+
+* the Kümmerle relation error of the MCL trajectory on all relations of ``intel.relations``
+  (goal: at most 0.05 m and 1 deg mean; the gmapping-corrected scans score 0.036 m, 0.56 deg),
+* the same for the dense ground truth and raw odometry (references),
+* status counts (never 'lost' is the goal), position error against the dense ground truth, and speed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+DATA = Path("/work/shared/data/intel")
+REPO = Path(__file__).resolve().parents[1]
+
+
+def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beams: int, sigma_hit: float,
+        alpha: float, limit: int | None = None, out: str | None = None, config: str | None = None) -> dict:
+    from tqdm import tqdm
+
+    from hybridloc.config import load_params
+    from hybridloc.formats.relations import read_relations, relation_error
+    from hybridloc.geometry import relative
+    from hybridloc.grid import load_map
+    from hybridloc.mcl import MCLParams, MonteCarloLocalizer
+    from hybridloc.realdata import build_intel
+    from hybridloc.sensors import Scan
+
+    rl = build_intel(bag, corrected)
+    rel = read_relations(relations)
+    grid = load_map(map_yaml)
+    over = {"n_particles": particles}
+    params = load_params(MCLParams, config, **over) if config else load_params(MCLParams, None, **over)
+    params.likelihood.max_beams = max_beams
+    params.likelihood.sigma_hit_m = sigma_hit
+    for k in ("alpha1", "alpha2", "alpha3", "alpha4"):
+        setattr(params.motion, k, alpha)
+    n = rl.stamps.shape[0] if limit is None else min(limit, rl.stamps.shape[0])
+    mcl = MonteCarloLocalizer(grid, params, np.random.default_rng(seed), lidar=rl.lidar)
+    mcl.init_gaussian(rl.gt[0], np.diag([0.1**2, 0.1**2, np.deg2rad(5.0) ** 2]))
+    est = np.zeros((n, 3))
+    status = []
+    t0 = time.perf_counter()
+    for i in tqdm(range(n), desc="intel mcl", unit="scan", mininterval=2.0):
+        scan = Scan.from_spec(rl.ranges[i], rl.lidar, stamp=float(rl.stamps[i]))
+        e = mcl.update(rl.odom[i], scan)
+        est[i] = e.pose
+        status.append(e.status)
+    wall = time.perf_counter() - t0
+    st = rl.stamps[:n]
+    res = {
+        "mcl": relation_error(st, est, rel, tolerance_s=0.001),
+        "dense_gt": relation_error(st, rl.gt[:n], rel, tolerance_s=0.001),
+        "raw_odom": relation_error(st, rl.odom[:n], rel, tolerance_s=0.001),
+    }
+    d = relative(rl.gt[:n], est)
+    err = np.hypot(d[:, 0], d[:, 1])
+    names, counts = np.unique(status, return_counts=True)
+    if out:
+        from hybridloc.formats.tum import write_tum
+
+        write_tum(out, st, est)
+    return {"relations": res, "status": dict(zip(names.tolist(), counts.tolist())), "pos_err_vs_dense_gt": err,
+            "rot_err_vs_dense_gt_deg": np.rad2deg(np.abs(d[:, 2])), "wall_s": wall, "n": n,
+            "particles": particles}
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bag", default=str(DATA / "intel.sort.bag"))
+    ap.add_argument("--corrected-log", default=str(DATA / "intel.gfs.log"))
+    ap.add_argument("--relations", default=str(DATA / "intel.relations"))
+    ap.add_argument("--map", default=str(REPO / "maps" / "intel.yaml"))
+    ap.add_argument("--config", help="MCLParams YAML (default: MCLParams defaults)")
+    ap.add_argument("--particles", type=int, default=1000)
+    ap.add_argument("--max-beams", type=int, default=60)
+    ap.add_argument("--sigma-hit", type=float, default=0.1)
+    ap.add_argument("--alpha", type=float, default=0.2, help="odometry noise alpha1..4")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--limit", type=int, help="only the first N scans")
+    ap.add_argument("--out", help="write the MCL trajectory as TUM here")
+    a = ap.parse_args(argv)
+    r = run(a.bag, a.corrected_log, a.relations, a.map, a.particles, a.seed, a.max_beams, a.sigma_hit, a.alpha,
+            a.limit, a.out, a.config)
+    print(f"Intel MCL: {r['n']} scans, {r['particles']} particles, max_beams {a.max_beams}, sigma_hit "
+          f"{a.sigma_hit} m, alpha {a.alpha}, seed {a.seed}: {r['wall_s']:.1f} s "
+          f"({r['n'] / r['wall_s']:.0f} scans/s)")
+    for k, v in r["relations"].items():
+        print(f"  {k:9s} {v}")
+    print(f"  status counts: {r['status']}")
+    e = r["pos_err_vs_dense_gt"]
+    print(f"  position error vs dense gt: median {np.median(e):.3f} m, p95 {np.quantile(e, 0.95):.3f} m, "
+          f"max {e.max():.3f} m; heading median {np.median(r['rot_err_vs_dense_gt_deg']):.2f} deg")
+    ok = (r["relations"]["mcl"].trans_mean_m <= 0.05 and r["relations"]["mcl"].rot_mean_deg <= 1.0
+          and r["status"].get("lost", 0) == 0)
+    print(f"  goal (<= 0.05 m and 1 deg mean, never lost): {'met' if ok else 'NOT met'}")
+
+
+if __name__ == "__main__":
+    main()
