@@ -12,6 +12,7 @@ Conditions that do not raise but are reported in ``Estimate.flags`` (the flags o
 * ``odom_jump``: one odometry step longer than ``max_step_d_m`` or turning more than
   ``max_step_a_rad`` -> that step is not applied; later steps are relative to the new odometry.
 * ``time_backwards``: a scan stamped earlier than the previous one -> the whole update is skipped.
+* ``invalid_stamp``: a NaN / inf stamp -> the scan is used but its stamp is ignored.
 * ``no_valid_beams``: no beam of the scan has a return -> the scan update is skipped.
 * ``all_weights_-inf``: every log-weight became -inf (or NaN) -> weights reset to uniform over
   the current particles.
@@ -73,7 +74,8 @@ class Estimate:
             'inject', 'all_weights_-inf') or None.
         flags: conditions seen during the latest call (see the module docstring).
         timings_ms: time per stage of the latest filter step (motion, scan, resample, estimate).
-        stamp: the scan stamp (s) or None.
+        stamp: the latest valid scan stamp (s) or None.
+        cluster_weight: fraction of the total weight in the heaviest cluster (0..1).
     """
 
     pose: np.ndarray
@@ -460,6 +462,9 @@ class MonteCarloLocalizer:
             return True
         self._check_scan(scan)
         st = scan.stamp
+        if st is not None and not (isinstance(st, (int, float, np.floating, np.integer)) and math.isfinite(st)):
+            self._flag("invalid_stamp")  # NaN / inf / non-number: the time check is skipped for this scan
+            st = None
         if st is not None and self._stamp_last is not None and st < self._stamp_last:
             self._flag("time_backwards")
             return False

@@ -223,6 +223,14 @@ def test_time_going_backwards_skips_the_update(tracking_loc):
     np.testing.assert_array_equal(loc.poses, before)
 
 
+def test_nan_stamp_is_flagged_and_does_not_disable_the_time_check(tracking_loc):
+    loc, odom, ranges = tracking_loc
+    e = loc.update(odom[21], Scan.from_spec(ranges[21], LIDAR, stamp=float("nan")))
+    assert "invalid_stamp" in e.flags and _finite(e) and e.stamp == pytest.approx(1.9)
+    e = loc.update(odom[22], scan(ranges[22], 5))
+    assert "time_backwards" in e.flags
+
+
 def test_all_weights_minus_inf_resets_to_uniform(tracking_loc):
     loc, odom, ranges = tracking_loc
     loc.reweight(np.full(loc.n, -np.inf))
