@@ -18,6 +18,7 @@ likelihood:        # likelihood field, PR table 6.3, log domain
   max_distance_m: 2.0
   max_beams: 60
   beam_weight: 1.0
+  parallel_min_evals: 2000000   # smaller scan updates run single-threaded
 resampling:
   method: systematic     # systematic | stratified | residual | multinomial
   ess_fraction: 0.5

@@ -104,8 +104,12 @@ def run(args) -> int:
     import os
 
     rng = np.random.default_rng(args.seed)
+    import numba
+
     print(f"load average before the run: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores "
-          "(timings on a shared machine vary with it)")
+          "(timings on a shared machine vary with it); numba threads "
+          f"{numba.get_num_threads()}, NUMBA_THREADING_LAYER={os.environ.get('NUMBA_THREADING_LAYER', 'default')}, "
+          f"OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', 'default')}")
     grid = building_grid(seed=args.seed)
     t0 = time.perf_counter()
     lf_all = LikelihoodField(grid, LikelihoodFieldParams(max_beams=0), range_max_m=12.0)
@@ -146,15 +150,16 @@ def run(args) -> int:
         args_k = _cpp_like_input(n, b, args.seed)
         ms_par = _median_ms(lambda a=args_k: likelihood_field_numba(*a), max(repeat, 20))
         ms_ser = _median_ms(lambda a=args_k: likelihood_field_numba_serial(*a), max(repeat, 20))
-        best = min(ms_par, ms_ser)
+        policy_min = LikelihoodFieldParams().parallel_min_evals
+        ms_pol = ms_ser if n * b < policy_min else ms_par  # what LikelihoodField runs at this size
         if ref is None:
             print(f"  {n} x {b}: C++ reference unavailable (no g++ or no {args.cpp}); numba {ms_par:.3f} ms "
                   f"(2 threads), {ms_ser:.3f} ms (1 thread)")
             continue
-        ratio = ref["ms"] / ms_par
+        ratio = ref["ms"] / ms_pol
         print(f"  {n} x {b}: C++ {ref['ms']:.3f} ms ({ref['mevals']:.1f} M/s)   numba {ms_par:.3f} ms "
               f"({n * b / ms_par / 1e3:.1f} M/s) 2 threads, {ms_ser:.3f} ms ({n * b / ms_ser / 1e3:.1f} M/s) 1 thread;"
-              f"  numba / C++ speed = {ratio:.2f} (2 threads), {ref['ms'] / best:.2f} (best)"
+              f"  hybridloc ({'1 thread' if ms_pol is ms_ser else '2 threads'} at this size) / C++ speed = {ratio:.2f}"
               + ("   [goal >= 0.5: met]" if ratio >= 0.5 else "   [goal >= 0.5: NOT met]") * (n == 5000))
 
     # ---------------------------------------------------------------- resamplers
@@ -203,6 +208,7 @@ def run(args) -> int:
               f"scan {med.get('scan', 0):5.1f}  resample {med.get('resample', 0):5.1f}  estimate "
               f"{med.get('estimate', 0):5.1f} ms;  motion+scan+resample {core:5.1f} ms"
               + (f"  [goal < 50 ms: {'met' if core < 50 else 'NOT met'}]" if n == 100000 else ""))
+    print(f"numba threading layer used: {numba.threading_layer()}")
     return 0
 
 

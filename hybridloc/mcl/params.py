@@ -92,7 +92,7 @@ class LikelihoodFieldParams:
     max_distance_m: float = 2.0
     max_beams: int = 60
     beam_weight: float = 1.0
-    parallel_min_evals: int = 500_000
+    parallel_min_evals: int = 2_000_000
 
     def __post_init__(self):
         _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight"), "likelihood")
