@@ -37,6 +37,7 @@ augmented:         # PR table 8.3 (amcl recovery_alpha_slow / _fast)
   alpha_fast: 0.1
   clearance_m: 0.1
   max_inject_fraction: 0.5
+  recovering_p: 0.25     # status 'recovering' above this injection probability
 cluster:
   bin_xy_m: 0.5
   bin_theta_rad: 0.17453292519943295

@@ -66,7 +66,8 @@ class Estimate:
         cov: (3, 3) covariance of that cluster (m², m·rad, rad²), symmetric PSD; a huge diagonal if
             uninitialized.
         status: 'uninitialized' | 'tracking' | 'lost' (fit below ``cluster.lost_fit``) |
-            'recovering' (augmented MCL injecting, or the heaviest cluster holds < 50 % of the weight).
+            'recovering' (augmented MCL injecting with probability above ``augmented.recovering_p``, or
+            the heaviest cluster holds < 50 % of the weight).
         n_particles: current particle count; ess: effective sample size 1 / Σ w² (before resampling).
         fit: mean per-beam log-likelihood of the scan at ``pose`` (NaN-free; -inf never; the
             off-map floor log(z_rand / range_max) at worst; 0.0 before the first scan).
@@ -419,7 +420,7 @@ class MonteCarloLocalizer:
         self._fit = self.fit_at(c.pose)
         if self._fit < cp.lost_fit:
             status = "lost"
-        elif self._injected > 0 or c.weight < 0.5:
+        elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:
             status = "recovering"
         else:
             status = "tracking"

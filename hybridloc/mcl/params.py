@@ -161,6 +161,8 @@ class AugmentedParams:
             amcl ``recovery_alpha_slow`` 0.001 and ``recovery_alpha_fast`` 0.1), 0 < slow << fast.
         clearance_m: injected poses are drawn uniformly over free cells at least this far from walls.
         max_inject_fraction: at most this fraction of the particles is replaced per resampling.
+        recovering_p: the status is 'recovering' while the injection probability 1 - w_fast / w_slow
+            is above this (in normal tracking it fluctuates between 0 and about 0.1).
     """
 
     enabled: bool = False
@@ -168,6 +170,7 @@ class AugmentedParams:
     alpha_fast: float = 0.1
     clearance_m: float = 0.1
     max_inject_fraction: float = 0.5
+    recovering_p: float = 0.25
 
     def __post_init__(self):
         _check(0 < self.alpha_slow < self.alpha_fast <= 1, "augmented.alpha_slow/alpha_fast",

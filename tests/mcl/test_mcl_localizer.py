@@ -112,13 +112,25 @@ def test_augmented_mcl_recovers_from_kidnapping(run_data):
 
     for i in range(k0 + 1, len(GT)):
         shifted.append(compose(shifted[-1], relative(odom[i - 1], odom[i])))
-    flags, errs = set(), []
+    flags, errs, status = set(), [], []
     for j, i in enumerate(range(k0, len(GT))):
         e = loc.update(shifted[j], scan(ranges[i], i))
         flags.update(e.flags)
+        status.append(e.status)
         errs.append(np.hypot(*(e.pose[:2] - GT[i, :2])))
     assert "injected" in flags
+    assert {"lost", "recovering"} & set(status[:20]) and status[-1] == "tracking"
     assert np.max(errs[-30:]) < 0.25
+
+
+def test_augmented_on_while_tracking_stays_tracking(run_data):
+    odom, ranges = run_data
+    p = MCLParams(n_particles=1000, augmented=AugmentedParams(enabled=True))
+    loc = MonteCarloLocalizer(GRID, p, np.random.default_rng(0), LIDAR)
+    loc.init_gaussian(GT[0], np.diag([0.05**2, 0.05**2, 0.03**2]))
+    ep, _, ests = run(loc, odom, ranges, range(len(GT)))
+    assert ep.mean() < 0.05
+    assert sum(e.status == "tracking" for e in ests) >= 0.95 * len(ests)
 
 
 def test_augmented_off_never_injects(run_data):
