@@ -168,8 +168,13 @@ class _HybridMCL(MonteCarloLocalizer):
         return self._odom_last
 
     def update(self, odom, scan: Scan, proposal=None, measurement=None) -> Estimate:
-        if self._begin(scan) and self._accept_odom(odom) and self._update_due():
-            self._timed("motion", self._propagate)
+        """``odom`` None (no odometry seen yet): a scan update without motion."""
+        if not self._begin(scan):
+            return self.estimate()
+        due = self.initialized if odom is None else self._accept_odom(odom) and self._update_due()
+        if due:
+            if odom is not None:
+                self._timed("motion", self._propagate)
             if proposal is not None:
                 self._timed("inject", proposal)
             self._timed("scan", self.correct, scan)
@@ -478,7 +483,7 @@ class HybridLocalizer:
         cov = np.diag([((x1 - x0) / 2) ** 2, ((y1 - y0) / 2) ** 2, math.pi**2])
         timings["total_ms"] = sum(timings.values())
         return HybridEstimate(
-            pose=pose, cov=cov, status="uninitialized", n_particles=0, ess=0.0, fit=float("nan"),
+            pose=pose, cov=cov, status="uninitialized", n_particles=0, ess=0.0, fit=0.0,
             reason="waiting for an accepted network pose" if self.predictor is not None else "no network: call "
             "initialize()", flags=tuple(sorted(set(flags))), timings_ms=timings, stamp=stamp,
             network_pose=None if pred is None else np.asarray(pred.pose, float), network_accepted=accepted,
