@@ -15,7 +15,7 @@ model:
   log_var_min: -10.0      # clamp of s = log sigma^2 (normalized units)
   log_var_max: 6.0
 train:
-  epochs: 15
+  epochs: 20
   batch_size: 64
   lr: 0.002
   weight_decay: 0.0001
@@ -26,5 +26,6 @@ train:
   jitter_saturation: 0.3
   scan_noise_m: 0.02
   beam_drop_max: 0.1
+  rotate_share: 0.5       # turn half the samples on the spot (scan shifted, heading turned, image blanked)
   num_threads: 2
-  time_budget_min: 18.0   # stop after the epoch that crosses 18 min
+  time_budget_min: 17.0   # stop after the epoch that crosses 17 min

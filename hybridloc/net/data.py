@@ -10,6 +10,12 @@
   times scale² is a variance in m². Orientation targets are q = [cos θ, sin θ] (not normalized).
 - Augmentation (training only, from a torch.Generator): colour jitter (brightness, contrast,
   saturation), Gaussian range noise on valid beams, and a random share of dropped beams (set to NaN).
+- Rotation augmentation (:func:`rotate_batch`): a share of the training scans is shifted circularly by
+  k beams, which is exactly the scan of the robot turned by k·Δ on the spot (360° LiDAR at the robot
+  centre), and the orientation target turns with it; in fusion mode the image of such a sample is
+  blanked (it shows the old heading), so the network also learns to localize when the image carries
+  no information (modality dropout). Without it the network must see every position at every
+  heading and it memorizes the training trajectories.
 """
 
 from __future__ import annotations
@@ -23,7 +29,7 @@ from hybridloc.errors import InputError, SequenceError
 from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["PoseNormalizer", "FrameArrays", "resize_images", "image_tensor", "scan_tensor", "pose_targets",
-           "augment_batch", "load_split"]
+           "augment_batch", "rotate_batch", "rotation_ok", "load_split"]
 
 _IMG_MEAN, _IMG_STD = 0.5, 0.25
 
@@ -129,6 +135,36 @@ def augment_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, tp, g: to
         share = torch.rand(n, 1, generator=g) * tp.beam_drop_max
         r = torch.where(torch.rand(r.shape, generator=g) < share, torch.full_like(r, float("nan")), r)
     return images_f, r
+
+
+def rotation_ok(lidar: LidarSpec) -> bool:
+    """True when a circular shift of the scan is an exact rotation of the robot: the beams cover 360°
+    (within half a beam) and the sensor sits on the robot's rotation axis (within 1 mm)."""
+    full = abs(abs(lidar.num_beams * lidar.angle_increment_rad) - 2 * np.pi) <= 0.5 * abs(lidar.angle_increment_rad)
+    return bool(full and np.hypot(*lidar.mount_pose[:2]) < 1e-3)
+
+
+def rotate_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, q: torch.Tensor, share: float,
+                 angle_increment_rad: float, g: torch.Generator):
+    """Rotate a random ``share`` of the samples on the spot by k·Δ, k uniform in [0, B).
+
+    ranges (N, B) → r'_i = r_(i+k) mod B; q (N, 2) = [cos θ, sin θ] → [cos(θ + kΔ), sin(θ + kΔ)];
+    images_f (N, 3, h, w) of rotated samples → 0 (mean grey). Returns new (images_f, ranges, q).
+    """
+    n, b = ranges.shape
+    sel = torch.rand(n, generator=g) < share
+    if not bool(sel.any()):
+        return images_f, ranges, q
+    k = torch.randint(0, b, (n,), generator=g) * sel
+    idx = (torch.arange(b)[None, :] + k[:, None]) % b
+    ranges = torch.gather(ranges, 1, idx)
+    d = k.double() * angle_increment_rad
+    c, s = torch.cos(d), torch.sin(d)
+    qd = q.double()
+    q = torch.stack([c * qd[:, 0] - s * qd[:, 1], s * qd[:, 0] + c * qd[:, 1]], 1).to(q.dtype)
+    if images_f is not None:
+        images_f = torch.where(sel[:, None, None, None], torch.zeros_like(images_f), images_f)
+    return images_f, ranges, q
 
 
 @dataclass

@@ -87,6 +87,9 @@ class TrainParams:
         jitter_brightness, jitter_contrast, jitter_saturation: colour jitter strengths (0 = off).
         scan_noise_m: std of Gaussian noise added to valid ranges (m).
         beam_drop_max: each training scan loses a random share in [0, beam_drop_max] of its beams.
+        rotate_share: share of training samples turned on the spot by a random angle (circular scan
+            shift, target heading turned, image blanked in fusion mode); 0 = off. Needs a 360° LiDAR
+            at the robot centre (else it is switched off with a warning); not used in image mode.
         num_threads: torch threads per process.
         time_budget_min: stop after the epoch that crosses this wall-clock budget (0 = none).
     """
@@ -102,6 +105,7 @@ class TrainParams:
     jitter_saturation: float = 0.3
     scan_noise_m: float = 0.02
     beam_drop_max: float = 0.1
+    rotate_share: float = 0.0
     num_threads: int = 2
     time_budget_min: float = 0.0
 
@@ -112,6 +116,8 @@ class TrainParams:
             raise ConfigError(f"train.lr must be > 0, got {self.lr}")
         if not 0 <= self.beam_drop_max < 1:
             raise ConfigError(f"train.beam_drop_max must be in [0, 1), got {self.beam_drop_max}")
+        if not 0 <= self.rotate_share <= 1:
+            raise ConfigError(f"train.rotate_share must be in [0, 1], got {self.rotate_share}")
         if self.frame_stride < 1:
             raise ConfigError("train.frame_stride must be >= 1")
 

@@ -38,6 +38,8 @@ from hybridloc.net.data import (
     image_tensor,
     load_split,
     pose_targets,
+    rotate_batch,
+    rotation_ok,
     scan_tensor,
 )
 from hybridloc.net.gate import fit_gate_file
@@ -154,6 +156,10 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             "lidar": train_arr.lidar.to_dict(),
             "camera": train_arr.camera.to_dict() if train_arr.camera is not None else None}
     lid = train_arr.lidar
+    rot_share = tp.rotate_share if mp.mode != "image" else 0.0
+    if rot_share > 0 and not rotation_ok(lid):
+        log.warning("rotation augmentation off: the LiDAR does not cover 360 deg at the robot centre")
+        rot_share = 0.0
     t_start = time.monotonic()
     n = len(train_arr)
     epoch = start_epoch - 1
@@ -174,6 +180,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             idx = np.sort(perm[b * tp.batch_size:(b + 1) * tp.batch_size]) if len(perm) >= tp.batch_size \
                 else np.sort(perm)
             img, rng, p, q = _batch(train_arr, idx, norm, mp.mode)
+            if rot_share > 0:
+                img, rng, q = rotate_batch(img, rng, q, rot_share, lid.angle_increment_rad, gen)
             img, rng = augment_batch(img, rng, tp, gen)
             mask = model.dropout.sample_mask((len(idx), model.z_dim), gen)  # dropout from our generator
             o = ddp(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m), mask)

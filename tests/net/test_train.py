@@ -70,3 +70,29 @@ def test_gate_fit_keeps_the_stated_share():
     assert np.mean(u_p <= gate.u_p_max) == pytest.approx(0.70, abs=0.002)
     both = gate.accept_arrays(u_p, u_q).mean()
     assert 0.40 <= both <= 0.70
+
+
+def test_rotation_augmentation_is_an_exact_rotation(room_arrays):
+    """A circular shift of k beams equals the scan of the robot turned by k·Δ (analytic room)."""
+    from conftest import LIDAR, room_ranges
+
+    from hybridloc.net.data import rotate_batch, rotation_ok
+
+    arr = room_arrays(8, seed=3)
+    r = torch.from_numpy(arr.ranges)
+    q = torch.from_numpy(np.stack([np.cos(arr.poses[:, 2]), np.sin(arr.poses[:, 2])], 1).astype(np.float32))
+    img = torch.ones(8, 3, 16, 16)
+    g = torch.Generator().manual_seed(0)
+    img2, r2, q2 = rotate_batch(img, r, q, 1.0, LIDAR.angle_increment_rad, g)
+    th2 = np.arctan2(q2[:, 1].numpy(), q2[:, 0].numpy())
+    turned = arr.poses.copy()
+    turned[:, 2] = th2
+    np.testing.assert_allclose(r2.numpy(), room_ranges(turned), rtol=2e-4, atol=2e-4)
+    assert not np.allclose(r2.numpy(), arr.ranges)
+    assert torch.all(img2 == 0)
+    # share 0 leaves everything alone; the room LiDAR qualifies, an off-centre one does not
+    img3, r3, q3 = rotate_batch(img, r, q, 0.0, LIDAR.angle_increment_rad, g)
+    assert torch.equal(r3, r) and torch.equal(img3, img)
+    from dataclasses import replace
+
+    assert rotation_ok(LIDAR) and not rotation_ok(replace(LIDAR, mount_pose=(0.2, 0.0, 0.0)))

@@ -1,0 +1,44 @@
+"""ONNX export: onnxruntime's samples equal torch's for the same dropout masks."""
+
+import numpy as np
+import pytest
+import torch
+
+onnxruntime = pytest.importorskip("onnxruntime")
+
+from hybridloc.net.export import example_inputs, export_onnx  # noqa: E402
+from hybridloc.net.mc_dropout import mc_moments, sample_cached  # noqa: E402
+from hybridloc.net.predictor import Predictor  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def shipped_run():
+    from hybridloc.demo import shipped_model
+
+    return shipped_model()
+
+
+def test_onnx_matches_torch_for_same_masks(tmp_path, shipped_run):
+    out = export_onnx(shipped_run, tmp_path / "model.onnx")
+    pred = Predictor.load(shipped_run, mc_samples=8, gate_percentile=None)
+    sess = onnxruntime.InferenceSession(str(out), providers=["CPUExecutionProvider"])
+    for n, t in ((1, 32), (1, 8)):  # dynamic T
+        ins = example_inputs(pred, n=n, t=t, generator=torch.Generator().manual_seed(n))
+        *x, masks = ins
+        img = x[0] if pred.model.image_encoder is not None else None
+        scan = x[-1] if pred.model.scan_encoder is not None else None
+        ref = sample_cached(pred.model, img, scan, masks)
+        feed = {i.name: v.numpy() for i, v in zip(sess.get_inputs(), ins)}
+        got = sess.run(["p", "s_p", "q", "s_q"], feed)
+        for g, r in zip(got, ref):
+            np.testing.assert_allclose(g, r.numpy(), rtol=1e-4, atol=1e-5)
+        m_onnx = mc_moments(*(torch.from_numpy(g) for g in got))
+        m_ref = mc_moments(*ref)
+        np.testing.assert_allclose(m_onnx["u_p"].numpy(), m_ref["u_p"].numpy(), rtol=1e-3, atol=1e-7)
+    # different masks give different samples: the heads really are stochastic in the exported graph
+    ins = example_inputs(pred, n=1, t=2)
+    feed = {i.name: v.numpy() for i, v in zip(sess.get_inputs(), ins)}
+    p = sess.run(["p"], feed)[0]
+    assert not np.allclose(p[0], p[1])
+    meta = {x.key: x.value for x in __import__("onnx").load(str(out)).metadata_props}
+    assert float(meta["position_scale"]) == pytest.approx(pred.normalizer.scale)
