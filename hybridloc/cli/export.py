@@ -1,0 +1,21 @@
+"""``hybridloc export``: the trained network to ONNX, MC-dropout heads intact."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("export", help="export a trained run to ONNX (MC-dropout heads intact)",
+                       description="Export RUN/best.pt to ONNX. Inputs: image, scan (preprocessed) and dropout "
+                                   "keep-masks (T, N, Z); outputs the T samples of p, s_p, q, s_q. See "
+                                   "hybridloc.net.export for the exact layout.")
+    p.add_argument("--run", required=True, help="trained run folder")
+    p.add_argument("--out", required=True, help="output .onnx file")
+    p.add_argument("--opset", type=int, default=17)
+    p.set_defaults(func=cmd_export)
+
+
+def cmd_export(args) -> int:
+    from hybridloc.net.export import export_onnx
+
+    print(export_onnx(args.run, args.out, args.opset))
+    return 0
