@@ -8,9 +8,10 @@ reported pose is the last estimate moved by the odometry since then.
 
 Conditions that do not raise but are reported in ``Estimate.flags`` (the flags of the latest call):
 
-* ``odom_invalid``: odometry with NaN/inf -> ignored (no motion applied).
+* ``odom_invalid``: odometry with NaN/inf or |x|, |y| > 1e9 m -> ignored (no motion applied).
 * ``odom_jump``: one odometry step longer than ``max_step_d_m`` or turning more than
-  ``max_step_a_rad`` -> that step is not applied; later steps are relative to the new odometry.
+  ``max_step_a_rad`` -> that step (and the motion since the last filter step, which is below the
+  update thresholds) is not applied; later steps are relative to the new odometry.
 * ``time_backwards``: a scan stamped earlier than the previous one -> the whole update is skipped.
 * ``invalid_stamp``: a NaN / inf stamp -> the scan is used but its stamp is ignored.
 * ``no_valid_beams``: no beam of the scan has a return -> the scan update is skipped.
@@ -34,7 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hybridloc.errors import InputError, MapError
-from hybridloc.geometry import compose, inverse, relative, wrap_angle
+from hybridloc.geometry import compose, relative, wrap_angle
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl.cluster import heaviest_cluster
 from hybridloc.mcl.kld import kld_prefix_size
@@ -47,6 +48,9 @@ from hybridloc.sensors import LidarSpec, Scan
 __all__ = ["MonteCarloLocalizer", "Estimate"]
 
 _UNINIT_COV = np.diag([1e6, 1e6, math.pi**2 / 3.0])
+
+
+_ODOM_MAX_M = 1e9  # |x|, |y| of the odometry beyond this are 'odom_invalid' (float64 steps lose precision)
 
 
 def _floats(x, name: str) -> np.ndarray:
@@ -267,7 +271,7 @@ class MonteCarloLocalizer:
             raise InputError(f"odom: expected 3 numbers (x, y, theta), got {odom!r:.80}") from None
         if o is None or o.shape != (3,):
             raise InputError(f"odom: expected a pose of shape (3,), got {None if o is None else o.shape}")
-        if not np.all(np.isfinite(o)):
+        if not np.all(np.isfinite(o)) or np.max(np.abs(o[:2])) > _ODOM_MAX_M:
             self._flag("odom_invalid")
             return False
         o = o.copy()
@@ -279,8 +283,9 @@ class MonteCarloLocalizer:
         mp = self.params.motion
         if math.hypot(step[0], step[1]) > mp.max_step_d_m or abs(step[2]) > mp.max_step_a_rad:
             self._flag("odom_jump")
-            pending = relative(self._odom_ref, self._odom_last)
-            self._odom_ref = compose(o, inverse(pending))  # keep the motion before the jump, drop the jump
+            # drop the jump and the motion not yet applied (below update_min_d / update_min_a);
+            # re-anchoring through compose(o, inverse(pending)) loses metres to cancellation at large |o|
+            self._odom_ref = o
         self._odom_last = o
         return True
 

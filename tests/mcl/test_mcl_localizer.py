@@ -221,6 +221,16 @@ def test_odometry_jump_is_not_applied(tracking_loc):
     assert np.hypot(*(e.pose[:2] - GT[25, :2])) < 0.05
 
 
+def test_astronomical_odometry_is_invalid_and_far_jumps_keep_the_estimate(tracking_loc):
+    loc, odom, ranges = tracking_loc
+    e = loc.update(np.array([1e300, -1e300, 0.0]), scan(ranges[21], 21))
+    assert "odom_invalid" in e.flags and _finite(e)
+    far = np.array([1e7, -3e6, 1.0])
+    e = loc.update(far, scan(ranges[21], 21))
+    assert "odom_jump" in e.flags
+    assert np.hypot(*(e.pose[:2] - GT[21, :2])) < 0.2
+
+
 def test_nan_odometry_is_ignored(tracking_loc):
     loc, _, ranges = tracking_loc
     e = loc.update(np.array([np.nan, 0.0, 0.0]), scan(ranges[21], 21))
