@@ -26,6 +26,8 @@ def read_yaml(path) -> dict:
         d = yaml.safe_load(path.read_text())
     except yaml.YAMLError as e:
         raise ConfigError(f"{path}: malformed YAML ({str(e).splitlines()[0]})") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path}: not a UTF-8 text file") from None
     if d is None:
         return {}
     if not isinstance(d, dict):
