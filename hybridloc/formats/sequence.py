@@ -430,8 +430,8 @@ class SequenceReader:
         nbytes = int(math.prod(shape) * np.dtype(dtype).itemsize)
         try:
             a = np.load(f, mmap_mode="r", allow_pickle=False)
-        except (ValueError, OSError, EOFError) as e:
-            raise SequenceError(f"{f}: corrupt or truncated array '{name}' ({e})") from None
+        except Exception as e:  # noqa: BLE001 - a damaged .npy header raises ValueError, SyntaxError, TokenError...
+            raise SequenceError(f"{f}: corrupt or truncated array '{name}' ({type(e).__name__}: {e})") from None
         if a.shape != tuple(shape) or a.dtype != np.dtype(dtype):
             raise SequenceError(f"{f}: array '{name}' is {a.dtype} {a.shape}, header says {dtype} {tuple(shape)}")
         size = f.stat().st_size
