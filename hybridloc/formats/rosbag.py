@@ -257,13 +257,21 @@ def write_bag(path, data: BagData, ros_version: int = 1, scan_topic: str = "/sca
 
     Scans, odometry (and, with ``odom_tf``, the matching ``odom -> base_link`` on ``/tf``), images
     (raw ``rgb8`` or JPEG ``CompressedImage``) and the lidar mount as ``/tf_static``. The path must
-    not exist yet (rosbags refuses to overwrite).
+    not exist yet (rosbags refuses to overwrite). The bag is written inside a hidden
+    ``.<name>.*.partial`` folder beside ``path`` and renamed into place when complete, so a killed
+    writer never leaves a truncated bag at ``path``.
     """
+    import os
+    import shutil
+    import uuid
+
     from rosbags.typesys import Stores, get_typestore
 
     path = Path(path)
     if path.exists():
         raise LogFormatError(f"{path}: exists; refusing to overwrite a bag")
+    tmp_dir = path.parent / f".{path.name}.{uuid.uuid4().hex[:8]}.partial"
+    target = tmp_dir / path.name
     if ros_version == 1:
         from rosbags.rosbag1 import Writer
 
@@ -272,13 +280,13 @@ def write_bag(path, data: BagData, ros_version: int = 1, scan_topic: str = "/sca
             from rosbags.typesys import get_types_from_msg
 
             store.register(get_types_from_msg("geometry_msgs/TransformStamped[] transforms", TF_T))
-        writer = Writer(path)
+        writer = Writer(target)
         ser = store.serialize_ros1
     elif ros_version == 2:
         from rosbags.rosbag2 import Writer
 
         store = get_typestore(Stores.ROS2_HUMBLE)
-        writer = Writer(path, version=9)
+        writer = Writer(target, version=9)
         ser = store.serialize_cdr
     else:
         raise LogFormatError(f"{path}: ros_version must be 1 or 2, got {ros_version}")
@@ -350,10 +358,15 @@ def write_bag(path, data: BagData, ros_version: int = 1, scan_topic: str = "/sca
                                is_bigendian=0, step=w * 3, data=np.ascontiguousarray(img, np.uint8).reshape(-1))
             msgs.append((ns(float(s)), image_topic + ("/compressed" if compressed_images else ""), m))
     msgs.sort(key=lambda t: t[0])
-    with writer:
-        conns = {}
-        for t, topic, m in msgs:
-            if topic not in conns:
-                conns[topic] = writer.add_connection(topic, m.__msgtype__, typestore=store)
-            writer.write(conns[topic], t, ser(m, m.__msgtype__))
+    tmp_dir.mkdir(parents=True)
+    try:
+        with writer:
+            conns = {}
+            for t, topic, m in msgs:
+                if topic not in conns:
+                    conns[topic] = writer.add_connection(topic, m.__msgtype__, typestore=store)
+                writer.write(conns[topic], t, ser(m, m.__msgtype__))
+        os.replace(target, path)
+    finally:
+        shutil.rmtree(tmp_dir, ignore_errors=True)
     return path
