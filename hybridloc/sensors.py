@@ -68,9 +68,11 @@ class LidarSpec:
 
     @classmethod
     def from_dict(cls, d: dict) -> LidarSpec:
+        if not isinstance(d, dict):
+            raise ConfigError(f"lidar: expected a mapping of fields, got {type(d).__name__}")
         try:
             return cls(**{k: (tuple(v) if k == "mount_pose" else v) for k, v in d.items()})
-        except TypeError as e:
+        except (TypeError, ValueError) as e:
             raise ConfigError(f"lidar: {e}") from None
 
 
@@ -112,9 +114,11 @@ class CameraSpec:
 
     @classmethod
     def from_dict(cls, d: dict) -> CameraSpec:
+        if not isinstance(d, dict):
+            raise ConfigError(f"camera: expected a mapping of fields, got {type(d).__name__}")
         try:
             return cls(**{k: (tuple(v) if k == "mount_pose" else v) for k, v in d.items()})
-        except TypeError as e:
+        except (TypeError, ValueError) as e:
             raise ConfigError(f"camera: {e}") from None
 
 
