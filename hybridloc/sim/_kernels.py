@@ -8,6 +8,10 @@ distance at which each pixel row meets them), the wall, then the low obstacles a
 face from the floor to the element's height, top surface where the camera looks down on it).
 Pinhole projection with square pixels: row(z, D) = H/2 - f (z - camera height) / D, with D the
 depth along the optical axis. Measured by ``benchmarks/bench_sim.py``.
+
+The kernels are single-threaded on purpose: on the shared 2-core machine a ``parallel=True``
+kernel for one pose / one image was slower than a serial one (LiDAR fan of 1150 beams: 21 ms
+parallel vs 1.0 ms serial; image: 45 ms vs 27 ms, measured at load average ~8).
 """
 
 from __future__ import annotations
@@ -16,6 +20,8 @@ import math
 
 import numba as nb
 import numpy as np
+
+from hybridloc._raycast import _cast
 
 _MAXS = 12
 
@@ -86,7 +92,7 @@ def _put(img, y, c, col, lum, fog, fogc, gain):
         img[y, c, ch] = v * gain[ch]
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True)
 def render(ids, ox, oy, res, cam_x, cam_y, cam_th, f_px, cam_z, ceil_z, max_dist_m,
            el_h, el_tex, el_ca, el_cb, el_top, el_scale, el_x0, el_y0,
            p_xy, p_r, p_h, p_top, p_bot,
@@ -102,7 +108,7 @@ def render(ids, ox, oy, res, cam_x, cam_y, cam_th, f_px, cam_z, ceil_z, max_dist
     Hm, Wm = ids.shape
     half_h = 0.5 * H
     P = p_xy.shape[0]
-    for c in nb.prange(W):
+    for c in range(W):
         phi = math.atan2(0.5 * W - (c + 0.5), f_px)
         a = cam_th + phi
         dx = math.cos(a)
@@ -318,3 +324,55 @@ def people_ranges(sx, sy, sth, beams, p_xy, p_r, ranges):
             t0 = -bb - math.sqrt(disc)
             if t0 < ranges[j] and t0 <= dist:
                 ranges[j] = t0
+
+
+@nb.njit(cache=True, inline="always")
+def _splitmix64(x):
+    x = (x + np.uint64(0x9E3779B97F4A7C15)) & np.uint64(0xFFFFFFFFFFFFFFFF)
+    z = x
+    z = ((z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)) & np.uint64(0xFFFFFFFFFFFFFFFF)
+    z = ((z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)) & np.uint64(0xFFFFFFFFFFFFFFFF)
+    return z ^ (z >> np.uint64(31))
+
+
+@nb.njit(cache=True)
+def finish_image(img, seed, sigma, out):
+    """out (H, W, 3) uint8 = clip(255 img + N(0, sigma²) + 0.5): Gaussian pixel noise (Box-Muller) from a
+    counter-based generator (splitmix64 of seed and pixel index), so no global random state is used."""
+    H, W, C = img.shape
+    n = H * W * C
+    flat = img.reshape(n)
+    o = out.reshape(n)
+    s = np.uint64(seed)
+    two_pi = 6.283185307179586
+    inv = 1.0 / 18446744073709551616.0
+    i = 0
+    while i < n:
+        z0 = 0.0
+        z1 = 0.0
+        if sigma > 0:
+            a = _splitmix64(s ^ np.uint64(2 * i + 1))
+            b = _splitmix64(a)
+            u1 = (float(a >> np.uint64(11)) + 0.5) * (inv * 2048.0)
+            u2 = float(b >> np.uint64(11)) * (inv * 2048.0)
+            rad = math.sqrt(-2.0 * math.log(u1)) * sigma
+            z0 = rad * math.cos(two_pi * u2)
+            z1 = rad * math.sin(two_pi * u2)
+        v = flat[i] * 255.0 + z0 + 0.5
+        o[i] = 0 if v < 0 else (255 if v >= 255 else np.uint8(v))
+        if i + 1 < n:
+            v = flat[i + 1] * 255.0 + z1 + 0.5
+            o[i + 1] = 0 if v < 0 else (255 if v >= 255 else np.uint8(v))
+        i += 2
+
+
+@nb.njit(cache=True)
+def cast_fan(gx, gy, theta, beams, tmax, occ):
+    """One beam fan (B,) in cells from the cell-unit point (gx, gy) with heading theta: the same DDA as
+    ``hybridloc._raycast`` (grid.raycast_poses), single-threaded (cheaper than a parallel kernel for one pose)."""
+    b = beams.shape[0]
+    out = np.empty(b)
+    for j in range(b):
+        a = theta + beams[j]
+        out[j] = _cast(gx, gy, math.cos(a), math.sin(a), tmax, occ)
+    return out

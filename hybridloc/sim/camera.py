@@ -1,7 +1,8 @@
 """Simulated RGB camera: column ray casting into the textured world (see ``_kernels.render``).
 
 Per sequence a :class:`Lighting` (colour gain, ambient level, light direction, haze) is drawn
-from the sequence's generator; per frame Gaussian pixel noise is added. The same pose, people and
+from the sequence's generator; per frame Gaussian pixel noise is added (Box-Muller on a counter-based
+generator whose seed is drawn from the caller's ``numpy.random.Generator``). The same pose, people and
 lighting with ``rng=None`` (no noise) give bit-identical images.
 """
 
@@ -99,7 +100,7 @@ class Renderer:
                 :meth:`hybridloc.sim.people.Crowd.at`.
             noise, rng: pixel noise; none without an rng.
         """
-        from hybridloc.sim._kernels import render
+        from hybridloc.sim._kernels import finish_image, render
 
         g = self.world.grid
         cam = compose(np.asarray(pose, dtype=np.float64), np.asarray(self.spec.mount_pose))
@@ -115,7 +116,11 @@ class Renderer:
                self._ceil[0], self._ceil[1], self._ceil[2],
                np.array([np.cos(lighting.light_dir_rad), np.sin(lighting.light_dir_rad)]), float(lighting.ambient),
                np.asarray(lighting.gain, float), float(lighting.fog_m), np.asarray(lighting.fog_color, float), img)
-        out = img * 255.0
+        sigma = 0.0
+        seed = 0
         if rng is not None and noise is not None and noise.sigma_px > 0:
-            out = out + rng.standard_normal(out.shape, dtype=np.float32) * np.float32(noise.sigma_px)
-        return np.clip(out + 0.5, 0, 255).astype(np.uint8)
+            sigma = float(noise.sigma_px)
+            seed = int(rng.integers(0, 2**63 - 1))
+        out = np.empty(self.spec.shape, np.uint8)
+        finish_image(img, np.uint64(seed), sigma, out)
+        return out

@@ -2,7 +2,8 @@
 
 Per beam (Probabilistic Robotics 6.3 error mix, RPLiDAR A1M8-like magnitudes):
 
-* the true range r* comes from :meth:`OccupancyGrid.raycast_poses` (numba grid DDA) from the
+* the true range r* comes from the grid's numba DDA (the kernel of :meth:`OccupancyGrid.raycast_poses`,
+  called single-threaded for one pose) from the
   sensor pose (robot pose ⊕ ``LidarSpec.mount_pose``), shortened where a person (a circle) is nearer;
 * Gaussian range noise with std ``sigma_m + sigma_rel * r*`` (σ_hit);
 * a dropped return (NaN) with probability ``p_dropout + p_dropout_far * r*/range_max``;
@@ -59,11 +60,14 @@ class LidarNoiseParams:
 
 def true_ranges(grid, pose, spec: LidarSpec, people_xy=None, people_r=None) -> np.ndarray:
     """Noise-free ranges (B,) float64 from robot pose (3,): walls, obstacles and people; +inf = nothing in range."""
-    from hybridloc.sim._kernels import people_ranges
+    from hybridloc.sim._kernels import cast_fan, people_ranges
 
     sensor = compose(np.asarray(pose, dtype=np.float64), np.asarray(spec.mount_pose))
     beams = spec.angles
-    r = grid.raycast_poses(sensor[None], beams, spec.range_max_m)[0]
+    # the grid's DDA (same as grid.raycast_poses), single-threaded for one pose
+    res = grid.resolution
+    r = cast_fan((sensor[0] - grid.origin[0]) / res, (sensor[1] - grid.origin[1]) / res, float(sensor[2]), beams,
+                 float(spec.range_max_m) / res, grid._occ_u8()) * res
     if people_xy is not None and len(people_xy):
         people_ranges(float(sensor[0]), float(sensor[1]), float(sensor[2]), beams,
                       np.ascontiguousarray(people_xy, dtype=np.float64),

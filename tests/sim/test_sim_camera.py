@@ -24,7 +24,7 @@ def _room_world():
                                                       (0, 0, 0), 0.5)])
     assert els  # the same look written as a box element
     app.floor = {"color_a": [0.5, 0.5, 0.5], "color_b": [0.5, 0.5, 0.5], "tile_m": 1.0}
-    app.ceiling = {"color": [0.9, 0.9, 0.9], "height_m": 2.6, "light_color": [0.9, 0.9, 0.9], "light_period_m": 100.0}
+    app.ceiling = {"color": [0.8, 0.8, 0.8], "height_m": 2.6, "light_color": [0.8, 0.8, 0.8], "light_period_m": 100.0}
     return World("room", g, app)
 
 
@@ -40,7 +40,7 @@ def test_projection_of_a_wall_hand_computed():
     # rows: top of the wall (z = 2.6) at 24 - 32 * 1.6 / 3.9 = 10.87, bottom (z = 0) at 24 + 32 / 3.9 = 32.2
     np.testing.assert_array_equal(col[12:32], np.tile(wall, (20, 1)))
     np.testing.assert_array_equal(col[33:], np.tile(floor, (48 - 33, 1)))
-    assert (col[:10] == 230).all()  # ceiling 0.9
+    assert (col[:10] == 204).all()  # ceiling 0.8
     # at the other wall (depth 5.9 m) the wall spans fewer rows
     # (rows painted: floor(top) .. ceil(bottom) - 1, i.e. every row the wall touches)
     img2 = r.render((6.0, 5.0, np.pi), FLAT)

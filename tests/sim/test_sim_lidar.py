@@ -96,3 +96,16 @@ def test_error_mix_rates():
 def test_bad_noise_params(field, value):
     with pytest.raises(ConfigError, match=field):
         LidarNoiseParams(**{field: value})
+
+
+def test_single_pose_kernel_equals_grid_raycast_poses():
+    from hybridloc.geometry import compose
+
+    g = load_world("office").grid
+    spec = LidarSpec(mount_pose=(0.12, -0.03, 0.2))
+    poses = g.sample_free_poses(40, np.random.default_rng(9), clearance_m=0.3)
+    poses[0, 2] = np.pi
+    for p in poses:
+        ref = g.raycast_poses(compose(p, np.array(spec.mount_pose))[None], spec.angles, spec.range_max_m)[0]
+        ref[ref >= spec.range_max_m] = np.inf
+        np.testing.assert_array_equal(true_ranges(g, p, spec), ref)

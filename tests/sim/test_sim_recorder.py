@@ -16,7 +16,7 @@ from hybridloc.cli.main import main
 from hybridloc.errors import SequenceError
 from hybridloc.formats.sequence import Dataset, read_sequence
 from hybridloc.geometry import compose, relative
-from hybridloc.sensors import CameraSpec
+from hybridloc.sensors import CameraSpec, LidarSpec
 from hybridloc.sim.recorder import SimParams, preset_plan, simulate_dataset, trees_equal
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -130,3 +130,15 @@ def test_refuses_to_replace_a_foreign_folder(tmp_path, capsys):
     rc = main(["simulate", "--world", "restaurant", "--out", str(tmp_path), "--quiet", "--sequences", "1"])
     assert rc == 1 and "refusing" in capsys.readouterr().err
     assert (tmp_path / "mine.txt").read_text() == "keep me"
+
+
+def test_any_map_server_map_can_be_simulated(tmp_path):
+    par = SimParams(lidar=LidarSpec(num_beams=180, angle_increment_rad=2 * np.pi / 180),
+                    camera=CameraSpec(width_px=64, height_px=48))
+    out, plans, world = simulate_dataset(str(ROOT / "maps" / "lab_small.yaml"), "small", 1, tmp_path / "lab", par,
+                                         progress=False, only=1)
+    seq = Dataset(out).sequences("train")[0]
+    assert seq.name == "lab_small_train_000" and len(seq) == 50
+    assert seq.ranges.shape == (50, 180) and seq.images.shape == (50, 48, 64, 3)
+    assert (out / "map" / "lab_small.appearance.yaml").is_file()
+    assert world.appearance.mode == "components"
