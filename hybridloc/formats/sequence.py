@@ -420,10 +420,16 @@ class SequenceReader:
         self.images = loaded.get("images")
 
     def _open(self, name: str, meta: dict, shape: tuple, dtype: str) -> np.ndarray:
+        if not isinstance(meta, dict):
+            raise SequenceError(f"{self.path / HEADER_NAME}: entry of array '{name}' is not a mapping")
         f = self.path / str(meta.get("file", f"{name}.npy"))
         if not f.is_file():
             raise SequenceError(f"{f}: array '{name}' is missing (sequence {self.path})")
-        want = tuple(int(s) for s in meta.get("shape", ()))
+        try:
+            want = tuple(int(s) for s in meta.get("shape", ()))
+        except (TypeError, ValueError):
+            raise SequenceError(f"{self.path / HEADER_NAME}: array '{name}' has a malformed shape "
+                                f"{meta.get('shape')!r}") from None
         if want != tuple(shape):
             raise SequenceError(f"{self.path / HEADER_NAME}: array '{name}' has shape {want} in the header, "
                                 f"expected {tuple(shape)}")
