@@ -337,33 +337,28 @@ def _splitmix64(x):
 
 @nb.njit(cache=True)
 def finish_image(img, seed, sigma, out):
-    """out (H, W, 3) uint8 = clip(255 img + N(0, sigma²) + 0.5): Gaussian pixel noise (Box-Muller) from a
-    counter-based generator (splitmix64 of seed and pixel index), so no global random state is used."""
+    """out (H, W, 3) uint8 = clip(255 img + noise + 0.5) with zero-mean pixel noise of std ``sigma``.
+
+    The noise is the sum of four 16-bit uniforms per value (Irwin-Hall, close to Gaussian, bounded at
+    ±3.46 sigma) from a counter-based generator (splitmix64 of seed and value index): no global random
+    state, the same seed gives the same image.
+    """
     H, W, C = img.shape
     n = H * W * C
     flat = img.reshape(n)
     o = out.reshape(n)
     s = np.uint64(seed)
-    two_pi = 6.283185307179586
-    inv = 1.0 / 18446744073709551616.0
-    i = 0
-    while i < n:
-        z0 = 0.0
-        z1 = 0.0
+    m16 = np.uint64(0xFFFF)
+    scale = sigma * math.sqrt(3.0) / 65536.0  # sum of 4 U(0, 65536): mean 131072, var 4 * 65536² / 12
+    for i in range(n):
+        z = 0.0
         if sigma > 0:
-            a = _splitmix64(s ^ np.uint64(2 * i + 1))
-            b = _splitmix64(a)
-            u1 = (float(a >> np.uint64(11)) + 0.5) * (inv * 2048.0)
-            u2 = float(b >> np.uint64(11)) * (inv * 2048.0)
-            rad = math.sqrt(-2.0 * math.log(u1)) * sigma
-            z0 = rad * math.cos(two_pi * u2)
-            z1 = rad * math.sin(two_pi * u2)
-        v = flat[i] * 255.0 + z0 + 0.5
+            r = _splitmix64(s ^ np.uint64(i))
+            t = float(r & m16) + float((r >> np.uint64(16)) & m16) + float((r >> np.uint64(32)) & m16) \
+                + float(r >> np.uint64(48))
+            z = (t - 131070.0) * scale
+        v = flat[i] * 255.0 + z + 0.5
         o[i] = 0 if v < 0 else (255 if v >= 255 else np.uint8(v))
-        if i + 1 < n:
-            v = flat[i + 1] * 255.0 + z1 + 0.5
-            o[i + 1] = 0 if v < 0 else (255 if v >= 255 else np.uint8(v))
-        i += 2
 
 
 @nb.njit(cache=True)

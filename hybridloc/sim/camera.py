@@ -1,9 +1,9 @@
 """Simulated RGB camera: column ray casting into the textured world (see ``_kernels.render``).
 
 Per sequence a :class:`Lighting` (colour gain, ambient level, light direction, haze) is drawn
-from the sequence's generator; per frame Gaussian pixel noise is added (Box-Muller on a counter-based
-generator whose seed is drawn from the caller's ``numpy.random.Generator``). The same pose, people and
-lighting with ``rng=None`` (no noise) give bit-identical images.
+from the sequence's generator; per frame pixel noise is added (near-Gaussian: a sum of four uniforms
+from a counter-based generator whose seed is drawn from the caller's ``numpy.random.Generator``).
+The same pose, people and lighting with ``rng=None`` (no noise) give bit-identical images.
 """
 
 from __future__ import annotations
