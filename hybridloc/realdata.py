@@ -19,6 +19,7 @@ re-based odometry). This module joins them:
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,6 +37,7 @@ __all__ = [
     "keyframe_holdout_error",
     "DEFAULT_ROT_WEIGHT_M_PER_RAD",
     "import_log",
+    "write_real_dataset",
 ]
 
 log = logging.getLogger(__name__)
@@ -431,3 +433,35 @@ def import_log(log_path, out_path, corrected_log=None, keyframes_only: bool = Fa
         for i in it:
             w.append(t[i], r[i], o[i], None if g is None else g[i], None if images is None else images[i])
     return read_sequence(out_path)
+
+
+def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15, 0.25), name: str = "intel",
+                       inside_only: bool = True):
+    """Split a joined log in time into train / val / test sequences and write a dataset folder.
+
+    The log is cut into consecutive blocks (first ``fractions[0]`` of the frames train, then val,
+    then test), each written as a sequence ``<name>_<split>`` with the dense ground truth, plus
+    ``split.yaml``. With ``inside_only`` the frames extrapolated beyond the first/last key frame
+    are left out. Returns the :class:`~hybridloc.formats.sequence.Dataset`.
+    """
+    from pathlib import Path
+
+    from hybridloc.formats.sequence import Dataset, write_dataset_split, write_sequence
+
+    if len(fractions) != 3 or min(fractions) < 0 or not math.isclose(sum(fractions), 1.0, abs_tol=1e-9):
+        raise InputError(f"write_real_dataset: fractions must be 3 numbers >= 0 summing to 1, got {fractions}")
+    out_dir = Path(out_dir)
+    idx = np.nonzero(rl.gt_inside)[0] if inside_only else np.arange(rl.stamps.shape[0])
+    cuts = np.round(np.cumsum([0.0, *fractions]) * idx.shape[0]).astype(int)
+    names = {}
+    for k, split in enumerate(("train", "val", "test")):
+        sel = idx[cuts[k]:cuts[k + 1]]
+        if sel.size == 0:
+            names[split] = []
+            continue
+        seq = f"{name}_{split}"
+        write_sequence(out_dir / seq, rl.lidar, None, map_yaml, rl.stamps[sel], rl.ranges[sel], rl.odom[sel],
+                       gt=rl.gt[sel], meta=dict(rl.meta, split=split, first_scan=int(sel[0]), last_scan=int(sel[-1])))
+        names[split] = [seq]
+    write_dataset_split(out_dir, **names, meta={"source": rl.meta.get("bag", "real"), "fractions": list(fractions)})
+    return Dataset(out_dir)

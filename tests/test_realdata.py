@@ -170,3 +170,19 @@ def test_full_intel_facts(tmp_path):
     assert keys.trans_mean_m == pytest.approx(0.036, abs=0.0005) and keys.rot_mean_deg == pytest.approx(0.56, abs=0.01)
     assert raw.trans_mean_m == pytest.approx(3.25, abs=0.005) and raw.rot_mean_deg == pytest.approx(17.8, abs=0.05)
     assert allraw.trans_mean_m == pytest.approx(7.38, abs=0.005)
+
+
+def test_write_real_dataset_splits_in_time(tmp_path):
+    from hybridloc.realdata import write_real_dataset
+
+    rl = build_intel(DATA / "intel_sample.bag", DATA / "intel_sample.gfs.log")
+    ds = write_real_dataset(rl, tmp_path / "ds", fractions=(0.5, 0.25, 0.25))
+    inside = np.nonzero(rl.gt_inside)[0]  # scans 168 .. 632
+    assert inside[0] == 168 and inside[-1] == 632
+    seqs = {s: ds.sequences(s)[0] for s in ("train", "val", "test")}
+    # 465 frames: cuts at round(232.5) = 232 and round(348.75) = 349
+    assert [len(seqs[s]) for s in ("train", "val", "test")] == [232, 117, 116]
+    assert seqs["train"].times[-1] < seqs["val"].times[0] <= seqs["val"].times[-1] < seqs["test"].times[0]
+    np.testing.assert_allclose(seqs["test"].gt[-1], rl.gt[632])
+    with pytest.raises(InputError, match="fractions"):
+        write_real_dataset(rl, tmp_path / "x", fractions=(0.5, 0.5, 0.5))
