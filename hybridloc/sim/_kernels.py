@@ -31,7 +31,7 @@ def _frac(v):
     return v - math.floor(v)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _texture(tex, u, z, ca, cb, s, out):
     """RGB of texture ``tex`` at face coordinate u (m, along the face) and height z (m) into out (3,)."""
     k = 0.0  # 0 -> colour a, 1 -> colour b
@@ -108,18 +108,19 @@ def render(ids, ox, oy, res, cam_x, cam_y, cam_th, f_px, cam_z, ceil_z, max_dist
     Hm, Wm = ids.shape
     half_h = 0.5 * H
     P = p_xy.shape[0]
+    s_near = np.zeros(_MAXS)
+    s_far = np.zeros(_MAXS)
+    s_id = np.zeros(_MAXS, np.int64)
+    s_u = np.zeros(_MAXS)
+    s_nx = np.zeros(_MAXS)
+    s_ny = np.zeros(_MAXS)
+    col = np.zeros(3)
     for c in range(W):
         phi = math.atan2(0.5 * W - (c + 0.5), f_px)
         a = cam_th + phi
         dx = math.cos(a)
         dy = math.sin(a)
         cphi = math.cos(phi)
-        s_near = np.zeros(_MAXS)
-        s_far = np.zeros(_MAXS)
-        s_id = np.zeros(_MAXS, np.int64)
-        s_u = np.zeros(_MAXS)
-        s_nx = np.zeros(_MAXS)
-        s_ny = np.zeros(_MAXS)
         ns = 0
         wall_t = -1.0
         wall_id = 0
@@ -216,9 +217,23 @@ def render(ids, ox, oy, res, cam_x, cam_y, cam_th, f_px, cam_z, ceil_z, max_dist
             s_nx[ns] = hx / p_r[p]
             s_ny[ns] = hy / p_r[p]
             ns += 1
-        # ---- background: ceiling above the horizon, floor below
-        col = np.zeros(3)
+        # ---- the wall's rows (full height), then the background outside them
+        w_top = H
+        w_bot = H
+        if wall_t > 0:
+            D = wall_t * cphi
+            w_top = max(0, int(math.floor(half_h - f_px * (ceil_z - cam_z) / D)))
+            w_bot = min(H, int(math.ceil(half_h + f_px * cam_z / D)))
+            lum = ambient + (1.0 - ambient) * max(0.0, wall_nx * light_dir[0] + wall_ny * light_dir[1])
+            fog = 1.0 - math.exp(-wall_t / fog_m)
+            for y in range(w_top, w_bot):
+                z = cam_z - (y + 0.5 - half_h) * D / f_px
+                _texture(el_tex[wall_id], wall_u, z, el_ca[wall_id], el_cb[wall_id], el_scale[wall_id], col)
+                _put(img, y, c, col, lum, fog, fog_c, gain)
+        # ceiling above the horizon, floor below
         for y in range(H):
+            if w_top <= y < w_bot:
+                continue
             v = y + 0.5 - half_h
             if v > 0:
                 tg = f_px * cam_z / v / cphi
@@ -242,17 +257,6 @@ def render(ids, ox, oy, res, cam_x, cam_y, cam_th, f_px, cam_z, ceil_z, max_dist
                     col[ch] = light_c[ch] if lit else ceil_c[ch]
                 lum = 1.25 if lit else ambient + (1.0 - ambient) * 0.5
                 fog = 1.0 - math.exp(-tg / fog_m)
-                _put(img, y, c, col, lum, fog, fog_c, gain)
-        # ---- the wall (full height)
-        if wall_t > 0:
-            D = wall_t * cphi
-            y_top = int(math.floor(half_h - f_px * (ceil_z - cam_z) / D))
-            y_bot = int(math.ceil(half_h + f_px * cam_z / D))
-            lum = ambient + (1.0 - ambient) * max(0.0, wall_nx * light_dir[0] + wall_ny * light_dir[1])
-            fog = 1.0 - math.exp(-wall_t / fog_m)
-            for y in range(max(0, y_top), min(H, y_bot)):
-                z = cam_z - (y + 0.5 - half_h) * D / f_px
-                _texture(el_tex[wall_id], wall_u, z, el_ca[wall_id], el_cb[wall_id], el_scale[wall_id], col)
                 _put(img, y, c, col, lum, fog, fog_c, gain)
         # ---- low spans, far to near
         order = np.argsort(-s_near[:ns])
