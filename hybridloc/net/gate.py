@@ -80,8 +80,12 @@ class Gate:
             raise ConfigError(f"{path}: no thresholds for percentile {percentile}; available {sorted(th)}")
         t = th[key]
         inf = float("inf")
-        return cls(inf if t["u_p"] is None else float(t["u_p"]), inf if t["u_q"] is None else float(t["u_q"]),
-                   int(percentile))
+        try:
+            return cls(inf if t["u_p"] is None else float(t["u_p"]), inf if t["u_q"] is None else float(t["u_q"]),
+                       int(percentile))
+        except (KeyError, TypeError, ValueError) as e:
+            raise CheckpointError(f"{path}: corrupt thresholds for percentile {key} ({type(e).__name__}: {e})"
+                                  ) from None
 
 
 def fit_gate_file(run_dir, u_p, u_q, percentiles=PERCENTILES, fitted_on: str = "val") -> Path:
