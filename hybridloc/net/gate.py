@@ -75,6 +75,8 @@ class Gate:
             th = d["thresholds"]
         except (ValueError, KeyError, TypeError) as e:
             raise CheckpointError(f"{path}: corrupt gate file ({e})") from None
+        if not isinstance(th, dict):
+            raise CheckpointError(f"{path}: corrupt gate file ('thresholds' is not a mapping)")
         key = str(int(percentile))
         if key not in th:
             raise ConfigError(f"{path}: no thresholds for percentile {percentile}; available {sorted(th)}")
