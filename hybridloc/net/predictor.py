@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from hybridloc.errors import CheckpointError, InputError
+from hybridloc.errors import CheckpointError, HybridlocError, InputError
 from hybridloc.geometry import wrap_angle
 from hybridloc.net.checkpoint import load_checkpoint, read_run_config
 from hybridloc.net.data import PoseNormalizer, image_tensor, resize_images, scan_tensor
@@ -119,9 +119,18 @@ class Predictor:
         except (RuntimeError, KeyError) as e:
             raise CheckpointError(f"{where}: weights do not fit the configuration ({str(e).splitlines()[0]})"
                                   ) from None
-        lidar = LidarSpec.from_dict(ckpt["lidar"])
-        camera = CameraSpec.from_dict(ckpt["camera"]) if ckpt.get("camera") else None
-        return cls(model, params, PoseNormalizer.from_dict(ckpt["normalizer"]), lidar, camera, mc_samples, seed)
+        try:
+            lidar = LidarSpec.from_dict(ckpt["lidar"])
+            camera = CameraSpec.from_dict(ckpt["camera"]) if ckpt.get("camera") else None
+            norm = PoseNormalizer.from_dict(ckpt["normalizer"])
+        except (HybridlocError, KeyError, TypeError, ValueError) as e:
+            raise CheckpointError(f"{where}: malformed sensor or normalizer entry ({type(e).__name__}: {e})"
+                                  ) from None
+        if norm.mean.shape != (2,) or not np.all(np.isfinite(norm.mean)) or not (
+                math.isfinite(norm.scale) and norm.scale > 0):
+            raise CheckpointError(f"{where}: normalizer must have a finite mean (2,) and scale > 0, got "
+                                  f"{ckpt['normalizer']}")
+        return cls(model, params, norm, lidar, camera, mc_samples, seed)
 
     # ------------------------------------------------------------------ input checks
     def _check_images(self, images, n: int) -> np.ndarray | None:
