@@ -227,3 +227,64 @@ def test_fuzzed_tum(tmp_path_factory, m):
     if res is not None:
         t, q = res
         assert q.shape == (len(t), 3) and np.all(np.isfinite(q)) and np.all(np.abs(q[:, 2]) <= np.pi + 1e-12)
+
+
+GATE_DOCS = ['[]', '"x"', '{"thresholds": 5}', '{"thresholds": {"70": 5}}',
+             '{"thresholds": {"70": {"u_p": "a", "u_q": 1}}}', '{"thresholds": {"70": {"u_q": 1}}}',
+             '{"thresholds": {"70": {"u_p": null, "u_q": [1]}}}', '{"thresholds": {}}']
+
+
+@pytest.mark.parametrize("doc", GATE_DOCS)
+def test_gate_file_with_wrong_structure(tiny_runs, tmp_path, doc):
+    from hybridloc.net import Gate
+
+    d = tmp_path / "run"
+    shutil.copytree(tiny_runs["fusion"], d)
+    (d / "gate.json").write_text(doc)
+    with pytest.raises((CheckpointError, ConfigError), match=str(d / "gate.json")):
+        Gate.load(d, 70)
+
+
+def _ck_variants():
+    return {
+        "not_a_dict": lambda ck: [1, 2, 3],
+        "no_state_dict": lambda ck: {k: v for k, v in ck.items() if k != "state_dict"},
+        "normalizer_empty": lambda ck: {**ck, "normalizer": {}},
+        "normalizer_str": lambda ck: {**ck, "normalizer": "x"},
+        "scale_nan": lambda ck: {**ck, "normalizer": {"mean": [0.0, 0.0], "scale": float("nan")}},
+        "scale_zero": lambda ck: {**ck, "normalizer": {"mean": [0.0, 0.0], "scale": 0.0}},
+        "mean_short": lambda ck: {**ck, "normalizer": {"mean": [0.0], "scale": 1.0}},
+        "lidar_str": lambda ck: {**ck, "lidar": "x"},
+        "lidar_bad_beams": lambda ck: {**ck, "lidar": {**ck["lidar"], "num_beams": -3}},
+        "lidar_unknown_field": lambda ck: {**ck, "lidar": {**ck["lidar"], "colour": 1}},
+        "camera_str": lambda ck: {**ck, "camera": "x"},
+        "weights_nan": lambda ck: {**ck, "state_dict": {k: v * float("nan") if v.is_floating_point() else v
+                                                        for k, v in ck["state_dict"].items()}},
+        "weights_missing": lambda ck: {**ck, "state_dict": dict(list(ck["state_dict"].items())[1:])},
+        "weights_shape": lambda ck: {**ck, "state_dict": {k: (v[:1] if v.ndim else v)
+                                                          for k, v in ck["state_dict"].items()}},
+        "format_other": lambda ck: {**ck, "format": "something-else"},
+    }
+
+
+@pytest.mark.parametrize("variant", sorted(_ck_variants()))
+def test_checkpoint_with_wrong_structure(tiny_runs, tmp_path, variant):
+    """A loadable torch file whose content is wrong: CheckpointError/ConfigError naming the file, or (NaN weights)
+    an InputError at prediction time - never a KeyError / RuntimeError."""
+    import torch
+
+    from hybridloc.net import Predictor
+
+    d = tmp_path / "run"
+    shutil.copytree(tiny_runs["fusion"], d)
+    (d / "last.pt").unlink()
+    ck = torch.load(d / "best.pt", weights_only=True)
+    torch.save(_ck_variants()[variant](ck), d / "best.pt")
+    try:
+        p = Predictor.load(d, mc_samples=2)
+    except (CheckpointError, ConfigError) as e:
+        assert str(d) in str(e), e
+        return
+    pose = free_poses(make_grid(), 1, 0)[0]
+    with pytest.raises(HybridlocError):
+        p.predict(images_at(pose[None])[0], ranges_at(make_grid(), pose[None])[0])
