@@ -306,7 +306,10 @@ class SequenceWriter:
 
     @staticmethod
     def _pose(p, where: str) -> np.ndarray:
-        a = np.asarray(p, dtype=np.float64) if np.asarray(p).dtype != object else None
+        try:
+            a = np.asarray(p, dtype=np.float64) if np.asarray(p).dtype != object else None
+        except (TypeError, ValueError):  # e.g. a string
+            a = None
         if a is None or a.shape != (3,):
             raise InputError(f"{where}: expected a pose (x, y, theta) of shape (3,), got {np.shape(p)}")
         if not np.all(np.isfinite(a)):
