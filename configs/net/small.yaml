@@ -5,12 +5,12 @@ model:
   image_encoder: small    # a few strided conv layers + AtLoc spatial self-attention
   image_width_px: 64
   image_height_px: 48
-  image_channels: [16, 32, 64]
-  scan_channels: [16, 32, 64, 64]   # circular 1-D CNN, each layer halves the beams
+  image_channels: [24, 48, 96]
+  scan_channels: [32, 64, 96, 128]   # circular 1-D CNN, each layer halves the beams
   scan_kernel: 5
   token_dim: 128
   attention_heads: 4
-  dropout_p: 0.2          # MC dropout on the attention output
+  dropout_p: 0.3          # MC dropout on the attention output
   head_hidden: [128]
   log_var_min: -10.0      # clamp of s = log sigma^2 (normalized units)
   log_var_max: 6.0
@@ -27,5 +27,6 @@ train:
   scan_noise_m: 0.02
   beam_drop_max: 0.1
   rotate_share: 0.5       # turn half the samples on the spot (scan shifted, heading turned, image blanked)
+  select_by: val_aurc     # best.pt = lowest validation risk-coverage area (position error ranked by sigma_p^2)
   num_threads: 2
   time_budget_min: 17.0   # stop after the epoch that crosses 17 min

@@ -43,5 +43,5 @@ def cmd_train(args) -> int:
     if os.environ.get("RANK", "0") != "0":
         return 0
     print(f"trained {res['epochs_run']} epochs in {res['seconds'] / 60:.1f} min; best epoch {res['best_epoch'] + 1} "
-          f"(val loss {res['best_val_loss']:.4f}); run in {args.out}")
+          f"(val {params.train.select_by} {res['best_val_loss']:.4f}); run in {args.out}")
     return 0

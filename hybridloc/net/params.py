@@ -90,6 +90,9 @@ class TrainParams:
         rotate_share: share of training samples turned on the spot by a random angle (circular scan
             shift, target heading turned, image blanked in fusion mode); 0 = off. Needs a 360° LiDAR
             at the robot centre (else it is switched off with a warning); not used in image mode.
+        select_by: which epoch becomes best.pt: 'val_loss' (the paper's loss on validation, dropout off) or
+            'val_aurc' (area under the validation risk–coverage curve of position error ranked by the
+            aleatoric σ_p², in m: rewards accuracy and a useful ranking, what the gate needs).
         num_threads: torch threads per process.
         time_budget_min: stop after the epoch that crosses this wall-clock budget (0 = none).
     """
@@ -106,6 +109,7 @@ class TrainParams:
     scan_noise_m: float = 0.02
     beam_drop_max: float = 0.1
     rotate_share: float = 0.0
+    select_by: str = "val_loss"
     num_threads: int = 2
     time_budget_min: float = 0.0
 
@@ -116,6 +120,8 @@ class TrainParams:
             raise ConfigError(f"train.lr must be > 0, got {self.lr}")
         if not 0 <= self.beam_drop_max < 1:
             raise ConfigError(f"train.beam_drop_max must be in [0, 1), got {self.beam_drop_max}")
+        if self.select_by not in ("val_loss", "val_aurc"):
+            raise ConfigError(f"train.select_by: expected 'val_loss' or 'val_aurc', got {self.select_by!r}")
         if not 0 <= self.rotate_share <= 1:
             raise ConfigError(f"train.rotate_share must be in [0, 1], got {self.rotate_share}")
         if self.frame_stride < 1:

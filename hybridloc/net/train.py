@@ -6,8 +6,9 @@ which a notebook or a test can call on in-memory :class:`FrameArrays`.
 - Pose normalization is fitted on the training split and stored in each checkpoint.
 - Epochs < ``warmup_epochs`` use the loss without variance terms; later epochs the paper's loss.
 - Every epoch: RUN/last.pt (with optimizer and RNG state) and RUN/train_log.csv; RUN/best.pt when the
-  validation loss (the paper's loss, dropout off) improves (warm-up epochs only count when every
-  epoch is warm-up). All writes are atomic. At the end RUN/gate.json is fitted on validation.
+  validation criterion improves (``select_by``: the paper's loss with dropout off, or the area under
+  the risk–coverage curve of position error ranked by σ_p²); warm-up epochs only count when every
+  epoch is warm-up. All writes are atomic. At the end RUN/gate.json is fitted on validation.
 - ``resume=True`` continues from RUN/last.pt (same config required).
 - Under ``torchrun`` (WORLD_SIZE > 1) it joins a gloo process group, each rank takes its share of
   each epoch's permutation, gradients are averaged by DistributedDataParallel and rank 0 writes files.
@@ -50,8 +51,8 @@ from hybridloc.net.params import NetParams, params_hash
 __all__ = ["train", "train_arrays", "build_model"]
 
 log = logging.getLogger(__name__)
-_LOG_FIELDS = ["epoch", "train_loss", "val_loss", "val_pos_err_m", "val_ori_err_deg", "lr", "use_variance",
-               "seconds"]
+_LOG_FIELDS = ["epoch", "train_loss", "val_loss", "val_pos_err_m", "val_ori_err_deg", "val_aurc_m", "lr",
+               "use_variance", "seconds"]
 
 
 def build_model(params: NetParams, seed: int) -> FusionLocNet:
@@ -85,6 +86,7 @@ def evaluate_loss(model: FusionLocNet, arr: FrameArrays, norm: PoseNormalizer, b
     was = model.training
     model.eval()
     tot, n, pe, oe = 0.0, 0, 0.0, 0.0
+    errs, sps = [], []
     lid = arr.lidar
     for i0 in range(0, len(arr), batch_size):
         idx = np.arange(i0, min(len(arr), i0 + batch_size))
@@ -92,11 +94,17 @@ def evaluate_loss(model: FusionLocNet, arr: FrameArrays, norm: PoseNormalizer, b
         o = model(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m))
         tot += float(heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q)) * len(idx)
         n += len(idx)
-        pe += float(((o.p - p).norm(dim=1) * norm.scale).sum())
+        e = (o.p - p).norm(dim=1) * norm.scale
+        pe += float(e.sum())
+        errs.append(e.numpy())
+        sps.append(o.s_p.numpy())
         dth = torch.atan2(o.q[:, 1], o.q[:, 0]) - torch.atan2(q[:, 1], q[:, 0])
         oe += float(torch.rad2deg(torch.atan2(torch.sin(dth), torch.cos(dth)).abs()).sum())
     model.train(was)
-    return {"val_loss": tot / n, "val_pos_err_m": pe / n, "val_ori_err_deg": oe / n}
+    from hybridloc.eval.metrics import aurc
+
+    a = aurc(np.concatenate(sps), np.concatenate(errs))["aurc"]
+    return {"val_loss": tot / n, "val_pos_err_m": pe / n, "val_ori_err_deg": oe / n, "val_aurc_m": a}
 
 
 def _write_log(out: Path, history: list[dict]) -> None:
@@ -200,9 +208,10 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
                "seconds": round(time.monotonic() - t0, 2)}
         history.append(row)
         counts = use_var or tp.warmup_epochs >= tp.epochs
-        improved = counts and v["val_loss"] < best
+        crit = v["val_aurc_m"] if tp.select_by == "val_aurc" else v["val_loss"]
+        improved = counts and crit < best
         if improved:
-            best, best_epoch = v["val_loss"], epoch
+            best, best_epoch = crit, epoch
         if rank == 0:
             ck = dict(base, state_dict=model.state_dict(), epoch=epoch, val_loss=v["val_loss"], best_val_loss=best,
                       best_epoch=best_epoch)
@@ -216,7 +225,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             if progress:
                 print(f"epoch {epoch + 1}/{tp.epochs}: train_loss {row['train_loss']:.4f} val_loss "
                       f"{v['val_loss']:.4f} val_pos {v['val_pos_err_m']:.3f} m val_ori "
-                      f"{v['val_ori_err_deg']:.2f} deg ({row['seconds']:.0f} s)", flush=True)
+                      f"{v['val_ori_err_deg']:.2f} deg val_aurc {v['val_aurc_m']:.3f} m ({row['seconds']:.0f} s)",
+                      flush=True)
         if tp.time_budget_min > 0 and time.monotonic() - t_start > tp.time_budget_min * 60:
             log.warning("time budget of %.1f min reached after epoch %d", tp.time_budget_min, epoch)
             break
