@@ -299,8 +299,11 @@ class MonteCarloLocalizer:
 
     def _propagate(self) -> None:
         if self.n and not np.array_equal(self._odom_ref, self._odom_last):
+            buf = getattr(self, "_normals", None)
+            if buf is None or buf.shape != (3, self.n):
+                buf = self._normals = np.empty((3, self.n))
             self._poses = sample_odometry_motion(self._poses, self._odom_ref, self._odom_last,
-                                                 self.params.motion, self.rng)
+                                                 self.params.motion, self.rng, normals=buf)
             np.clip(self._poses[:, :2], self._lo, self._hi, out=self._poses[:, :2])
         self._odom_ref = self._odom_last
 

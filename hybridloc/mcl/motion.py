@@ -37,11 +37,13 @@ def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
 
 
 def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
-                           rng: np.random.Generator) -> np.ndarray:
+                           rng: np.random.Generator, normals: np.ndarray | None = None) -> np.ndarray:
     """Propagate particle poses (N, 3) by the odometry step ``odom_prev -> odom_now`` (both (3,)).
 
     Returns new poses (N, 3) (theta wrapped). With all alphas zero the particles move exactly by
-    ``relative(odom_prev, odom_now)`` in their own frames.
+    ``relative(odom_prev, odom_now)`` in their own frames. ``normals``: an optional float64 (3, N)
+    work buffer the standard normals are drawn into (saves a large allocation per step); the draws
+    are the same as without it.
     """
     rot1, trans, rot2 = odometry_delta(odom_prev, odom_now)
     n = poses.shape[0]
@@ -57,7 +59,11 @@ def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: Motio
         from hybridloc.geometry import compose
 
         return compose(poses, relative(odom_prev, odom_now))
-    z = rng.standard_normal((3, n))
+    if (normals is not None and normals.shape == (3, n) and normals.dtype == np.float64
+            and normals.flags.c_contiguous):
+        z = rng.standard_normal(out=normals)
+    else:
+        z = rng.standard_normal((3, n))
     return _apply_motion(np.ascontiguousarray(poses, dtype=np.float64), z, rot1, trans, rot2, s_r1, s_t, s_r2)
 
 

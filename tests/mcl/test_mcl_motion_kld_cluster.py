@@ -63,6 +63,9 @@ def test_same_seed_same_particles():
     a = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9))
     b = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9))
     np.testing.assert_array_equal(a, b)
+    buf = np.empty((3, 100))
+    c = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9), normals=buf)
+    np.testing.assert_array_equal(a, c)  # the work buffer gives the same draws
 
 
 def test_kld_bound_hand_values():
