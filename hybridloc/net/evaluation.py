@@ -170,10 +170,14 @@ def report_markdown(res: EvalResult, figures: list[str] | None = None) -> str:
                    f"{c['orientation'][f'expected_{s}']:.3f}) | {c['position'][f'within_{s}']:.3f} | "
                    f"{c['orientation'][f'within_{s}']:.3f} |")
     t = m["targets"]
+
+    def pct(v):
+        return f"{100 * v:.1f} %" if v is not None and np.isfinite(v) else "n/a (no frame kept)"
+
     out += ["", "## Targets (70 % gate, " + t["protocol"] + ")", "",
-            f"- mean position error lowered by {100 * t['gate70_mean_position_reduction']:.1f} % "
+            f"- mean position error lowered by {pct(t['gate70_mean_position_reduction'])} "
             f"(target ≥ 30 %: {'met' if t['met_mean_30pct'] else 'missed'})",
-            f"- max position error lowered by {100 * t['gate70_max_position_reduction']:.1f} % "
+            f"- max position error lowered by {pct(t['gate70_max_position_reduction'])} "
             f"(target ≥ 30 %: {'met' if t['met_max_30pct'] else 'missed'})",
             f"- Spearman(u_p, position error) = {t['spearman_u_p']:.3f} "
             f"(target ≥ 0.3: {'met' if t['met_spearman_0.3'] else 'missed'})", ""]
