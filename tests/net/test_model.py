@@ -1,0 +1,46 @@
+import dataclasses
+
+import pytest
+import torch
+
+from hybridloc.errors import ConfigError
+from hybridloc.net.model import FusionLocNet, resnet34_trunk
+from hybridloc.net.params import ModelParams, load_net_params
+
+
+def test_resnet34_trunk_has_the_reference_parameter_count():
+    # torchvision resnet34: 21,797,672 parameters, of which the 1000-way fc holds 512·1000 + 1000
+    trunk, c = resnet34_trunk()
+    assert c == 512
+    assert sum(p.numel() for p in trunk.parameters()) == 21_797_672 - 513_000
+
+
+def test_faithful_and_small_configs_build_and_run():
+    for name in ("small", "faithful"):
+        p = load_net_params(f"configs/net/{name}.yaml")
+        mp = dataclasses.replace(p.model, image_width_px=64, image_height_px=48)  # keep the test quick
+        m = FusionLocNet(mp).eval()
+        with torch.no_grad():
+            o = m(torch.zeros(2, 3, 48, 64), torch.zeros(2, 2, 1150))
+        assert o.p.shape == (2, 2) and o.q.shape == (2, 2) and o.s_p.shape == (2,) and o.s_q.shape == (2,)
+    small = load_net_params("configs/net/small.yaml")
+    n = sum(t.numel() for t in FusionLocNet(small.model).parameters())
+    assert n * 4 < 5e6  # the demo checkpoint stays under ~5 MB
+
+
+def test_log_variance_is_clamped():
+    mp = ModelParams(mode="scan", scan_channels=(4,), token_dim=8, attention_heads=2, head_hidden=(8,))
+    m = FusionLocNet(mp).eval()
+    with torch.no_grad():
+        m.pos_head[-1].bias[2] = 1e3
+        m.ori_head[-1].bias[2] = -1e3
+        o = m(None, torch.zeros(1, 2, 64))
+    assert float(o.s_p) == mp.log_var_max and float(o.s_q) == mp.log_var_min
+
+
+@pytest.mark.parametrize("kw, match", [({"mode": "both"}, "mode"), ({"dropout_p": 0.0}, "dropout_p"),
+                                       ({"token_dim": 10, "attention_heads": 4}, "divisible"),
+                                       ({"scan_kernel": 4}, "odd")])
+def test_bad_model_params(kw, match):
+    with pytest.raises(ConfigError, match=match):
+        ModelParams(**kw)
