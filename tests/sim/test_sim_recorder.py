@@ -142,3 +142,16 @@ def test_any_map_server_map_can_be_simulated(tmp_path):
     assert seq.ranges.shape == (50, 180) and seq.images.shape == (50, 48, 64, 3)
     assert (out / "map" / "lab_small.appearance.yaml").is_file()
     assert world.appearance.mode == "components"
+
+
+def test_bad_config_values_give_one_line(tmp_path, capsys):
+    cfg = tmp_path / "p.yaml"
+    cfg.write_text("lidar_noise: {p_dropout: 2.0}\n")
+    rc = main(["simulate", "--world", "restaurant", "--out", str(tmp_path / "o"), "--quiet", "--params", str(cfg)])
+    err = capsys.readouterr().err.strip()
+    assert rc == 1 and len(err.splitlines()) == 1 and "p_dropout" in err
+    cfg.write_text("odometry: {alpha9: 1.0}\n")
+    rc = main(["simulate", "--world", "restaurant", "--out", str(tmp_path / "o"), "--quiet", "--params", str(cfg)])
+    err = capsys.readouterr().err.strip()
+    assert rc == 1 and len(err.splitlines()) == 1 and "alpha9" in err
+    assert not (tmp_path / "o").exists()
