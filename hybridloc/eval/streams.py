@@ -43,9 +43,10 @@ class ReplayStream:
         return int(self.refs.shape[0])
 
     def frame(self, k: int):
-        """(image or None, Scan, odom (3,), gt (3,), t) at step k."""
+        """(image or None, Scan, odom (3,), gt (3,), t) at step k; the scan is stamped with the stream time."""
         s, i = self.refs[k]
         f = self.sequences[s][int(i)]
+        f.scan.stamp = float(self.t[k])  # the recorded stamp would go back in time after a jump
         return f.image, f.scan, self.odom[k], self.gt[k], float(self.t[k])
 
 

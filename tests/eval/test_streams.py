@@ -30,6 +30,7 @@ def test_splice_reports_no_motion_across_kidnap(tmp_path):
     assert np.all(np.diff(s.t) > 0)
     img, scan, odom, gt, t = s.frame(k)
     assert img is None and scan.num_beams == 8
+    assert scan.stamp == t == s.t[k]  # restamped: the recorded stamp (10 / 8 s) would go back in time
     np.testing.assert_allclose(gt, b.gt[10])
 
 
