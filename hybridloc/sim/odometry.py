@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hybridloc.errors import ConfigError
-from hybridloc.geometry import angle_diff, compose, wrap_angle
+from hybridloc.geometry import angle_diff, wrap_angle
 
 __all__ = ["OdometryParams", "decompose", "recompose", "simulate_odometry"]
 
@@ -97,9 +97,13 @@ def simulate_odometry(gt, params: OdometryParams, rng: np.random.Generator, star
     sdt = np.sqrt(a3 * tr**2 + a4 * (r1**2 + r2**2))
     sd2 = np.sqrt(a1 * r2**2 + a2 * tr**2)
     z = rng.standard_normal((F - 1, 3))
-    noisy = np.stack([r1 + sd1 * z[:, 0], tr + sdt * z[:, 1], r2 + sd2 * z[:, 2]], axis=-1)
-    for k in range(F - 1):
-        # increment in the robot frame, composed onto the previous odometry pose
-        inc = recompose(np.zeros(3), noisy[k])
-        out[k + 1] = compose(out[k], inc)
+    n1, nt, n2 = r1 + sd1 * z[:, 0], tr + sdt * z[:, 1], r2 + sd2 * z[:, 2]
+    # compose the noisy increments onto the start pose: heading before step k is the start heading
+    # plus all earlier rotations; each step moves by δtrans along (heading + δrot1)
+    th0 = float(out[0, 2])
+    before = th0 + np.concatenate([[0.0], np.cumsum(n1 + n2)[:-1]])
+    move = before + n1
+    out[1:, 0] = out[0, 0] + np.cumsum(nt * np.cos(move))
+    out[1:, 1] = out[0, 1] + np.cumsum(nt * np.sin(move))
+    out[1:, 2] = wrap_angle(th0 + np.cumsum(n1 + n2))
     return out
