@@ -109,10 +109,12 @@ def _seed_seq(seed: int, world_name: str, index: int) -> np.random.SeedSequence:
 
 
 def simulate_sequence(world: World, path, plan: SequencePlan, params: SimParams, seed: int, map_yaml=None,
-                      planner: Planner | None = None, renderer: Renderer | None = None, progress=None) -> Path:
+                      planner: Planner | None = None, renderer: Renderer | None = None, progress=None,
+                      people_planner: Planner | None = None) -> Path:
     """Simulate one sequence and write it atomically to ``path`` (see module docstring).
 
     Returns the path. ``progress`` (optional) is called with the number of frames done since the last call.
+    ``planner`` / ``people_planner`` / ``renderer`` may be passed in to reuse them across sequences.
     """
     ss = _seed_seq(seed, world.name, plan.index)
     r_traj, r_people, r_lidar, r_cam, r_odom, r_light = (np.random.default_rng(s) for s in ss.spawn(6))
@@ -122,7 +124,8 @@ def simulate_sequence(world: World, path, plan: SequencePlan, params: SimParams,
         tp = TrajectoryParams(**{**tp.__dict__, "rate_hz": params.lidar.rate_hz})
     times, gt = generate_trajectory(planner, plan.pattern, plan.n_frames, tp, r_traj)
     people_params = params.people or PEOPLE.get(world.name, PeopleParams())
-    people_planner = Planner(world.grid, people_params.clearance_m, tp.plan_res_m)
+    if people_planner is None:
+        people_planner = Planner(world.grid, people_params.clearance_m, tp.plan_res_m)
     crowd = Crowd(people_planner, times, people_params, r_people)
     odom = simulate_odometry(gt, params.odometry, r_odom)
     lighting = random_lighting(r_light)
@@ -195,6 +198,8 @@ def simulate_dataset(world_arg: str, preset: str, seed: int, out, params: SimPar
     out = Path(out)
     _check_out_dir(out)
     planner = Planner(world.grid, params.trajectory.clearance_m, params.trajectory.plan_res_m)
+    pp = params.people or PEOPLE.get(world.name, PeopleParams())
+    people_planner = Planner(world.grid, pp.clearance_m, params.trajectory.plan_res_m)
     renderer = Renderer(world, params.camera) if params.camera is not None else None
     total = sum(p.n_frames for p in plans)
     bar = None
@@ -210,7 +215,7 @@ def simulate_dataset(world_arg: str, preset: str, seed: int, out, params: SimPar
             save_world(World(world.name, world.grid, world.appearance), map_yaml)
             for p in plans:
                 simulate_sequence(world, tmp / p.name, p, params, seed, map_yaml, planner, renderer,
-                                  progress=bar.update if bar is not None else None)
+                                  progress=bar.update if bar is not None else None, people_planner=people_planner)
             splits = {s: [p.name for p in plans if p.split == s] for s in ("train", "val", "test")}
             write_dataset_split(tmp, **splits, meta={"world": world.name, "preset": preset, "seed": int(seed),
                                                      "frames": {s: sum(p.n_frames for p in plans if p.split == s)
