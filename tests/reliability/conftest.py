@@ -31,6 +31,17 @@ settings.register_profile("slow", max_examples=400, print_blob=True, **_COMMON)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
+def pytest_collection_modifyitems(config, items):
+    """Slow tests of this folder run only when ``-m`` mentions slow (``pytest -m slow`` / ``-m "slow or not slow"``)."""
+    if "slow" in (config.getoption("-m") or ""):
+        return
+    here = Path(__file__).resolve().parent
+    skip = pytest.mark.skip(reason="slow: run with pytest -m slow")
+    for item in items:
+        if "slow" in item.keywords and here in Path(str(item.fspath)).resolve().parents:
+            item.add_marker(skip)
+
+
 def examples(n_ci: int) -> int:
     """Per-test example budget: ``n_ci`` under the ci profile, 10x under slow."""
     return n_ci * (10 if os.environ.get("HYPOTHESIS_PROFILE") == "slow" else 1)

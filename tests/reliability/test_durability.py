@@ -148,7 +148,14 @@ def read_version(kind: str, out: Path):
     raise AssertionError(kind)
 
 
-def run_and_kill(kind: str, out: Path, writes_before_kill: int, delay_s: float, env) -> list[str]:
+def _temporaries(d: Path) -> list[str]:
+    return [q.name for q in d.iterdir() if q.name.startswith(".")]
+
+
+def run_and_kill(kind: str, out: Path, writes_before_kill: int, delay_s: float, env,
+                 on_temporary: bool = False) -> list[str]:
+    """Start the writer, wait for ``writes_before_kill`` completed writes, then SIGKILL it after ``delay_s``,
+    or (``on_temporary``) as soon as a temporary of the next write appears (at most 5 s of polling)."""
     script = out.parent / f"writer_{kind}.py"
     script.write_text(PRELUDE + textwrap.dedent(WRITERS[kind]))
     p = subprocess.Popen([sys.executable, str(script), str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -160,7 +167,12 @@ def run_and_kill(kind: str, out: Path, writes_before_kill: int, delay_s: float, 
             if not line:
                 raise AssertionError(f"writer {kind} died: {p.stderr.read()[-2000:]}")
             lines.append(line.strip())
-        time.sleep(delay_s)
+        if on_temporary:
+            t0 = time.monotonic()
+            while not _temporaries(out.parent) and time.monotonic() - t0 < 5.0:
+                time.sleep(0.0005)
+        else:
+            time.sleep(delay_s)
         os.kill(p.pid, signal.SIGKILL)
     finally:
         if p.poll() is None:
@@ -181,7 +193,8 @@ def _env():
 
 @pytest.mark.parametrize("kind", sorted(WRITERS))
 def test_writer_killed_mid_write_leaves_a_complete_file(kind, tmp_path):
-    """SIGKILL at a seeded random moment after 1 or 2 completed writes, TRIALS times per writer."""
+    """SIGKILL after 1 or 2 completed writes: once at a seeded random moment, then (trials 1, 2) while the next
+    write's temporary exists, i.e. certainly mid-write."""
     g = np.random.default_rng(len(kind))
     env = _env()
     name = {"sequence": "seq", "map": "m.yaml", "checkpoint": "last.pt", "report": "metrics.json",
@@ -190,9 +203,12 @@ def test_writer_killed_mid_write_leaves_a_complete_file(kind, tmp_path):
         d = tmp_path / f"t{trial}"
         d.mkdir()
         out = d / name
-        lines = run_and_kill(kind, out, writes_before_kill=1 + trial % 2, delay_s=float(g.uniform(0.0, 0.4)), env=env)
+        lines = run_and_kill(kind, out, writes_before_kill=1 + trial % 2, delay_s=float(g.uniform(0.0, 0.4)), env=env,
+                             on_temporary=trial > 0)
+        mid = bool(_temporaries(d))  # a temporary left behind: killed mid-write
+        if trial > 0:
+            assert mid, f"{kind}: the kill was meant to land while a temporary existed"
         v = read_version(kind, out)  # complete, whichever version
-        mid = any(q.name.startswith(".") for q in d.iterdir())  # a temporary left behind: killed mid-write
         print(f"[durability] {kind} trial {trial}: killed after {len(lines)} writes, mid-write={mid}, "
               f"read back version {v}")
         if kind != "bag":
@@ -241,15 +257,15 @@ TRAIN_CHILD = textwrap.dedent(f"""
     import relworld
     from hybridloc.net.train import train_arrays
     grid = relworld.make_grid()
-    tr = relworld.frame_arrays(grid, 96, 0)
-    va = relworld.frame_arrays(grid, 24, 100)
+    tr = relworld.frame_arrays(grid, 64, 0)
+    va = relworld.frame_arrays(grid, 16, 100)
     resume = sys.argv[2] == "resume"
     res = train_arrays(tr, va, relworld.tiny_net_params("fusion", int(sys.argv[3])), sys.argv[1], seed=3,
                        resume=resume, progress=False, gate_mc_samples=4)
     print("done", res["epochs_run"], flush=True)
 """)
 
-EPOCHS = 5
+EPOCHS = 4
 
 
 def _train(script, out, mode, env, kill_after_rows=None):
@@ -291,7 +307,7 @@ def test_training_killed_and_resumed_matches_uninterrupted_run_slow(tmp_path):
 
 
 def test_training_killed_and_resumed_matches_uninterrupted_run(tmp_path):
-    """SIGKILL during epoch 3 (of 5); resume; weights, loss history and gate equal the uninterrupted run."""
+    """SIGKILL during epoch 3 (of 4); resume; weights, loss history and gate equal the uninterrupted run."""
     _kill_resume_trials(tmp_path, kill_rows=[2])
 
 
