@@ -186,3 +186,35 @@ def test_write_real_dataset_splits_in_time(tmp_path):
     np.testing.assert_allclose(seqs["test"].gt[-1], rl.gt[632])
     with pytest.raises(InputError, match="fractions"):
         write_real_dataset(rl, tmp_path / "x", fractions=(0.5, 0.5, 0.5))
+
+
+def test_write_real_dataset_renders_images_at_ground_truth(tmp_path):
+    from hybridloc.realdata import write_real_dataset
+    from hybridloc.sensors import CameraSpec
+    from hybridloc.sim.camera import Renderer
+    from hybridloc.sim.worlds import load_world
+
+    rl = build_intel(DATA / "intel_sample.bag", DATA / "intel_sample.gfs.log")
+    rl.gt_inside[:] = False
+    rl.gt_inside[200:230] = True  # 30 frames are enough
+    # a map of this sample, built from its own ground truth
+    from hybridloc.mapping import MapBuildParams, build_map
+
+    m = build_map(rl.gt[rl.gt_inside], rl.ranges[rl.gt_inside], rl.lidar, MapBuildParams(resolution_m=0.1))
+    m.save(tmp_path / "m.yaml")
+    cam = CameraSpec(width_px=32, height_px=24)
+    ds = write_real_dataset(rl, tmp_path / "ds", map_yaml=tmp_path / "m.yaml", camera=cam, render_seed=3)
+    train = ds.sequences("train")[0]
+    assert train.images.shape == (18, 24, 32, 3) and train.camera.width_px == 32
+    # the image of a frame is the render at its ground-truth pose (same world, no noise: close)
+    ref = Renderer(load_world(str(tmp_path / "m.yaml"), seed=3), cam)
+    from hybridloc.sim.camera import random_lighting
+
+    light = random_lighting(np.random.default_rng(3))
+    clean = ref.render(train.gt[0], light)
+    got = np.asarray(train.images[0], int)
+    assert np.abs(clean.astype(int) - got).mean() < 6.0  # pixel noise sigma 3
+    turned = ref.render(train.gt[0] + [0.0, 0.0, 1.5], light)  # looking elsewhere: clearly different
+    assert np.abs(turned.astype(int) - got).mean() > 2 * np.abs(clean.astype(int) - got).mean()
+    with pytest.raises(InputError, match="needs map_yaml"):
+        write_real_dataset(rl, tmp_path / "x", camera=cam)
