@@ -159,32 +159,6 @@ def _gauss_logpdf(poses: np.ndarray, mean: np.ndarray, cov: np.ndarray) -> np.nd
     return -0.5 * (m + logdet + 3.0 * math.log(2.0 * math.pi))
 
 
-class _HybridMCL(MonteCarloLocalizer):
-    """MCL whose filter step takes two hooks: a proposal (injection) after the motion update and an
-    extra measurement (log-likelihood of the particle poses) after the scan update."""
-
-    @property
-    def last_odom(self):
-        return self._odom_last
-
-    def update(self, odom, scan: Scan, proposal=None, measurement=None) -> Estimate:
-        """``odom`` None (no odometry seen yet): a scan update without motion."""
-        if not self._begin(scan):
-            return self.estimate()
-        due = self.initialized if odom is None else self._accept_odom(odom) and self._update_due()
-        if due:
-            if odom is not None:
-                self._timed("motion", self._propagate)
-            if proposal is not None:
-                self._timed("inject", proposal)
-            self._timed("scan", self.correct, scan)
-            if measurement is not None:
-                self._timed("network", lambda: self.reweight(measurement(self.poses)))
-            self._timed("resample", self._maybe_resample)
-            self._timed("estimate", self._refresh_estimate)
-        return self.estimate()
-
-
 class HybridLocalizer:
     """Network + MCL localizer. Build it with :meth:`from_config` or directly.
 
@@ -210,7 +184,8 @@ class HybridLocalizer:
         self.params = params or HybridParams()
         self.mcl_params = mcl_params or MCLParams()
         self.rng = rng
-        self.mcl = _HybridMCL(grid, self.mcl_params, rng, lidar=self.lidar)
+        self.mcl = MonteCarloLocalizer(grid, self.mcl_params, rng, lidar=self.lidar)
+        self._odom: np.ndarray | None = None  # last valid odometry
         self.status = "uninitialized"
         self.reason: str | None = None
         self.n_steps = 0
@@ -320,8 +295,9 @@ class HybridLocalizer:
                 self.mcl.predict(odom)
             est = self.mcl.estimate()
         else:
-            est = self.mcl.update(odom if odom is not None else self.mcl.last_odom, scan, proposal=proposal,
-                                  measurement=measurement)
+            o = odom if odom is not None else self._odom
+            est = self.mcl.update(o, scan, proposal=proposal, measurement=measurement) if o is not None \
+                else self.mcl.estimate()
         timings["mcl_ms"] = (time.perf_counter() - t1) * 1e3
 
         t1 = time.perf_counter()
@@ -366,6 +342,7 @@ class HybridLocalizer:
         if not np.all(np.isfinite(o)):
             flags.append("bad_odom")
             return None
+        self._odom = o
         return o
 
     def _predict(self, img, scan: Scan | None, flags):
