@@ -17,9 +17,20 @@ def office():
     return w, Planner(w.grid, 0.4)
 
 
+_PLANNERS: dict = {}
+
+
+def _planner(name):
+    if name not in _PLANNERS:
+        w = load_world(name)
+        _PLANNERS[name] = (w, Planner(w.grid, 0.4))
+    return _PLANNERS[name]
+
+
+@pytest.mark.parametrize("world", ["office", "restaurant", "hotel"])
 @pytest.mark.parametrize("pattern", PATTERNS)
-def test_patterns_are_collision_free_and_timed(office, pattern):
-    w, pl = office
+def test_patterns_are_collision_free_and_timed(world, pattern):
+    w, pl = _planner(world)
     p = TrajectoryParams()
     times, poses = generate_trajectory(pl, pattern, 600, p, np.random.default_rng(11))
     assert poses.shape == (600, 3) and times.shape == (600,)
