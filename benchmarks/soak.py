@@ -2,7 +2,7 @@
 
 The robot drives laps of the reliability room (tests/reliability/relworld.py: 8 m x 6 m, three boxes,
 64-beam LiDAR ray-cast in the grid, a 32 x 24 camera) with a tiny fusion network trained at start-up
-(~5 s). Faults, drawn from one seeded generator:
+(8 epochs on 512 frames, ~5-10 s; validation error ~0.8 m, ~5 deg). Faults, drawn from one seeded generator:
 
 * kidnaps: the replay jumps to another part of the lap while odometry reports no motion;
 * dropped camera frames (image None), black images (bursts), stuck LiDAR (the same ranges repeated),
@@ -19,7 +19,8 @@ the longest run of each status, recovery after kidnaps and the step time.
     .venv/bin/python benchmarks/soak.py --steps 5000 --json out.json
 
 Exit code 1 if any invariant was violated, RSS grew by more than --max-rss-growth-mb after the warm-up,
-or the status stayed non-tracking longer than --max-stuck-steps.
+the status stayed non-tracking longer than --max-stuck-steps, or the localizer reported 'tracking' more
+than 1 m off the ground truth for longer than --max-wrong-tracking-steps in a row (stuck on a wrong pose).
 """
 
 from __future__ import annotations
@@ -124,7 +125,7 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
     if run_dir is None:
         tmp = tempfile.TemporaryDirectory(prefix="soak-run-")
         run_dir = Path(tmp.name) / "run"
-        relworld.train_tiny(run_dir, "fusion", epochs=3, n=192, seed=seed)
+        relworld.train_tiny(run_dir, "fusion", epochs=8, n=512, seed=seed)
     grid = relworld.make_grid()
     pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed)
     gate = Gate.load(run_dir, 90)
@@ -150,11 +151,14 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
     kidnap_at = None
     recover_steps: list[int] = []
     unrecovered = 0
-    errors_tracking: list[float] = []
+    # bookkeeping is preallocated and written once (resident from the start), so RSS growth is the localizer's
+    errors_tracking = np.full(max(steps, 1), np.nan)
+    step_ms = np.full(max(steps, 1), np.nan)
+    wrong = 0  # steps reported 'tracking' with a position error > 1 m
+    wrong_run, wrong_run_max = 0, 0
     rss0 = rss_mb()
     rss_warm = None
     rss_samples = []
-    step_ms = []
     flags_seen: dict[str, int] = {}
     it = range(steps)
     if progress:
@@ -207,7 +211,7 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
         stamp = t - 1.0 if "time_back" in f else t
         t0 = time.perf_counter()
         est = loc.step(img, ranges, o, stamp=stamp)
-        step_ms.append((time.perf_counter() - t0) * 1e3)
+        step_ms[k] = (time.perf_counter() - t0) * 1e3
         for fl in est.flags:
             flags_seen[fl] = flags_seen.get(fl, 0) + 1
         bad = violations(est, loc.mcl)
@@ -229,7 +233,13 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
                 recover_steps.append(k - kidnap_at)
                 kidnap_at = None
             if kidnap_at is None and est.status == "tracking":
-                errors_tracking.append(err)
+                errors_tracking[k] = err
+            if est.status == "tracking" and err > 1.0:
+                wrong += 1
+                wrong_run += 1
+                wrong_run_max = max(wrong_run_max, wrong_run)
+            else:
+                wrong_run = 0
         if k + 1 == min(warmup, steps):
             rss_warm = rss_mb()
         if (k + 1) % 5000 == 0:
@@ -240,7 +250,8 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
     rss1 = rss_mb()
     if rss_warm is None:
         rss_warm = rss1
-    st = np.asarray(step_ms) if step_ms else np.zeros(1)
+    st = step_ms[np.isfinite(step_ms)] if steps else np.zeros(1)
+    et = errors_tracking[np.isfinite(errors_tracking)]
     if tmp is not None:
         tmp.cleanup()
     return {
@@ -257,7 +268,9 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
         "kidnaps_unrecovered": unrecovered,
         "recover_steps_median": float(np.median(recover_steps)) if recover_steps else None,
         "recover_steps_max": int(max(recover_steps)) if recover_steps else None,
-        "tracking_error_median_m": float(np.median(errors_tracking)) if errors_tracking else None,
+        "tracking_error_median_m": float(np.median(et)) if et.size else None,
+        "tracking_error_p90_m": float(np.percentile(et, 90)) if et.size else None,
+        "tracking_wrong_steps": int(wrong), "tracking_wrong_longest_run": int(wrong_run_max),
         "reinit_events": len(loc.events), "final_status": est.status if steps else None,
     }
 
@@ -273,6 +286,8 @@ def main(argv=None) -> int:
     ap.add_argument("--max-rss-growth-mb", type=float, default=50.0)
     ap.add_argument("--max-stuck-steps", type=int, default=3000,
                     help="longest allowed run of a non-tracking status (steps)")
+    ap.add_argument("--max-wrong-tracking-steps", type=int, default=2000,
+                    help="longest allowed run of 'tracking' more than 1 m off the ground truth (steps)")
     ap.add_argument("--json", default=None, help="also write the figures to this JSON file")
     a = ap.parse_args(argv)
     r = run_soak(a.steps, a.seed, a.run, a.particles, a.network_every, a.mc_samples)
@@ -287,16 +302,20 @@ def main(argv=None) -> int:
     print(f"longest run per status (steps): {r['longest_status_run']}")
     print(f"kidnaps: {r['kidnaps']}, recovered {r['kidnaps_recovered']} (median {r['recover_steps_median']} steps, "
           f"max {r['recover_steps_max']}), not recovered before the next kidnap / end {r['kidnaps_unrecovered']}; "
-          f"re-initializations {r['reinit_events']}; tracking error median {r['tracking_error_median_m']} m")
+          f"re-initializations {r['reinit_events']}")
+    print(f"tracking error (outside kidnap windows): median {r['tracking_error_median_m']} m, p90 "
+          f"{r['tracking_error_p90_m']} m; steps reported 'tracking' more than 1 m off: {r['tracking_wrong_steps']} "
+          f"(longest run {r['tracking_wrong_longest_run']})")
     if a.json:
         from hybridloc.io_utils import atomic_write_text
 
         atomic_write_text(a.json, json.dumps(r, indent=2) + "\n")
     stuck = max((v for s, v in r["longest_status_run"].items() if s != "tracking"), default=0)
     ok = (not r["violations"] and r["rss_growth_after_warmup_mb"] <= a.max_rss_growth_mb
-          and stuck <= a.max_stuck_steps)
+          and stuck <= a.max_stuck_steps and r["tracking_wrong_longest_run"] <= a.max_wrong_tracking_steps)
     print("soak: PASS" if ok else f"soak: FAIL (violations {r['violations']}, RSS growth "
-          f"{r['rss_growth_after_warmup_mb']} MB, longest non-tracking run {stuck} steps)")
+          f"{r['rss_growth_after_warmup_mb']} MB, longest non-tracking run {stuck} steps, longest wrong "
+          f"'tracking' run {r['tracking_wrong_longest_run']} steps)")
     return 0 if ok else 1
 
 
