@@ -75,6 +75,44 @@ def _cast(gx, gy, dx, dy, tmax, occ):
             return t
 
 
+# Below this many rays the serial kernels run: on a busy 2-core machine an OpenMP region costs more than
+# the work (one pose x 1150 beams: 21 ms parallel against 1 ms serial, measured by the simulator).
+PARALLEL_MIN_RAYS = 20_000
+
+
+@nb.njit(cache=True)
+def cast_rays_serial(g, angles, tmax, occ):
+    """Serial twin of :func:`cast_rays`."""
+    n = g.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        gx = g[i, 0]
+        gy = g[i, 1]
+        if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(angles[i])):
+            out[i] = tmax
+            continue
+        out[i] = _cast(gx, gy, math.cos(angles[i]), math.sin(angles[i]), tmax, occ)
+    return out
+
+
+@nb.njit(cache=True)
+def cast_fans_serial(g, theta, beams, tmax, occ):
+    """Serial twin of :func:`cast_fans`."""
+    n = g.shape[0]
+    b = beams.shape[0]
+    out = np.empty((n, b))
+    for i in range(n):
+        gx = g[i, 0]
+        gy = g[i, 1]
+        for j in range(b):
+            a = theta[i] + beams[j]
+            if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(a)):
+                out[i, j] = tmax
+            else:
+                out[i, j] = _cast(gx, gy, math.cos(a), math.sin(a), tmax, occ)
+    return out
+
+
 @nb.njit(cache=True, parallel=True)
 def cast_rays(g, angles, tmax, occ):
     """Rays from cell-unit points g (R, 2) along angles (R,): ranges (R,) in cells."""

@@ -99,7 +99,7 @@ class HybridParams:
     disagree_mahalanobis: float = 4.0
     disagree_count: int = 3
     switch_margin: float = 0.3
-    switch_candidates: int = 300
+    switch_candidates: int = 1000
     recovering_steps: int = 16
     converged_std_m: float = 0.3
 
@@ -298,13 +298,13 @@ class HybridLocalizer:
             o = odom if odom is not None else self._odom
             est = self.mcl.update(o, scan, proposal=proposal, measurement=measurement) if o is not None \
                 else self.mcl.estimate()
-        timings["mcl_ms"] = (time.perf_counter() - t1) * 1e3
+        timings["filter_ms"] = (time.perf_counter() - t1) * 1e3
 
         t1 = time.perf_counter()
         est = self._lost_and_recovery(est, pred, accepted, net_cov, scan, flags)
         timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
-        timings.update({f"mcl_{k}": v for k, v in (est.timings_ms or {}).items()})
-        timings["total_ms"] = sum(v for k, v in timings.items() if not k.startswith("mcl_"))
+        timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
+        timings.update({f"filter.{k}": v for k, v in (est.timings_ms or {}).items()})
         return HybridEstimate(
             **{**est.__dict__, "status": self.status, "reason": self.reason,
                "flags": tuple(sorted(set(est.flags) | set(flags))), "timings_ms": timings, "stamp": stamp},
@@ -366,13 +366,12 @@ class HybridLocalizer:
 
     def _log_prior(self, x: np.ndarray, ref: np.ndarray, ref_logw: np.ndarray) -> np.ndarray:
         """log π(x): Gaussian KDE of the predicted particles (weighted) with a kidnap floor."""
+        from hybridloc._kde import log_kde_se2
+
         p = self.params
         h = np.array([p.kde_bandwidth_m, p.kde_bandwidth_m, p.kde_bandwidth_rad])
-        d = (x[:, None, :] - ref[None, :, :]) / h
-        d[..., 2] = angle_diff(x[:, None, 2], ref[None, :, 2]) / h[2]
-        lk = -0.5 * np.sum(d * d, axis=-1) - np.log(h).sum() - 1.5 * math.log(2 * math.pi)
         w = ref_logw - np.logaddexp.reduce(ref_logw)
-        kde = np.logaddexp.reduce(lk + w[None, :], axis=1)
+        kde = log_kde_se2(np.ascontiguousarray(x), np.ascontiguousarray(ref), np.ascontiguousarray(w), h)
         return np.logaddexp(math.log1p(-p.kidnap_prior) + kde, math.log(p.kidnap_prior) + self._log_uniform)
 
     def _inject(self, mean: np.ndarray, cov: np.ndarray) -> None:
@@ -383,7 +382,7 @@ class HybridLocalizer:
         poses = self.mcl.poses
         logw = self.mcl.log_weights
         # the predicted prior π from a subsample of the predicted particles
-        k = min(n, 256)
+        k = min(n, 128)
         idx = self.rng.choice(n, size=k, replace=False) if n > k else np.arange(n)
         ref, ref_w = poses[idx].copy(), logw[idx].copy()
         new = self.rng.multivariate_normal(mean, cov, size=m)
@@ -436,8 +435,9 @@ class HybridLocalizer:
                 cur = float(est.fit) if np.isfinite(est.fit) else -np.inf
                 if fits[best] > cur + p.switch_margin:
                     why = "scan fit" if suspect_fit else f"{self._disagree} disagreeing network poses"
-                    self.initialize(cand[best], prediction_covariance(pred, p.init_inflation, p.init_pos_std_floor_m,
-                                                                      p.init_yaw_std_floor_rad),
+                    # the candidate already explains the scan: spread tightly around it
+                    self.initialize(cand[best], np.diag([p.init_pos_std_floor_m**2, p.init_pos_std_floor_m**2,
+                                                         p.init_yaw_std_floor_rad**2]),
                                     reason=f"reinit: {why}; network hypothesis fits the scan better "
                                            f"({fits[best]:.2f} vs {cur:.2f} per beam)")
                     return self.mcl.estimate()

@@ -44,7 +44,7 @@ estimates = [loc.step(f.image, f.scan, f.odom, stamp=f.t) for f in seq]
 e = estimates[-1]
 print("status:", e.status, "| reason of the last (re-)initialization:", e.reason)
 print("pose:", np.round(e.pose, 3), " truth:", np.round(seq.gt[-1], 3))
-print("per-step timings (ms):", {k: round(v, 2) for k, v in e.timings_ms.items() if not k.startswith("mcl_")})"""),
+print("per-step timings (ms):", {k: round(v, 2) for k, v in e.timings_ms.items()})"""),
     ("code", """\
 from hybridloc.eval.trajectory import pose_errors
 

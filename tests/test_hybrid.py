@@ -111,7 +111,9 @@ def test_tracking_without_network_and_hostile_inputs(lab_map_path):
         loc.step(None, np.ones(90, np.float32), gt[-1])
     with pytest.raises(InputError, match="odom"):
         loc.step(None, scans[-1], np.zeros(2))
-    assert set(e.timings_ms) >= {"network_ms", "mcl_ms", "total_ms"}
+    assert set(e.timings_ms) >= {"network_ms", "filter_ms", "lost_check_ms", "total_ms"}
+    assert e.timings_ms["total_ms"] == pytest.approx(
+        e.timings_ms["network_ms"] + e.timings_ms["filter_ms"] + e.timings_ms["lost_check_ms"])
 
 
 def test_same_seed_same_result(lab_map_path):
@@ -124,3 +126,18 @@ def test_same_seed_same_result(lab_map_path):
         loc.initialize(gt[0], np.diag([0.05, 0.05, 0.01]))
         out.append(np.array([loc.step(None, s, g).pose for s, g in zip(scans, gt)]))
     np.testing.assert_array_equal(out[0], out[1])
+
+
+def test_kde_kernel_matches_numpy_reference(rng):
+    from hybridloc._kde import log_kde_se2
+    from hybridloc.geometry import angle_diff
+
+    x = np.column_stack([rng.normal(size=(50, 2)), rng.uniform(-np.pi, np.pi, 50)])
+    ref = np.column_stack([rng.normal(size=(30, 2)), rng.uniform(-np.pi, np.pi, 30)])
+    ref[0, 2], x[0, 2] = np.pi - 0.01, -np.pi + 0.01  # across the ±pi seam
+    lw = np.log(rng.dirichlet(np.ones(30)))
+    h = np.array([0.3, 0.3, 0.2])
+    d = (x[:, None, :] - ref[None]) / h
+    d[..., 2] = angle_diff(x[:, None, 2], ref[None, :, 2]) / h[2]
+    expect = np.logaddexp.reduce(lw[None] - 0.5 * (d**2).sum(-1), axis=1) - np.log(h).sum() - 1.5 * np.log(2 * np.pi)
+    np.testing.assert_allclose(log_kde_se2(x, ref, lw, h), expect, rtol=1e-10)
