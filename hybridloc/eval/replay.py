@@ -70,12 +70,14 @@ def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
 
 
 def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float) -> int:
-    """Re-initializations outside every [kidnap, kidnap + budget] window, the cold start excluded."""
+    """Re-initializations outside every [kidnap, kidnap + budget] window.
+
+    The first entry of ``reinit_steps`` is the initialization from the cold start (whenever it
+    happened) and is never counted.
+    """
     t = np.asarray(t)
     n = 0
-    for r in reinit_steps:
-        if r == 0:
-            continue
+    for r in list(reinit_steps)[1:]:
         if not any(k <= r and t[r] - t[k] <= budget_s for k in kidnap_steps):
             n += 1
     return n

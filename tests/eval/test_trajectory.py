@@ -66,7 +66,8 @@ def test_first_correct_time_and_false_reinits():
     pos, yaw = _errors(100, [(0, 16)])
     assert first_correct_time(t, pos, yaw) == pytest.approx(2.0)
     assert np.isnan(first_correct_time(t, np.full(100, 5.0), yaw))
-    # re-inits at 0 (cold start, never false) and 45, 95 (t - t[40] = 0.6 s, 6.9 s: inside the 10 s window)
+    # re-inits at 0 (the cold-start init, never false) and 45, 95 (t - t[40] = 0.6 s, 6.9 s: inside the window)
     assert false_reinits([0, 45, 95], [40], t, budget_s=10) == 0
     assert false_reinits([0, 20, 45], [40], t, budget_s=10) == 1
-    assert false_reinits([30], [40], t, budget_s=5) == 1
+    assert false_reinits([3, 30], [40], t, budget_s=5) == 1  # the first (cold-start) init at 3 never counts
+    assert false_reinits([13], [40], t, budget_s=5) == 0
