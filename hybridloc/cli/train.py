@@ -16,6 +16,8 @@ def register(sub) -> None:
     p.add_argument("--time-budget-min", type=float, default=None,
                    help="stop after the epoch that crosses this many minutes (0 = no limit)")
     p.add_argument("--threads", type=int, default=None, help="torch threads per process (default from config)")
+    p.add_argument("--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
+                   help="override one config field, e.g. --set train.rotate_share=0 (repeatable; YAML values)")
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_train)
@@ -25,10 +27,21 @@ def cmd_train(args) -> int:
     import dataclasses
     import os
 
+    import yaml
+
+    from hybridloc.config import read_yaml
+    from hybridloc.errors import ConfigError
     from hybridloc.net.params import load_net_params
     from hybridloc.net.train import train
 
-    params = load_net_params(args.config)
+    cfg = read_yaml(args.config)
+    for item in args.set:
+        key, sep, val = item.partition("=")
+        section, dot, field = key.strip().partition(".")
+        if not sep or not dot or section not in ("model", "train"):
+            raise ConfigError(f"--set {item!r}: expected model.FIELD=VALUE or train.FIELD=VALUE")
+        cfg.setdefault(section, {})[field] = yaml.safe_load(val)
+    params = load_net_params(cfg) if args.set else load_net_params(args.config)
     tr = {}
     if args.epochs is not None:
         tr["epochs"] = args.epochs

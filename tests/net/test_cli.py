@@ -29,6 +29,25 @@ def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
     assert "Table 2" in (rep / "report.md").read_text()
 
 
+def test_train_set_override_and_bad_override(room_dataset, tmp_path, tiny_params, capsys):
+    import yaml
+
+    from hybridloc.config import params_to_dict
+
+    data = room_dataset(8)
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(params_to_dict(tiny_params("scan", epochs=1))))
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet",
+                 "--set", "train.rotate_share=0.5", "--set", "model.dropout_p=0.4"]) == 0
+    saved = yaml.safe_load((run / "config.yaml").read_text())
+    assert saved["train"]["rotate_share"] == 0.5 and saved["model"]["dropout_p"] == 0.4
+    assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--set", "dropout=1"]) == 1
+    assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run),
+                 "--set", "train.nope=1"]) == 1
+    assert "unknown field" in capsys.readouterr().err
+
+
 def test_evaluate_missing_run_is_one_line_error(tmp_path, capsys, room_dataset):
     data = room_dataset(4)
     rc = main(["evaluate", "--run", str(tmp_path / "none"), "--data", str(data), "--out", str(tmp_path / "r")])
