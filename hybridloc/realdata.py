@@ -436,7 +436,7 @@ def import_log(log_path, out_path, corrected_log=None, keyframes_only: bool = Fa
 
 
 def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15, 0.25), name: str = "intel",
-                       inside_only: bool = True, camera=None, render_seed: int = 0):
+                       inside_only: bool = True, camera=None, render_seed: int = 0, lighting_every: int = 500):
     """Split a joined log in time into train / val / test sequences and write a dataset folder.
 
     The log is cut into consecutive blocks (first ``fractions[0]`` of the frames train, then val,
@@ -446,9 +446,9 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
 
     With a :class:`~hybridloc.sensors.CameraSpec` ``camera`` (needs ``map_yaml``), every frame gets
     an image rendered from the map at its ground-truth pose by the simulator's renderer
-    (:class:`hybridloc.sim.camera.Renderer`, appearance generated from the map, one random lighting
-    per split and pixel noise, all from ``render_seed``): the real scans and odometry with synthetic
-    images, for the fusion mode on real data. Returns the :class:`~hybridloc.formats.sequence.Dataset`.
+    (:class:`hybridloc.sim.camera.Renderer`, appearance generated from the map, a new random lighting
+    every ``lighting_every`` frames and pixel noise, all from ``render_seed``): the real scans and
+    odometry with synthetic images, for the fusion mode on real data. Returns the :class:`~hybridloc.formats.sequence.Dataset`.
     """
     from pathlib import Path
 
@@ -478,9 +478,12 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
         images = None
         meta = dict(rl.meta, split=split, first_scan=int(sel[0]), last_scan=int(sel[-1]))
         if renderer is not None:
-            light = random_lighting(rng)
             noise = CameraNoiseParams()
-            images = np.stack([renderer.render(rl.gt[i], light, noise=noise, rng=rng) for i in sel])
+            images = np.empty((sel.size, *camera.shape), np.uint8)
+            for j, i in enumerate(sel):
+                if j % max(1, int(lighting_every)) == 0:
+                    light = random_lighting(rng)
+                images[j] = renderer.render(rl.gt[i], light, noise=noise, rng=rng)
             meta["images"] = f"rendered from {map_yaml} at the ground-truth poses (render_seed {render_seed})"
         write_sequence(out_dir / seq, rl.lidar, camera, map_yaml, rl.stamps[sel], rl.ranges[sel], rl.odom[sel],
                        gt=rl.gt[sel], images=images, meta=meta)
