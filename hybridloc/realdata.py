@@ -448,7 +448,9 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
     an image rendered from the map at its ground-truth pose by the simulator's renderer
     (:class:`hybridloc.sim.camera.Renderer`, appearance generated from the map, a new random lighting
     every ``lighting_every`` frames and pixel noise, all from ``render_seed``): the real scans and
-    odometry with synthetic images, for the fusion mode on real data. Returns the :class:`~hybridloc.formats.sequence.Dataset`.
+    odometry with synthetic images, for the fusion mode on real data.
+
+    Returns the :class:`~hybridloc.formats.sequence.Dataset`.
     """
     from pathlib import Path
 
