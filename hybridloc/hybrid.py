@@ -264,6 +264,10 @@ class HybridLocalizer:
         pred = None
         if self.predictor is not None and self.n_steps % p.network_every == 0:
             pred = self._predict(img, scan, flags)
+            if pred is not None and not (np.all(np.isfinite(pred.pose)) and math.isfinite(pred.u_p)
+                                         and math.isfinite(pred.u_q) and math.isfinite(pred.heading_var_rad2)):
+                flags.append("bad_network_output")  # a non-finite pose or uncertainty: dropped this step
+                pred = None
         accepted = False
         if pred is not None:
             accepted = True if (not p.use_gate or self.gate is None) else bool(self.gate.accept(pred))
