@@ -208,3 +208,53 @@ def test_dropped_and_black_frames_do_not_stop_tracking(room_grid, fusion_predict
         else:
             assert est.network_pose is not None
     assert np.hypot(*(est.pose[:2] - pose[:2])) < 0.3, (est.pose, pose)
+
+
+class FaultyNetwork:
+    """The real tiny predictor whose outputs are overwritten with hostile values (fault injection of the
+    network output: what a diverged or corrupted model could give)."""
+
+    def __init__(self, real, faults):
+        self.real, self.faults, self.k = real, faults, 0
+        self.mode, self.lidar, self.camera = real.mode, real.lidar, real.camera
+
+    def predict(self, img, ranges):
+        p = self.real.predict(img, ranges)
+        f = self.faults[self.k % len(self.faults)]
+        self.k += 1
+        for name, v in f.items():
+            if name == "pose":
+                p.pose = np.asarray(v, dtype=np.float64)
+            else:
+                setattr(p, name, v)
+        return p
+
+
+NET_FAULT = st.one_of(
+    st.just({}),
+    st.fixed_dictionaries({}, optional={
+        "u_p": st.sampled_from([np.nan, np.inf, -1.0, 0.0, 1e-30, 1e30]),
+        "u_q": st.sampled_from([np.nan, np.inf, -1.0, 0.0, 1e30]),
+        "heading_var_rad2": st.sampled_from([np.nan, np.inf, -1.0, 0.0, 1e30]),
+        "pose": st.sampled_from([[np.nan, 1.0, 0.0], [1e9, -1e9, 0.0], [4.0, 3.0, 1e6], [np.inf, 0, 0],
+                                 [-50.0, 3.0, 0.0]]),
+    }),
+)
+
+
+@settings(max_examples=examples(15))
+@given(faults=st.lists(NET_FAULT, min_size=1, max_size=4), n=st.integers(1, 6), seed=st.integers(0, 20))
+def test_step_with_hostile_network_outputs(room_grid, fusion_predictor, faults, n, seed):
+    """NaN / inf / negative uncertainties and NaN / off-map poses from the network: never a NaN estimate,
+    never an exception; a non-finite output is dropped and flagged."""
+    loc = make_loc(room_grid, FaultyNetwork(fusion_predictor, faults), None, seed, use_gate=False)
+    g = np.random.default_rng(seed)
+    pose = np.array([1.0, 0.6, 0.0])
+    for k in range(n):
+        pose = pose + [0.04, 0.0, 0.0]
+        f = faults[k % len(faults)]
+        est = loc.step(images_at(pose[None])[0], ranges_at(room_grid, pose[None], g)[0], pose - [1.0, 0.6, 0.0])
+        check_estimate(est, room_grid)
+        check_particles(loc.mcl)
+        finite = all(np.all(np.isfinite(v)) for k2, v in f.items() if k2 in ("pose", "u_p", "u_q", "heading_var_rad2"))
+        assert ("bad_network_output" in est.flags) == (not finite), (f, est.flags)
