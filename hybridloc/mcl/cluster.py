@@ -55,6 +55,8 @@ def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
     lo = cells.min(axis=0)
     c = cells - lo
     shape = tuple(int(v) for v in c.max(axis=0) + 1)
+    if math.prod(shape) > _DENSE_MAX_BINS:  # a sparse set spread far apart: a dense volume would not fit in memory
+        return _label_bins_sparse(cells, n_theta)
     vol = np.zeros(shape, dtype=bool)
     vol[c[:, 0], c[:, 1], c[:, 2]] = True
     lab, n = ndimage.label(vol, structure=np.ones((3, 3, 3), dtype=bool))
@@ -78,6 +80,38 @@ def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
             roots = np.array([find(x) for x in range(n + 1)])
             lab = roots[lab]
     return lab[c[:, 0], c[:, 1], c[:, 2]]
+
+
+def _label_bins_sparse(cells: np.ndarray, n_theta: int) -> np.ndarray:
+    """Same labels as :func:`_label_bins` (up to numbering) from a neighbour graph of the K occupied bins."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    c = cells - cells.min(axis=0)
+    ny = int(c[:, 1].max()) + 3
+
+    def key(x, y, t):
+        return ((x + 1) * ny + (y + 1)) * n_theta + t
+
+    k0 = key(c[:, 0], c[:, 1], cells[:, 2])
+    order = np.argsort(k0)
+    sk = k0[order]
+    rows, cols = [], []
+    for dx in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            for dt in (-1, 0, 1):
+                t = cells[:, 2] + dt
+                kq = key(c[:, 0] + dx, c[:, 1] + dy, t % n_theta)
+                pos = np.minimum(np.searchsorted(sk, kq), sk.shape[0] - 1)
+                hit = sk[pos] == kq
+                if dx or dy:  # as the dense labelling: across θ = ±π only the same (x, y) bin joins
+                    hit &= (t >= 0) & (t < n_theta)
+                rows.append(np.nonzero(hit)[0])
+                cols.append(order[pos[hit]])
+    r, q = np.concatenate(rows), np.concatenate(cols)
+    k = cells.shape[0]
+    _, lab = connected_components(coo_matrix((np.ones(r.shape[0]), (r, q)), shape=(k, k)), directed=False)
+    return lab + 1
 
 
 @nb.njit(cache=True)
