@@ -211,3 +211,44 @@ def test_long_random_run_keeps_invariants(room_grid, seed, n):
         est = mcl.update(odom, Scan.from_spec(r, LIDAR))
         check_particles(mcl)
         check_estimate(est)
+
+
+@settings(max_examples=examples(60))
+@given(n=st.integers(1, 60), spread=st.sampled_from([0.0, 1e-9, 0.01, 1.0, 1e3, 1e6]),
+       centre=st.sampled_from([(4.0, 3.0, math.pi), (4.0, 3.0, -math.pi + 1e-9), (0.0, 0.0, 0.0), (1e6, -1e6, 3.0)]),
+       wkind=st.sampled_from(["uniform", "one", "tiny", "zeros", "spiky"]), seed=st.integers(0, 100))
+def test_cluster_estimate_is_symmetric_psd_and_wrapped(n, spread, centre, wkind, seed):
+    """The heaviest-cluster estimate of degenerate sets (one pose repeated, headings straddling ±π, 1e6 m
+    coordinates, weights all zero or one hot) has a finite symmetric PSD covariance and a wrapped heading."""
+    from hybridloc.geometry import wrap_angle
+    from hybridloc.mcl import heaviest_cluster
+
+    g = np.random.default_rng(seed)
+    poses = np.asarray(centre) + g.normal(0, 1, (n, 3)) * [spread, spread, min(spread, 0.3)]
+    poses[:, 2] = wrap_angle(poses[:, 2])
+    w = {"uniform": np.ones(n), "one": np.eye(n)[0], "tiny": np.full(n, 1e-300), "zeros": np.zeros(n),
+         "spiky": g.random(n) ** 40}[wkind]
+    c = heaviest_cluster(poses, w)
+    from checks import check_cov, check_pose
+
+    check_pose(c.pose, "cluster pose")
+    check_cov(c.cov, "cluster cov")
+    assert 0.0 <= c.weight <= 1.0 + 1e-9
+
+
+@settings(max_examples=examples(40))
+@given(n=st.integers(1, 300), sigma=st.sampled_from([0.3, 1.0, 3.0]), seed=st.integers(0, 10_000))
+def test_sparse_cluster_labels_equal_dense_ones(n, sigma, seed):
+    """The sparse labelling (used when the occupied bins span more than 8 M bins, e.g. particles kilometres
+    apart, where the dense volume raised MemoryError) partitions the bins exactly like the dense one."""
+    from hybridloc.mcl import cluster as C
+
+    g = np.random.default_rng(seed)
+    poses = g.normal(0, sigma, (n, 3))
+    poses[:, 2] = np.angle(np.exp(3j * poses[:, 2]))
+    cells, _, _ = C._bins(poses, 0.5, math.radians(10), 36)
+    uniq = np.unique(cells, axis=0)
+    _, a = np.unique(C._label_bins(uniq, 36), return_inverse=True)
+    _, b = np.unique(C._label_bins_sparse(uniq, 36), return_inverse=True)
+    pairs = set(zip(a.ravel().tolist(), b.ravel().tolist()))
+    assert len(pairs) == len(set(a.ravel().tolist())) == len(set(b.ravel().tolist()))
