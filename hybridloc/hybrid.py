@@ -44,7 +44,7 @@ import numpy as np
 
 from hybridloc.config import load_params, read_yaml
 from hybridloc.errors import ConfigError, InputError
-from hybridloc.geometry import angle_diff, wrap_angle
+from hybridloc.geometry import angle_diff, compose, relative, wrap_angle
 from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer
 from hybridloc.sensors import LidarSpec, Scan
@@ -69,6 +69,8 @@ class HybridParams:
         net_outlier_eps: ε of the heavy-tailed network likelihood (1 - ε) N + ε U.
         net_cov_inflation: the network covariance is inflated by this (variance factor) in the update.
         inject_fraction: φ, share of particles drawn from the network distribution per accepted pose.
+        inject_rejected_fraction: the same for outputs the gate rejected (a proposal only: its density is
+            divided out, so it adds no evidence; 0 = rejected outputs are ignored entirely).
         kidnap_prior: ε_k, prior probability per step that the robot was moved (uniform floor of π).
         kde_bandwidth_m / kde_bandwidth_rad: kernel size of the predicted-prior density π.
         lost_fit: estimate suspect when its mean per-beam log-likelihood is below this.
@@ -76,6 +78,9 @@ class HybridParams:
         disagree_count: that many consecutive disagreeing accepted poses make the estimate suspect.
         switch_margin: a network hypothesis must beat the estimate's fit by this (per beam) to switch.
         switch_candidates: poses drawn around the network pose for the scan check.
+        switch_confirmations: consecutive frames on which the hypothesis (carried by odometry, refined
+            locally) must beat the estimate before the switch (more guards against one-frame look-alikes).
+        switch_pos_std_m / switch_yaw_std_rad: spread of the particles around a verified hypothesis.
         recovering_steps: status stays 'recovering' this many steps after a (re-)initialization,
             unless the particle spread is already below ``converged_std_m``.
         converged_std_m: position std under which the filter counts as converged.
@@ -92,6 +97,7 @@ class HybridParams:
     net_outlier_eps: float = 0.3
     net_cov_inflation: float = 4.0
     inject_fraction: float = 0.05
+    inject_rejected_fraction: float = 0.05
     kidnap_prior: float = 0.01
     kde_bandwidth_m: float = 0.3
     kde_bandwidth_rad: float = 0.2
@@ -100,6 +106,9 @@ class HybridParams:
     disagree_count: int = 3
     switch_margin: float = 0.3
     switch_candidates: int = 1000
+    switch_confirmations: int = 1
+    switch_pos_std_m: float = 0.15
+    switch_yaw_std_rad: float = 0.08
     recovering_steps: int = 16
     converged_std_m: float = 0.3
 
@@ -113,10 +122,12 @@ class HybridParams:
         need(self.init_inflation > 0, "init_inflation", "must be > 0")
         need(0 <= self.net_outlier_eps < 1, "net_outlier_eps", "must be in [0, 1)")
         need(0 <= self.inject_fraction < 1, "inject_fraction", "must be in [0, 1)")
+        need(0 <= self.inject_rejected_fraction < 1, "inject_rejected_fraction", "must be in [0, 1)")
         need(0 < self.kidnap_prior < 1, "kidnap_prior", "must be in (0, 1)")
         need(self.kde_bandwidth_m > 0 and self.kde_bandwidth_rad > 0, "kde_bandwidth_*", "must be > 0")
         need(self.disagree_count >= 1, "disagree_count", "must be >= 1")
         need(self.switch_candidates >= 1, "switch_candidates", "must be >= 1")
+        need(self.switch_confirmations >= 1, "switch_confirmations", "must be >= 1")
 
 
 @dataclass
@@ -191,6 +202,7 @@ class HybridLocalizer:
         self.n_steps = 0
         self._since_init = 0
         self._disagree = 0
+        self._pending = None  # (pose, odom, frames confirmed, why) of a network hypothesis under test
         self._free_area_m2 = float(grid.free_mask.sum()) * grid.resolution**2
         self._log_uniform = -math.log(max(self._free_area_m2, 1e-9) * 2.0 * math.pi)
         self.events: list[dict] = []
@@ -237,6 +249,7 @@ class HybridLocalizer:
         self.reason = reason
         self._since_init = 0
         self._disagree = 0
+        self._pending = None
         self.events.append({"step": self.n_steps, "reason": reason, "pose": pose.tolist()})
 
     def step(self, img, scan, odom, stamp: float | None = None) -> HybridEstimate:
@@ -285,12 +298,15 @@ class HybridLocalizer:
 
         net_cov = None
         proposal = measurement = None
-        if accepted:
+        if pred is not None:
             net_cov = prediction_covariance(pred, 1.0, 0.05, 0.02) * p.net_cov_inflation
-            if p.inject_fraction > 0:
-                def proposal(mcl=self.mcl, mean=pred.pose, cov=net_cov):
-                    self._inject(mean, cov)
-            if p.net_update:
+            # any network output may serve as a proposal (its density is divided out); only outputs the gate
+            # accepts count as evidence (the measurement update and the switch check)
+            phi = p.inject_fraction if accepted else p.inject_rejected_fraction
+            if phi > 0:
+                def proposal(mean=pred.pose, cov=net_cov, phi=phi):
+                    self._inject(mean, cov, phi)
+            if accepted and p.net_update:
                 def measurement(poses, mean=pred.pose, cov=net_cov):
                     return self._net_loglik(poses, mean, cov)
         t1 = time.perf_counter()
@@ -378,15 +394,14 @@ class HybridLocalizer:
         kde = log_kde_se2(np.ascontiguousarray(x), np.ascontiguousarray(ref), np.ascontiguousarray(w), h)
         return np.logaddexp(math.log1p(-p.kidnap_prior) + kde, math.log(p.kidnap_prior) + self._log_uniform)
 
-    def _inject(self, mean: np.ndarray, cov: np.ndarray) -> None:
+    def _inject(self, mean: np.ndarray, cov: np.ndarray, phi: float) -> None:
         """Mixture proposal: replace φ N particles with draws from N(mean, cov) and correct all weights."""
-        p = self.params
         n = self.mcl.n
-        m = max(1, int(round(p.inject_fraction * n)))
+        m = max(1, int(round(phi * n)))
         poses = self.mcl.poses
         logw = self.mcl.log_weights
         # the predicted prior π from a subsample of the predicted particles
-        k = min(n, 128)
+        k = min(n, 64)
         idx = self.rng.choice(n, size=k, replace=False) if n > k else np.arange(n)
         ref, ref_w = poses[idx].copy(), logw[idx].copy()
         new = self.rng.multivariate_normal(mean, cov, size=m)
@@ -398,17 +413,17 @@ class HybridLocalizer:
         # the correction matters only where q is not negligible next to π; elsewhere it is the constant
         # log(1 / (1 - φ)) up to the kidnap floor, so evaluate the KDE only near the network pose
         lq = _gauss_logpdf(all_poses, mean, cov)
-        near = lq > lq.max() - 25.0
+        near = lq > lq.max() - 12.0  # beyond, φ q < 1e-2 of the kidnap floor of π
         near[replace_idx] = True
-        corr = np.full(n, -math.log1p(-p.inject_fraction))
+        corr = np.full(n, -math.log1p(-phi))
         lpi = self._log_prior(all_poses[near], ref, ref_w)
-        mix = np.logaddexp(math.log1p(-p.inject_fraction) + lpi, math.log(p.inject_fraction) + lq[near])
+        mix = np.logaddexp(math.log1p(-phi) + lpi, math.log(phi) + lq[near])
         corr[near] = lpi - mix
         new_logw = logw.copy()
         new_logw[replace_idx] = np.logaddexp.reduce(logw) - math.log(n)  # fresh particles start at the mean weight
         new_logw = new_logw + corr
         new_logw[~inside] = -np.inf  # a pose inside a wall has zero prior
-        self.mcl.inject(all_poses, new_logw, replace=True)
+        self.mcl.propose(all_poses, new_logw)
 
     # ------------------------------------------------------------------ lost detection
     def _fit_at(self, poses: np.ndarray, scan: Scan) -> np.ndarray:
@@ -429,23 +444,9 @@ class HybridLocalizer:
             maha = float(math.sqrt(max(d @ np.linalg.solve(s, d), 0.0)))
             self._disagree = self._disagree + 1 if maha > p.disagree_mahalanobis else 0
         suspect = suspect_fit or self._disagree >= p.disagree_count
-        if suspect and accepted and scan is not None and scan.valid.any():
-            cand = self.rng.multivariate_normal(pred.pose, net_cov, size=p.switch_candidates)
-            cand[:, 2] = wrap_angle(cand[:, 2])
-            cand = cand[self.grid.is_free(cand[:, :2])]
-            if len(cand):
-                fits = self._fit_at(cand, scan)
-                best = int(np.argmax(fits))
-                cur = float(est.fit) if np.isfinite(est.fit) else -np.inf
-                if fits[best] > cur + p.switch_margin:
-                    why = "scan fit" if suspect_fit else f"{self._disagree} disagreeing network poses"
-                    # the candidate already explains the scan: spread tightly around it
-                    self.initialize(cand[best], np.diag([p.init_pos_std_floor_m**2, p.init_pos_std_floor_m**2,
-                                                         p.init_yaw_std_floor_rad**2]),
-                                    reason=f"reinit: {why}; network hypothesis fits the scan better "
-                                           f"({fits[best]:.2f} vs {cur:.2f} per beam)")
-                    return self.mcl.estimate()
-                flags.append("network_hypothesis_rejected")
+        switched = self._verify_hypothesis(est, pred, accepted, net_cov, scan, suspect, suspect_fit, flags)
+        if switched is not None:
+            return switched
         if self.status == "recovering":
             spread = math.sqrt(max(est.cov[0, 0] + est.cov[1, 1], 0.0))
             if not suspect and (self._since_init >= p.recovering_steps or spread < p.converged_std_m):
@@ -457,6 +458,49 @@ class HybridLocalizer:
         elif self.status == "tracking" and suspect:
             self.status = "lost"
         return est
+
+    def _verify_hypothesis(self, est, pred, accepted, net_cov, scan, suspect, suspect_fit, flags):
+        """The switch check: a network hypothesis must explain the scan better than the estimate on
+        ``switch_confirmations`` consecutive frames (carried along by odometry and refined locally each
+        frame) before the localizer re-initializes there. Returns the new Estimate if it switched."""
+        p = self.params
+        if scan is None or not scan.valid.any() or self._odom is None:
+            return None
+        cur = float(est.fit) if np.isfinite(est.fit) else -np.inf
+        if self._pending is not None:
+            pose, odom, hits, why = self._pending
+            moved = compose(pose, relative(odom, self._odom))
+            cloud = np.vstack([moved, moved + self.rng.normal(0.0, 1.0, (63, 3)) * [0.05, 0.05, 0.03]])
+            cloud[:, 2] = wrap_angle(cloud[:, 2])
+            fits = self._fit_at(cloud, scan)
+            b = int(np.argmax(fits))
+            if fits[b] > cur + p.switch_margin:
+                self._pending = (cloud[b], self._odom.copy(), hits + 1, why)
+            else:
+                self._pending = None
+                flags.append("network_hypothesis_rejected")
+        if self._pending is None and suspect and accepted:
+            cand = self.rng.multivariate_normal(pred.pose, net_cov, size=p.switch_candidates)
+            cand[:, 2] = wrap_angle(cand[:, 2])
+            cand = cand[self.grid.is_free(cand[:, :2])]
+            if len(cand):
+                fits = self._fit_at(cand, scan)
+                b = int(np.argmax(fits))
+                if fits[b] > cur + p.switch_margin:
+                    why = "scan fit" if suspect_fit else f"{self._disagree} disagreeing network poses"
+                    self._pending = (cand[b], self._odom.copy(), 1, why)
+                else:
+                    flags.append("network_hypothesis_rejected")
+        if self._pending is not None and self._pending[2] >= p.switch_confirmations:
+            pose, _, hits, why = self._pending
+            self._pending = None
+            fit = float(self._fit_at(pose[None], scan)[0])
+            # the hypothesis already explains the scan: spread tightly around it
+            self.initialize(pose, np.diag([p.switch_pos_std_m**2, p.switch_pos_std_m**2, p.switch_yaw_std_rad**2]),
+                            reason=f"reinit: {why}; network hypothesis fits the scan better on {hits} frames "
+                                   f"({fit:.2f} vs {cur:.2f} per beam)")
+            return self.mcl.estimate()
+        return None
 
     def _uninitialized_estimate(self, pred, accepted, flags, timings, stamp) -> HybridEstimate:
         x0, y0, x1, y1 = self.grid.bounds

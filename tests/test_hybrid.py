@@ -58,11 +58,11 @@ def test_mixture_proposal_divides_out_the_proposal(lab_map_path):
     shifts_corrected, shifts_naive = [], []
     for seed in range(5):
         loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=4000),
-                              HybridParams(inject_fraction=0.5, kidnap_prior=1e-6, kde_bandwidth_m=0.1,
+                              HybridParams(kidnap_prior=1e-6, kde_bandwidth_m=0.1,
                                            kde_bandwidth_rad=0.05), np.random.default_rng(seed))
         loc.mcl.init_gaussian(prior_mean, np.diag([0.2**2, 0.2**2, 0.05**2]))
         before = loc.mcl.poses.copy()
-        loc._inject(net_mean, np.diag([0.2**2, 0.2**2, 0.05**2]))
+        loc._inject(net_mean, np.diag([0.2**2, 0.2**2, 0.05**2]), 0.5)
         w = np.exp(loc.mcl.log_weights)
         shifts_corrected.append(np.sum(w * loc.mcl.poses[:, 0]) / w.sum() - prior_mean[0])
         # what a naive injection (equal weights, as als_ros) would give

@@ -6,7 +6,7 @@ Every method is built fresh for each run and answers ``step(ref, img, scan, odom
 
 Methods (issue 6):
 
-* ``mcl``          known start, no recovery (MCL tracking only).
+* ``mcl``          known start, no recovery (MCL tracking only; augmented injection and KLD forced off).
 * ``amcl``         augmented MCL (w_slow / w_fast uniform injection) with KLD sampling, known start;
                    from a cold start it starts uniform (global localization).
 * ``e2e``          the raw network pose each frame.
@@ -170,7 +170,9 @@ def make_method(name: str, grid, lidar, rng, *, cache: PredictionCache | None = 
     if name == "mcl":
         if start_pose is None and not cold:
             raise ConfigError("method 'mcl' needs a known start pose")
-        return _MCLMethod(grid, lidar, mcl_params, rng, start_pose, cold)
+        plain = dataclasses.replace(mcl_params, augmented=dataclasses.replace(mcl_params.augmented, enabled=False),
+                                    kld=dataclasses.replace(mcl_params.kld, enabled=False))
+        return _MCLMethod(grid, lidar, plain, rng, start_pose, cold)
     if name == "amcl":
         return _MCLMethod(grid, lidar, amcl_params or amcl_defaults(mcl_params), rng, start_pose,
                           cold or start_pose is None)

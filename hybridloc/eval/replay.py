@@ -98,9 +98,11 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
     steady = _not_kidnapped_mask(t, stream.kidnap_steps, budget_s)
     cold = first_correct_time(t, pos, yaw, hold_s)
     first_seg_end = stream.kidnap_steps[0] if stream.kidnap_steps else len(t)
+    # tracking error: the first segment (before any kidnap), once the method has converged (its first
+    # correct estimate held for hold_s); the same definition for every method
     seg = np.arange(len(t)) < first_seg_end
     if np.isfinite(cold):
-        seg &= t >= t[0] + cold
+        seg &= t >= t[0] + cold + hold_s
     n_steady = int(steady.sum())
     nfalse = false_reinits(run.reinit_steps, stream.kidnap_steps, t, budget_s)
     return {

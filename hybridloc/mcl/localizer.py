@@ -232,6 +232,26 @@ class MonteCarloLocalizer:
             poses = self.grid.sample_free_poses(n, self.rng, 0.0)
         self._set(poses, None, "init_uniform")
 
+    def propose(self, poses, log_weights) -> None:
+        """Replace the particle set by a proposal step's output (same count), keeping the filter state.
+
+        For mixture proposals (the hybrid localizer): unlike :meth:`inject`, nothing is reset — not the
+        w_slow / w_fast averages, not the update schedule, not ``Estimate.reason``. Poses (N, 3) must be
+        finite; they are clipped to the map bounds. Log-weights (N,) are normalized (NaN counts as -inf).
+        """
+        p = np.asarray(poses, dtype=np.float64)
+        lw = np.asarray(log_weights, dtype=np.float64)
+        if p.shape != (self.n, 3) or not np.all(np.isfinite(p)):
+            raise InputError(f"propose: poses must be a finite ({self.n}, 3) array, got shape {p.shape}")
+        if lw.shape != (self.n,):
+            raise InputError(f"propose: log_weights must have shape ({self.n},), got {lw.shape}")
+        p = p.copy()
+        np.clip(p[:, :2], self._lo, self._hi, out=p[:, :2])
+        p[:, 2] = wrap_angle(p[:, 2])
+        self._poses = p
+        self._log_w = np.where(np.isnan(lw), -np.inf, lw)
+        self._normalize()
+
     def inject(self, poses, log_weights=None, replace: bool = False) -> None:
         """Add particles (M, 3) with log-weights (M,), or replace the whole set with them.
 
