@@ -105,11 +105,14 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
         seg &= t >= t[0] + cold + hold_s
     n_steady = int(steady.sum())
     nfalse = false_reinits(run.reinit_steps, stream.kidnap_steps, t, budget_s)
+    init = np.array([s != "uninitialized" for s in run.status], dtype=bool)
     return {
         "method": run.method,
         "steps": len(t),
-        "position_error_m": error_stats(pos),
-        "orientation_error_deg": error_stats(yaw),
+        "uninitialized_steps": int((~init).sum()),
+        # error statistics over the steps with an estimate (an uninitialized localizer has none)
+        "position_error_m": error_stats(pos[init]),
+        "orientation_error_deg": error_stats(yaw[init]),
         "tracking_error_m": error_stats(pos[seg]),
         "kidnaps": len(ev),
         "recovered": int(sum(e.recovered for e in ev)),

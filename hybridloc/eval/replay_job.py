@@ -3,6 +3,7 @@
 Writes to ``out``:
 
 * ``estimate.tum``, ``groundtruth.tum`` — TUM trajectories (``t x y z qx qy qz qw``), readable by evo;
+  the estimate holds the steps after the first initialization (an uninitialized localizer has no pose);
 * ``metrics.json`` — see :func:`hybridloc.eval.replay.score_run` (keys documented in docs/metrics.md);
 * ``trajectory.png`` (map, ground truth, estimate, accepted / rejected network poses, kidnaps),
   ``errors.png`` (error and status over time), and ``particles.gif`` with ``animate=True``.
@@ -32,7 +33,8 @@ class ReplayReport:
     def summary_text(self) -> str:
         m = self.metrics
         pe, oe = m["position_error_m"], m["orientation_error_deg"]
-        lines = [f"method {m['method']}: {m['steps']} steps",
+        lines = [f"method {m['method']}: {m['steps']} steps ({m['uninitialized_steps']} before the first "
+                 f"initialization)" if m["uninitialized_steps"] else f"method {m['method']}: {m['steps']} steps",
                  f"  position error: mean {pe['mean']:.3f} m, median {pe['median']:.3f} m, max {pe['max']:.3f} m",
                  f"  heading error:  mean {oe['mean']:.2f} deg, median {oe['median']:.2f} deg"]
         if m["kidnaps"]:
@@ -140,7 +142,8 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
                     "kidnap_steps": stream.kidnap_steps, "seed": seed})
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    write_tum(out / "estimate.tum", stream.t, run.est)
+    has_est = np.array([s != "uninitialized" for s in run.status], dtype=bool)  # no estimate before init
+    write_tum(out / "estimate.tum", stream.t[has_est], run.est[has_est])
     write_tum(out / "groundtruth.tum", stream.t, stream.gt)
     write_json(out / "metrics.json", metrics)
     if figures:
