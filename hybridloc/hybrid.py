@@ -71,6 +71,8 @@ class HybridParams:
         inject_fraction: φ, share of particles drawn from the network distribution per accepted pose.
         inject_rejected_fraction: the same for outputs the gate rejected (a proposal only: its density is
             divided out, so it adds no evidence; 0 = rejected outputs are ignored entirely).
+        inject_when_agreeing: also inject while tracking when the network pose lies within
+            ``disagree_mahalanobis`` of the estimate (off: those particles would land in the cloud anyway).
         kidnap_prior: ε_k, prior probability per step that the robot was moved (uniform floor of π).
         kde_bandwidth_m / kde_bandwidth_rad: kernel size of the predicted-prior density π.
         lost_fit: estimate suspect when its mean per-beam log-likelihood is below this.
@@ -98,6 +100,7 @@ class HybridParams:
     net_cov_inflation: float = 4.0
     inject_fraction: float = 0.05
     inject_rejected_fraction: float = 0.05
+    inject_when_agreeing: bool = False
     kidnap_prior: float = 0.01
     kde_bandwidth_m: float = 0.3
     kde_bandwidth_rad: float = 0.2
@@ -203,6 +206,7 @@ class HybridLocalizer:
         self._since_init = 0
         self._disagree = 0
         self._pending = None  # (pose, odom, frames confirmed, why) of a network hypothesis under test
+        self._last_est: Estimate | None = None
         self._free_area_m2 = float(grid.free_mask.sum()) * grid.resolution**2
         self._log_uniform = -math.log(max(self._free_area_m2, 1e-9) * 2.0 * math.pi)
         self.events: list[dict] = []
@@ -303,6 +307,9 @@ class HybridLocalizer:
             # any network output may serve as a proposal (its density is divided out); only outputs the gate
             # accepts count as evidence (the measurement update and the switch check)
             phi = p.inject_fraction if accepted else p.inject_rejected_fraction
+            if phi > 0 and not p.inject_when_agreeing and self.status == "tracking" and self._last_est is not None \
+                    and self._mahalanobis(pred.pose, net_cov, self._last_est) <= p.disagree_mahalanobis:
+                phi = 0.0  # the hypothesis lies inside the tracked cloud: particles are already there
             if phi > 0:
                 def proposal(mean=pred.pose, cov=net_cov, phi=phi):
                     self._inject(mean, cov, phi)
@@ -322,6 +329,7 @@ class HybridLocalizer:
 
         t1 = time.perf_counter()
         est = self._lost_and_recovery(est, pred, accepted, net_cov, scan, flags)
+        self._last_est = est
         timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
         timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
         timings.update({f"filter.{k}": v for k, v in (est.timings_ms or {}).items()})
@@ -433,15 +441,20 @@ class HybridLocalizer:
         bw = lf.params.beam_weight if lf.params.beam_weight > 0 else 1.0
         return ll / (bw * max(k, 1))
 
+    @staticmethod
+    def _mahalanobis(pose, net_cov, est) -> float:
+        """Mahalanobis distance (3 dof) between a network pose and an estimate, both covariances summed."""
+        d = np.asarray(pose, dtype=np.float64) - est.pose
+        d[2] = angle_diff(pose[2], est.pose[2])
+        s = net_cov + est.cov + np.diag([1e-4, 1e-4, 1e-4])
+        return float(math.sqrt(max(d @ np.linalg.solve(s, d), 0.0)))
+
     def _lost_and_recovery(self, est: Estimate, pred, accepted: bool, net_cov, scan, flags) -> Estimate:
         p = self.params
         self._since_init += 1
         suspect_fit = scan is not None and np.isfinite(est.fit) and est.fit < p.lost_fit
         if accepted:
-            d = np.asarray(pred.pose) - est.pose
-            d[2] = angle_diff(pred.pose[2], est.pose[2])
-            s = net_cov + est.cov + np.diag([1e-4, 1e-4, 1e-4])
-            maha = float(math.sqrt(max(d @ np.linalg.solve(s, d), 0.0)))
+            maha = self._mahalanobis(pred.pose, net_cov, est)
             self._disagree = self._disagree + 1 if maha > p.disagree_mahalanobis else 0
         suspect = suspect_fit or self._disagree >= p.disagree_count
         switched = self._verify_hypothesis(est, pred, accepted, net_cov, scan, suspect, suspect_fit, flags)

@@ -165,8 +165,10 @@ def _figures(out: Path, grid, stream, run, net_poses, snaps) -> None:
     from hybridloc.io_utils import atomic_path
 
     w, h = grid.size_m
+    shown = run.est.copy()
+    shown[np.array([s == "uninitialized" for s in run.status], dtype=bool)] = np.nan  # no estimate yet
     fig, ax = plt.subplots(figsize=(9, max(4, 9 * h / max(w, 1e-9))))
-    plot_replay_trajectory(ax, grid, stream.gt, run.est, net_poses, run.accepted, stream.kidnap_steps,
+    plot_replay_trajectory(ax, grid, stream.gt, shown, net_poses, run.accepted, stream.kidnap_steps,
                            title=f"{run.method}: estimate vs ground truth")
     with atomic_path(out / "trajectory.png", ".png") as tmp:
         fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
