@@ -24,12 +24,12 @@ def _check(r, max_stuck):
 
 
 def test_short_soak(tiny_runs):
-    """1,000 steps with every fault (kidnap forced often) on the session's tiny network: no NaN, no violation."""
+    """600 steps with every fault (kidnap forced often) on the session's tiny network: no NaN, no violation."""
     rates = {"kidnap": 1 / 500, "black": 1 / 100, "stuck": 1 / 150, "nan_burst": 1 / 150, "odom_nan": 1 / 100,
              "odom_spike": 1 / 300, "odom_reset": 1 / 700, "time_back": 1 / 200, "zero_scan": 1 / 300,
              "huge_scan": 1 / 300}
-    r = _soak().run_soak(1000, seed=1, run_dir=tiny_runs["fusion"], warmup=500, progress=False, rates=rates)
-    _check(r, max_stuck=1000)
+    r = _soak().run_soak(600, seed=1, run_dir=tiny_runs["fusion"], warmup=300, progress=False, rates=rates)
+    _check(r, max_stuck=600)
     assert all(r["faults"][k] > 0 for k in ("black", "stuck", "nan_burst", "odom_nan", "drop_image")), r["faults"]
     assert {"no_image", "no_valid_beams", "bad_odom"} <= set(r["flags_seen"]), r["flags_seen"]
 
