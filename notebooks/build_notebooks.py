@@ -154,6 +154,8 @@ def build(name, cells):
     nb = nbf.v4.new_notebook()
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nb.cells = [nbf.v4.new_markdown_cell(src) if kind == "md" else nbf.v4.new_code_cell(src) for kind, src in cells]
+    for i, c in enumerate(nb.cells):
+        c.id = f"{Path(name).stem}-{i:02d}"  # deterministic ids: rebuilding leaves the files unchanged
     nbf.write(nb, HERE / name)
 
 
