@@ -42,7 +42,8 @@ class ReplayReport:
             lines.append(f"  kidnaps: {m['recovered']}/{m['kidnaps']} recovered"
                          + (f", median time to recover {np.median(ttr):.2f} s" if ttr else ""))
         lines.append(f"  re-initializations: {m['reinits']} ({m['false_reinits']} outside kidnap windows)")
-        lines.append(f"  step time: median {m['step_ms']['median']:.1f} ms, p95 {m['step_ms']['p95']:.1f} ms")
+        lines.append(f"  step time (network outputs precomputed in batches): median {m['step_ms']['median']:.1f} ms, "
+                     f"p95 {m['step_ms']['p95']:.1f} ms")
         return "\n".join(lines)
 
 
