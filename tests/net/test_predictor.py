@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 import torch
 import yaml
-from conftest import CAMERA, LIDAR, room_images, room_poses, room_ranges
+from netroom import CAMERA, LIDAR, room_images, room_poses, room_ranges
 
 from hybridloc.errors import CheckpointError, InputError
 from hybridloc.net import Prediction, Predictor

@@ -74,7 +74,7 @@ def test_gate_fit_keeps_the_stated_share():
 
 def test_rotation_augmentation_is_an_exact_rotation(room_arrays):
     """A circular shift of k beams equals the scan of the robot turned by k·Δ (analytic room)."""
-    from conftest import LIDAR, room_ranges
+    from netroom import LIDAR, room_ranges
 
     from hybridloc.net.data import rotate_batch, rotation_ok
 

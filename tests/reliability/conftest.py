@@ -23,6 +23,7 @@ from hypothesis import HealthCheck, settings
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import relworld  # noqa: E402
+from relworld import examples  # noqa: E402,F401  (tests import it from relworld)
 
 _COMMON = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture,
                                                       HealthCheck.data_too_large])
@@ -40,11 +41,6 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if "slow" in item.keywords and here in Path(str(item.fspath)).resolve().parents:
             item.add_marker(skip)
-
-
-def examples(n_ci: int) -> int:
-    """Per-test example budget: ``n_ci`` under the ci profile, 10x under slow."""
-    return n_ci * (10 if os.environ.get("HYPOTHESIS_PROFILE") == "slow" else 1)
 
 
 @pytest.fixture(scope="session")

@@ -7,6 +7,8 @@ function of the pose (so a tiny network can learn it in seconds). Everything is 
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from hybridloc.grid import OccupancyGrid
@@ -107,3 +109,8 @@ def loop_trajectory(n: int, dt: float = 0.125) -> np.ndarray:
     xy = wp[k] + f[:, None] * seg[k]
     th = np.arctan2(seg[k, 1], seg[k, 0])
     return np.column_stack([xy, th])
+
+
+def examples(n_ci: int) -> int:
+    """Per-test example budget: ``n_ci`` under the ci profile, 10x under slow."""
+    return n_ci * (10 if os.environ.get("HYPOTHESIS_PROFILE") == "slow" else 1)

@@ -4,10 +4,9 @@ import shutil
 from pathlib import Path
 
 import pytest
-from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from relworld import make_grid
+from relworld import examples, make_grid
 from test_file_fuzz import MUTATION, mutate
 
 from hybridloc.cli.main import main

@@ -10,10 +10,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from relworld import CAMERA, LIDAR, free_poses, images_at, make_grid, ranges_at
+from relworld import CAMERA, LIDAR, examples, free_poses, images_at, make_grid, ranges_at
 
 from hybridloc.errors import CheckpointError, ConfigError, HybridlocError, LogFormatError, MapError, SequenceError
 from hybridloc.formats.carmen import read_carmen

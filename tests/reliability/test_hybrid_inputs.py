@@ -6,11 +6,10 @@ import math
 import numpy as np
 import pytest
 from checks import HOSTILE_ODOM_VALUE, check_cov, check_estimate, check_particles, check_pose, hostile_ranges, outcome
-from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-from relworld import BEAMS, CAMERA, LIDAR, free_poses, images_at, ranges_at
+from relworld import BEAMS, CAMERA, LIDAR, examples, free_poses, images_at, ranges_at
 
 from hybridloc.errors import InputError
 from hybridloc.hybrid import HybridLocalizer, HybridParams, prediction_covariance

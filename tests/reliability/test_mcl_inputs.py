@@ -16,11 +16,10 @@ from checks import (
     hostile_ranges,
     outcome,
 )
-from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-from relworld import BEAMS, LIDAR, free_poses, ranges_at
+from relworld import BEAMS, LIDAR, examples, free_poses, ranges_at
 
 from hybridloc.errors import InputError
 from hybridloc.mcl import AugmentedParams, KLDParams, MCLParams, MonteCarloLocalizer

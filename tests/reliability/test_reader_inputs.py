@@ -7,10 +7,9 @@ import math
 import numpy as np
 import pytest
 import yaml
-from conftest import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from relworld import CAMERA, LIDAR, make_grid
+from relworld import CAMERA, LIDAR, examples, make_grid
 
 from hybridloc.errors import InputError, LogFormatError, MapError, SequenceError
 from hybridloc.formats.carmen import read_carmen
