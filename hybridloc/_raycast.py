@@ -14,6 +14,14 @@ import numpy as np
 
 
 @nb.njit(cache=True, inline="always")
+def _ray(gx, gy, angle, tmax, occ):
+    """One ray from cell-unit point (gx, gy) along ``angle``; non-finite input returns tmax."""
+    if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(angle)):
+        return tmax
+    return _cast(gx, gy, math.cos(angle), math.sin(angle), tmax, occ)
+
+
+@nb.njit(cache=True, inline="always")
 def _cast(gx, gy, dx, dy, tmax, occ):
     H, W = occ.shape
     # enter the map box [0, W] x [0, H] if the start is outside it
@@ -83,64 +91,36 @@ PARALLEL_MIN_RAYS = 20_000
 @nb.njit(cache=True)
 def cast_rays_serial(g, angles, tmax, occ):
     """Serial twin of :func:`cast_rays`."""
-    n = g.shape[0]
-    out = np.empty(n)
-    for i in range(n):
-        gx = g[i, 0]
-        gy = g[i, 1]
-        if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(angles[i])):
-            out[i] = tmax
-            continue
-        out[i] = _cast(gx, gy, math.cos(angles[i]), math.sin(angles[i]), tmax, occ)
+    out = np.empty(g.shape[0])
+    for i in range(g.shape[0]):
+        out[i] = _ray(g[i, 0], g[i, 1], angles[i], tmax, occ)
     return out
 
 
 @nb.njit(cache=True)
 def cast_fans_serial(g, theta, beams, tmax, occ):
     """Serial twin of :func:`cast_fans`."""
-    n = g.shape[0]
-    b = beams.shape[0]
-    out = np.empty((n, b))
-    for i in range(n):
-        gx = g[i, 0]
-        gy = g[i, 1]
-        for j in range(b):
-            a = theta[i] + beams[j]
-            if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(a)):
-                out[i, j] = tmax
-            else:
-                out[i, j] = _cast(gx, gy, math.cos(a), math.sin(a), tmax, occ)
+    out = np.empty((g.shape[0], beams.shape[0]))
+    for i in range(g.shape[0]):
+        for j in range(beams.shape[0]):
+            out[i, j] = _ray(g[i, 0], g[i, 1], theta[i] + beams[j], tmax, occ)
     return out
 
 
 @nb.njit(cache=True, parallel=True)
 def cast_rays(g, angles, tmax, occ):
     """Rays from cell-unit points g (R, 2) along angles (R,): ranges (R,) in cells."""
-    n = g.shape[0]
-    out = np.empty(n)
-    for i in nb.prange(n):
-        gx = g[i, 0]
-        gy = g[i, 1]
-        if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(angles[i])):
-            out[i] = tmax
-            continue
-        out[i] = _cast(gx, gy, math.cos(angles[i]), math.sin(angles[i]), tmax, occ)
+    out = np.empty(g.shape[0])
+    for i in nb.prange(g.shape[0]):
+        out[i] = _ray(g[i, 0], g[i, 1], angles[i], tmax, occ)
     return out
 
 
 @nb.njit(cache=True, parallel=True)
 def cast_fans(g, theta, beams, tmax, occ):
     """Beam fans: from points g (N, 2) with headings theta (N,) and beam angles (B,): (N, B)."""
-    n = g.shape[0]
-    b = beams.shape[0]
-    out = np.empty((n, b))
-    for i in nb.prange(n):
-        gx = g[i, 0]
-        gy = g[i, 1]
-        for j in range(b):
-            a = theta[i] + beams[j]
-            if not (math.isfinite(gx) and math.isfinite(gy) and math.isfinite(a)):
-                out[i, j] = tmax
-            else:
-                out[i, j] = _cast(gx, gy, math.cos(a), math.sin(a), tmax, occ)
+    out = np.empty((g.shape[0], beams.shape[0]))
+    for i in nb.prange(g.shape[0]):
+        for j in range(beams.shape[0]):
+            out[i, j] = _ray(g[i, 0], g[i, 1], theta[i] + beams[j], tmax, occ)
     return out
