@@ -10,27 +10,6 @@ import time
 
 import numpy as np
 
-from hybridloc.grid import OccupancyGrid
-
-
-def building_map(n: int = 1000, res: float = 0.05, seed: int = 0) -> OccupancyGrid:
-    """An n x n map of walls every ~5 m with doors, plus random clutter (a building-like load)."""
-    rng = np.random.default_rng(seed)
-    d = np.zeros((n, n), dtype=np.int16)
-    step = int(5.0 / res)
-    for k in range(0, n, step):
-        d[k:k + 2, :] = 100
-        d[:, k:k + 2] = 100
-    for k in range(step // 2, n, step):  # doors
-        for j in range(step // 2, n, step):
-            d[k - 15:k + 15, j - step // 2:j - step // 2 + 2] = 0
-            d[j - step // 2:j - step // 2 + 2, k - 15:k + 15] = 0
-    for _ in range(400):  # clutter
-        x, y = rng.integers(0, n - 10, 2)
-        d[y:y + rng.integers(2, 10), x:x + rng.integers(2, 10)] = 100
-    return OccupancyGrid(d, res)
-
-
 HELP = "ray casting rays/s and distance-field build time on a 1000 x 1000 map"
 
 
@@ -40,7 +19,9 @@ def add_arguments(ap) -> None:
 
 
 def run(a) -> int:
-    g = building_map()
+    from hybridloc.bench.mcl import building_grid
+
+    g = building_grid()
     rng = np.random.default_rng(1)
     t0 = time.perf_counter()
     g.distance_field()
