@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-DATA = Path("/work/shared/data/intel")
 REPO = Path(__file__).resolve().parents[1]
+DATA = REPO.parent / "shared" / "data" / "intel"  # ../shared beside the repository
 
 
 def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beams: int, sigma_hit: float,

@@ -21,7 +21,7 @@ from hybridloc.realdata import (
 )
 
 DATA = Path(__file__).resolve().parent / "data" / "intel"
-FULL = Path("/work/shared/data/intel")
+FULL = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "intel"  # ../shared beside the repo
 
 
 def test_match_scans(rng):

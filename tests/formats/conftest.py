@@ -3,7 +3,7 @@ from pathlib import Path
 import pytest
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "intel"
-FULL = Path("/work/shared/data/intel")
+FULL = Path(__file__).resolve().parents[3] / "shared" / "data" / "intel"  # ../shared beside the repo
 
 
 @pytest.fixture
