@@ -42,3 +42,4 @@ cluster:
   bin_xy_m: 0.5
   bin_theta_rad: 0.17453292519943295
   lost_fit: -2.5
+  lost_after: 3          # consecutive filter steps below lost_fit before the status says lost

@@ -69,7 +69,8 @@ class Estimate:
         pose: (3,) robot pose (m, m, rad), the mean of the heaviest cluster (zeros if uninitialized).
         cov: (3, 3) covariance of that cluster (m², m·rad, rad²), symmetric PSD; a huge diagonal if
             uninitialized.
-        status: 'uninitialized' | 'tracking' | 'lost' (fit below ``cluster.lost_fit``) |
+        status: 'uninitialized' | 'tracking' | 'lost' (fit below ``cluster.lost_fit`` on ``cluster.lost_after``
+            consecutive filter steps) |
             'recovering' (augmented MCL injecting with probability above ``augmented.recovering_p``, or
             the heaviest cluster holds < 50 % of the weight).
         n_particles: current particle count; ess: effective sample size 1 / Σ w² (before resampling).
@@ -140,6 +141,7 @@ class MonteCarloLocalizer:
         self._log_w_slow: float | None = None
         self._log_w_fast: float | None = None
         self._est: Estimate | None = None
+        self._low_fit = 0  # consecutive filter steps with the fit below cluster.lost_fit
 
     # ------------------------------------------------------------------ state
     @property
@@ -187,6 +189,7 @@ class MonteCarloLocalizer:
         self._reason = reason
         self._force = True
         self._est = None
+        self._low_fit = 0
         self._log_w_slow = self._log_w_fast = None
         self._ess = self.n_eff()
 
@@ -446,7 +449,8 @@ class MonteCarloLocalizer:
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
-        if self._fit < cp.lost_fit:
+        self._low_fit = self._low_fit + 1 if self._fit < cp.lost_fit else 0
+        if self._low_fit >= cp.lost_after:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:
             status = "recovering"

@@ -184,15 +184,20 @@ class ClusterParams:
 
     Attributes:
         bin_xy_m, bin_theta_rad: bin size of the cluster histogram (amcl's pf kd-tree uses 0.5 m, 10°).
-        lost_fit: status 'lost' when the estimate's mean per-beam log-likelihood is below this.
+        lost_fit: status 'lost' when the estimate's mean per-beam log-likelihood is below this ...
+        lost_after: ... on this many consecutive filter steps (hysteresis: one cluttered scan of a real
+            environment does not make a good track 'lost'; 1 = the first low fit).
     """
 
     bin_xy_m: float = 0.5
     bin_theta_rad: float = math.radians(10.0)
     lost_fit: float = -2.5
+    lost_after: int = 3
 
     def __post_init__(self):
         _check(self.bin_xy_m > 0 and self.bin_theta_rad > 0, "cluster.bin_*", "must be > 0")
+        _check(isinstance(self.lost_after, int) and self.lost_after >= 1, "cluster.lost_after",
+               f"must be an integer >= 1, got {self.lost_after!r}")
 
 
 @dataclass
