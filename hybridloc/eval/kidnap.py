@@ -152,6 +152,7 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
         err_after = [e["error_after_m"] for e in events if e["recovered"]]
         steady = sum(r["steady_steps"] for r in runs)
         nfalse = sum(r["false_reinits"] for r in runs)
+        nlate = sum(r.get("late_reinits", 0) for r in runs)
         track = [r["tracking_error_m"]["mean"] for r in runs if r["tracking_error_m"]["count"]]
         cold = [r.get("cold_start_s", float("nan")) for r in runs]
         step_med = [r["step_ms"]["median"] for r in runs]
@@ -163,6 +164,7 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
             "time_to_recover_p90_s": _pct(ttr, 90),
             "error_after_recovery_m": float(np.mean(err_after)) if err_after else float("nan"),
             "false_reinits": nfalse,
+            "late_reinits": nlate,
             "steady_steps": steady,
             "false_reinits_per_1000_steps": 1000.0 * nfalse / max(steady, 1),
             "tracking_error_mean_m": float(np.mean(track)) if track else float("nan"),

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridloc.eval.trajectory import error_stats, first_correct_time, pose_errors, recovery_events
+from hybridloc.eval.trajectory import error_stats, first_correct_time, good_mask, pose_errors, recovery_events
 
 __all__ = ["RunResult", "run_stream", "score_run", "false_reinits"]
 
@@ -69,8 +69,10 @@ def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
     return RunResult(name, est, status, reinit, reasons, acc, step_ms, timings)
 
 
-def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float) -> int:
-    """Re-initializations outside every [kidnap, kidnap + budget] window.
+def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float, good=None) -> int:
+    """Re-initializations that threw away a correct track: outside every [kidnap, kidnap + budget]
+    window and, when ``good`` (per-step bool: error within tolerance) is given, while the estimate just
+    before was correct. A late re-initialization that repairs a wrong estimate is not false.
 
     The first entry of ``reinit_steps`` is the initialization from the cold start (whenever it
     happened) and is never counted.
@@ -78,6 +80,8 @@ def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float) -> int:
     t = np.asarray(t)
     n = 0
     for r in list(reinit_steps)[1:]:
+        if good is not None and r > 0 and not good[r - 1]:
+            continue
         if not any(k <= r and t[r] - t[k] <= budget_s for k in kidnap_steps):
             n += 1
     return n
@@ -104,7 +108,9 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
     if np.isfinite(cold):
         seg &= t >= t[0] + cold + hold_s
     n_steady = int(steady.sum())
-    nfalse = false_reinits(run.reinit_steps, stream.kidnap_steps, t, budget_s)
+    good = good_mask(pos, yaw)
+    nfalse = false_reinits(run.reinit_steps, stream.kidnap_steps, t, budget_s, good)
+    nlate = false_reinits(run.reinit_steps, stream.kidnap_steps, t, budget_s) - nfalse
     init = np.array([s != "uninitialized" for s in run.status], dtype=bool)
     return {
         "method": run.method,
@@ -121,6 +127,7 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
         "reinits": len(run.reinit_steps),
         "reinit_reasons": run.reasons,
         "false_reinits": nfalse,
+        "late_reinits": nlate,
         "steady_steps": n_steady,
         "false_reinits_per_1000_steps": 1000.0 * nfalse / max(n_steady, 1),
         "network_accept_rate": float(run.accepted.mean()) if run.accepted is not None else None,

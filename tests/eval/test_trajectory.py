@@ -71,3 +71,7 @@ def test_first_correct_time_and_false_reinits():
     assert false_reinits([0, 20, 45], [40], t, budget_s=10) == 1
     assert false_reinits([3, 30], [40], t, budget_s=5) == 1  # the first (cold-start) init at 3 never counts
     assert false_reinits([13], [40], t, budget_s=5) == 0
+    good = np.ones(100, dtype=bool)
+    good[55:70] = False  # the estimate was wrong before the re-init at 70: a late repair, not a false one
+    assert false_reinits([0, 70, 90], [10], t, budget_s=2, good=good) == 1
+    assert false_reinits([0, 70, 90], [10], t, budget_s=2) == 2
