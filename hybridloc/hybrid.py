@@ -49,7 +49,8 @@ from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer
 from hybridloc.sensors import LidarSpec, Scan
 
-__all__ = ["HybridParams", "HybridLocalizer", "HybridEstimate", "prediction_covariance"]
+__all__ = ["HybridParams", "HybridLocalizer", "HybridEstimate", "prediction_covariance", "load_localization_config",
+           "read_localization_config"]
 
 STATUSES = ("uninitialized", "tracking", "lost", "recovering")
 
@@ -218,16 +219,11 @@ class HybridLocalizer:
         """Build from a map YAML, a trained run folder (or None: MCL only) and a config YAML.
 
         The config has two optional sections, ``mcl:`` (:class:`MCLParams`) and ``hybrid:``
-        (:class:`HybridParams`); ``overrides`` replace fields of ``hybrid``.
+        (:class:`HybridParams`); ``overrides`` replace fields of ``hybrid``. Without a config,
+        configs/hybrid/default.yaml is used (the same default as ``hybridloc replay`` and ``kidnap``).
         """
         grid = map_path if isinstance(map_path, OccupancyGrid) else load_map(map_path)
-        cfg = read_yaml(config) if config else {}
-        unknown = set(cfg) - {"mcl", "hybrid"}
-        if unknown:
-            raise ConfigError(f"{config}: unknown section(s) {sorted(unknown)}; expected 'mcl' and 'hybrid'")
-        where = str(config) if config else "config"
-        mcl_params = load_params(MCLParams, cfg.get("mcl") or {}, where=f"{where}: mcl")
-        params = load_params(HybridParams, cfg.get("hybrid") or {}, where=f"{where}: hybrid", **overrides)
+        mcl_params, params = load_localization_config(config, **overrides)
         predictor = gate = None
         lidar = None
         if run_dir is not None:
@@ -530,12 +526,28 @@ class HybridLocalizer:
         )
 
 
-def default_config_path() -> Path:
-    """configs/hybrid/default.yaml of the source tree (or the packaged copy)."""
-    here = Path(__file__).resolve().parent
-    for c in (here.parent / "configs" / "hybrid" / "default.yaml", here / "data" / "configs" / "hybrid.yaml"):
-        if c.is_file():
-            return c
-    raise ConfigError("configs/hybrid/default.yaml not found")
+def default_config_path() -> Path | None:
+    """configs/hybrid/default.yaml of the source tree, or None when it is not there."""
+    c = Path(__file__).resolve().parent.parent / "configs" / "hybrid" / "default.yaml"
+    return c if c.is_file() else None
 
 
+def read_localization_config(config=None) -> tuple[dict, dict, str]:
+    """The 'mcl:' and 'hybrid:' sections (plain dicts) of a config YAML, and its name for messages.
+
+    ``config=None`` reads configs/hybrid/default.yaml (empty sections if it is absent). Unknown
+    sections raise ConfigError naming the file.
+    """
+    config = config if config is not None else default_config_path()
+    cfg = read_yaml(config) if config else {}
+    unknown = set(cfg) - {"mcl", "hybrid"}
+    if unknown:
+        raise ConfigError(f"{config}: unknown section(s) {sorted(unknown)}; expected 'mcl' and 'hybrid'")
+    return dict(cfg.get("mcl") or {}), dict(cfg.get("hybrid") or {}), str(config) if config else "config"
+
+
+def load_localization_config(config=None, **hybrid_overrides) -> tuple[MCLParams, HybridParams]:
+    """(MCLParams, HybridParams) from a config YAML (see :func:`read_localization_config`)."""
+    mcl, hyb, where = read_localization_config(config)
+    return (load_params(MCLParams, mcl, where=f"{where}: mcl"),
+            load_params(HybridParams, hyb, where=f"{where}: hybrid", **hybrid_overrides))

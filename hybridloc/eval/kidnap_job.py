@@ -14,11 +14,11 @@ from hybridloc.errors import ConfigError
 
 
 def kidnap_job(args) -> str:
-    from hybridloc.config import read_yaml
     from hybridloc.eval.kidnap import KidnapConfig, config_dict, run_experiment, summarize, summary_markdown
     from hybridloc.eval.methods import NEEDS_NETWORK, PredictionCache
     from hybridloc.eval.replay import write_json
     from hybridloc.formats import Dataset
+    from hybridloc.hybrid import read_localization_config
 
     ds = Dataset(args.data)
     seqs = [s for s in ds.sequences(args.split) if s.gt is not None]
@@ -27,14 +27,10 @@ def kidnap_job(args) -> str:
     map_path = args.map or seqs[0].map_path
     if map_path is None:
         raise ConfigError(f"{args.data}: the sequences name no map; pass --map")
-    cfg_yaml = read_yaml(args.config) if args.config else {}
-    if not args.config:
-        default = Path(__file__).resolve().parents[2] / "configs" / "hybrid" / "default.yaml"
-        cfg_yaml = read_yaml(default) if default.is_file() else {}
+    mcl_cfg, hybrid_cfg, _ = read_localization_config(args.config)
     cfg = KidnapConfig(methods=tuple(args.methods), trials=args.trials, kidnaps_per_trial=args.kidnaps,
                        segment_s=args.segment_s, budget_s=args.budget_s, seed=args.seed,
-                       cold_start=not args.no_cold_start, mcl_config=cfg_yaml.get("mcl") or {},
-                       hybrid_config=cfg_yaml.get("hybrid") or {})
+                       cold_start=not args.no_cold_start, mcl_config=mcl_cfg, hybrid_config=hybrid_cfg)
     cache = None
     if set(cfg.methods) & NEEDS_NETWORK:
         if not args.model:
@@ -42,7 +38,7 @@ def kidnap_job(args) -> str:
         from hybridloc.net import Gate, Predictor
 
         pred = Predictor.load(args.model, mc_samples=args.mc_samples, seed=args.seed)
-        gate = Gate.load(args.model, percentile=int(cfg_yaml.get("hybrid", {}).get("gate_percentile", 70)))
+        gate = Gate.load(args.model, percentile=int(hybrid_cfg.get("gate_percentile", 70)))
         refs = np.array([(s, i) for s, seq in enumerate(seqs) for i in range(len(seq))])
         cache = PredictionCache.build(pred, gate, seqs, refs)
     results = run_experiment(cfg, map_path, seqs, cache, seqs[0].lidar, workers=args.workers, backend=args.backend)

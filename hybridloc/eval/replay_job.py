@@ -18,7 +18,7 @@ import numpy as np
 
 from hybridloc.errors import ConfigError, SequenceError
 
-__all__ = ["replay", "ReplayReport", "load_localization_config"]
+__all__ = ["replay", "ReplayReport"]
 
 
 @dataclass
@@ -47,24 +47,6 @@ class ReplayReport:
         return "\n".join(lines)
 
 
-def load_localization_config(config):
-    """(MCLParams, HybridParams) from a YAML with 'mcl:' and 'hybrid:' sections (defaults if None)."""
-    from hybridloc.config import load_params, read_yaml
-    from hybridloc.hybrid import HybridParams
-    from hybridloc.mcl import MCLParams
-
-    if config is None:
-        default = Path(__file__).resolve().parents[2] / "configs" / "hybrid" / "default.yaml"
-        config = default if default.is_file() else None
-    cfg = read_yaml(config) if config else {}
-    unknown = set(cfg) - {"mcl", "hybrid"}
-    if unknown:
-        raise ConfigError(f"{config}: unknown section(s) {sorted(unknown)}; expected 'mcl' and 'hybrid'")
-    where = str(config) if config else "config"
-    return (load_params(MCLParams, cfg.get("mcl") or {}, where=f"{where}: mcl"),
-            load_params(HybridParams, cfg.get("hybrid") or {}, where=f"{where}: hybrid"))
-
-
 def _siblings(seq):
     """Other sequences of the same dataset folder (for kidnaps into another sequence)."""
     from hybridloc.formats import is_sequence_dir, read_sequence
@@ -91,6 +73,7 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
     from hybridloc.formats import read_sequence
     from hybridloc.formats.tum import write_tum
     from hybridloc.grid import load_map
+    from hybridloc.hybrid import load_localization_config
 
     seq = read_sequence(sequence) if not hasattr(sequence, "ranges") else sequence
     if seq.gt is None:
