@@ -41,6 +41,27 @@ def log_likelihood_grid(distance_m: np.ndarray, z_hit: float, z_rand: float, sig
     return np.log(z_hit * gauss + z_rand / range_max_m).astype(np.float32)
 
 
+@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+def _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map):
+    """Σ_j llf at the beam endpoints of particle i: one sin/cos, then a rotate + gather + add per beam."""
+    H, W = llf.shape
+    fw = float(W)
+    fh = float(H)
+    c = math.cos(poses[i, 2])
+    s = math.sin(poses[i, 2])
+    gx = (poses[i, 0] - origin_x) * inv_res
+    gy = (poses[i, 1] - origin_y) * inv_res
+    acc = np.float32(0.0)
+    for j in range(bx.shape[0]):
+        ex = gx + (c * bx[j] - s * by[j])
+        ey = gy + (s * bx[j] + c * by[j])
+        if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
+            acc += llf[int(ey), int(ex)]  # int() truncates == floor for values >= 0
+        else:
+            acc += off_map
+    return acc
+
+
 @nb.njit(cache=True, parallel=True, fastmath=True, boundscheck=False)
 def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
     """Sum of per-beam log-likelihoods (N,) float64.
@@ -52,26 +73,9 @@ def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
         origin_x, origin_y: map origin (m); inv_res: 1 / resolution (cells per m).
         off_map: log-likelihood of an endpoint outside the map.
     """
-    n = poses.shape[0]
-    nb_ = bx.shape[0]
-    H, W = llf.shape
-    fw = float(W)
-    fh = float(H)
-    out = np.empty(n)
-    for i in nb.prange(n):
-        c = math.cos(poses[i, 2])
-        s = math.sin(poses[i, 2])
-        gx = (poses[i, 0] - origin_x) * inv_res
-        gy = (poses[i, 1] - origin_y) * inv_res
-        acc = np.float32(0.0)
-        for j in range(nb_):
-            ex = gx + (c * bx[j] - s * by[j])
-            ey = gy + (s * bx[j] + c * by[j])
-            if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
-                acc += llf[int(ey), int(ex)]  # int() truncates == floor for values >= 0
-            else:
-                acc += off_map
-        out[i] = acc
+    out = np.empty(poses.shape[0])
+    for i in nb.prange(poses.shape[0]):
+        out[i] = _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map)
     return out
 
 
@@ -83,26 +87,9 @@ def likelihood_field_numba_serial(poses, bx, by, llf, origin_x, origin_y, inv_re
     shared 2-core machine an OpenMP region costs about 15 ms whenever the cores are busy with other
     processes, while 2k particles × 60 beams take 0.3 ms on one thread (hybridloc bench mcl).
     """
-    n = poses.shape[0]
-    nb_ = bx.shape[0]
-    H, W = llf.shape
-    fw = float(W)
-    fh = float(H)
-    out = np.empty(n)
-    for i in range(n):
-        c = math.cos(poses[i, 2])
-        s = math.sin(poses[i, 2])
-        gx = (poses[i, 0] - origin_x) * inv_res
-        gy = (poses[i, 1] - origin_y) * inv_res
-        acc = np.float32(0.0)
-        for j in range(nb_):
-            ex = gx + (c * bx[j] - s * by[j])
-            ey = gy + (s * bx[j] + c * by[j])
-            if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
-                acc += llf[int(ey), int(ex)]
-            else:
-                acc += off_map
-        out[i] = acc
+    out = np.empty(poses.shape[0])
+    for i in range(poses.shape[0]):
+        out[i] = _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map)
     return out
 
 
