@@ -87,6 +87,14 @@ class HybridParams:
         recovering_steps: status stays 'recovering' this many steps after a (re-)initialization,
             unless the particle spread is already below ``converged_std_m``.
         converged_std_m: position std under which the filter counts as converged.
+        move_steps: for this many steps after each (re-)initialization, and after each step in which the
+            estimate jumped by more than ``move_jump_m`` from where odometry carried the previous one
+            (a recovery through injected particles), the filter also runs
+            :meth:`MonteCarloLocalizer.move` (resample-move on the scan), so the cloud climbs to the
+            scan's optimum instead of diffusing there by motion noise (0 = off).
+        move_jump_m: the jump that restarts those steps (m).
+        move_iterations: Metropolis–Hastings steps per particle in each of those steps.
+        move_pos_std_m / move_yaw_std_rad: their random-walk step sizes.
     """
 
     use_gate: bool = True
@@ -115,6 +123,11 @@ class HybridParams:
     switch_yaw_std_rad: float = 0.08
     recovering_steps: int = 16
     converged_std_m: float = 0.3
+    move_steps: int = 40
+    move_jump_m: float = 0.5
+    move_iterations: int = 2
+    move_pos_std_m: float = 0.05
+    move_yaw_std_rad: float = 0.02
 
     def __post_init__(self):
         def need(cond, name, msg):
@@ -132,6 +145,8 @@ class HybridParams:
         need(self.disagree_count >= 1, "disagree_count", "must be >= 1")
         need(self.switch_candidates >= 1, "switch_candidates", "must be >= 1")
         need(self.switch_confirmations >= 1, "switch_confirmations", "must be >= 1")
+        need(self.move_steps >= 0 and self.move_iterations >= 0, "move_steps / move_iterations", "must be >= 0")
+        need(self.move_pos_std_m > 0 and self.move_yaw_std_rad > 0, "move_*_std", "must be > 0")
 
 
 @dataclass
@@ -208,6 +223,8 @@ class HybridLocalizer:
         self._disagree = 0
         self._pending = None  # (pose, odom, frames confirmed, why) of a network hypothesis under test
         self._last_est: Estimate | None = None
+        self._last_est_odom: np.ndarray | None = None  # the odometry at _last_est
+        self._moves_left = 0
         self._free_area_m2 = float(grid.free_mask.sum()) * grid.resolution**2
         self._log_uniform = -math.log(max(self._free_area_m2, 1e-9) * 2.0 * math.pi)
         self.events: list[dict] = []
@@ -248,6 +265,7 @@ class HybridLocalizer:
         self.status = "recovering"
         self.reason = reason
         self._since_init = 0
+        self._moves_left = self.params.move_steps
         self._disagree = 0
         self._pending = None
         self.events.append({"step": self.n_steps, "reason": reason, "pose": pose.tolist()})
@@ -321,11 +339,20 @@ class HybridLocalizer:
             o = odom if odom is not None else self._odom
             est = self.mcl.update(o, scan, proposal=proposal, measurement=measurement) if o is not None \
                 else self.mcl.estimate()
+            if self._jumped(est, odom):
+                self._moves_left = p.move_steps
+            if self._moves_left > 0 and p.move_iterations > 0:
+                self._moves_left -= 1
+                t2 = time.perf_counter()
+                if self.mcl.move(p.move_iterations, p.move_pos_std_m, p.move_yaw_std_rad):
+                    est = self.mcl.estimate()
+                timings["move_ms"] = (time.perf_counter() - t2) * 1e3
         timings["filter_ms"] = (time.perf_counter() - t1) * 1e3
 
         t1 = time.perf_counter()
         est = self._lost_and_recovery(est, pred, accepted, net_cov, scan, flags)
         self._last_est = est
+        self._last_est_odom = None if odom is None else np.asarray(odom, dtype=np.float64).copy()
         timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
         timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
         timings.update({f"filter.{k}": v for k, v in (est.timings_ms or {}).items()})
@@ -436,6 +463,13 @@ class HybridLocalizer:
         ll, k = lf.log_likelihood(poses, scan, self.lidar.mount_pose)
         bw = lf.params.beam_weight if lf.params.beam_weight > 0 else 1.0
         return ll / (bw * max(k, 1))
+
+    def _jumped(self, est: Estimate, odom) -> bool:
+        """True when the estimate lies more than ``move_jump_m`` from the previous one carried by odometry."""
+        if self._last_est is None or self._last_est_odom is None or odom is None:
+            return False
+        carried = compose(self._last_est.pose, relative(self._last_est_odom, odom))
+        return math.hypot(est.pose[0] - carried[0], est.pose[1] - carried[1]) > self.params.move_jump_m
 
     @staticmethod
     def _mahalanobis(pose, net_cov, est) -> float:

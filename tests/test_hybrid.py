@@ -141,3 +141,29 @@ def test_kde_kernel_matches_numpy_reference(rng):
     d[..., 2] = angle_diff(x[:, None, 2], ref[None, :, 2]) / h[2]
     expect = np.logaddexp.reduce(lw[None] - 0.5 * (d**2).sum(-1), axis=1) - np.log(h).sum() - 1.5 * np.log(2 * np.pi)
     np.testing.assert_allclose(log_kde_se2(x, ref, lw, h), expect, rtol=1e-10)
+
+
+def test_resample_move_after_initialization_and_after_a_jump(lab_map_path):
+    """Initialized 0.3 m off the truth with a cloud too tight to contain it, the localizer with
+    resample-move steps is within 5 cm after 10 frames; with move_steps=0 it is still > 10 cm off.
+    A jump of the estimate (here: a teleport of the cloud) restarts the moves."""
+    grid = load_map(lab_map_path)
+    gt = _path(40)
+    scans = _scans_along(grid, gt)
+    errs = {}
+    for steps in (0, 40):
+        loc = _loc(grid, move_steps=steps)
+        loc.initialize(gt[0] + np.array([0.3, -0.2, 0.05]), np.diag([0.02**2, 0.02**2, 0.01**2]))
+        for k in range(1, 11):
+            e = loc.step(None, scans[k], gt[k])
+        errs[steps] = float(np.hypot(*(e.pose[:2] - gt[10, :2])))
+        assert ("move_ms" in e.timings_ms) == (steps > 0)
+    assert errs[40] < 0.05 and errs[0] > 0.1, errs  # measured 0.019 vs 0.134 m
+    loc = _loc(grid, move_steps=3)
+    loc.initialize(gt[0], np.diag([0.02**2, 0.02**2, 0.01**2]))
+    for k in range(1, 6):
+        e = loc.step(None, scans[k], gt[k])
+    assert "move_ms" not in e.timings_ms  # the three steps after the initialization are used up
+    loc.mcl.init_gaussian(gt[6] + np.array([1.0, 0.0, 0.0]), np.diag([0.02**2, 0.02**2, 0.01**2]))
+    e = loc.step(None, scans[6], gt[6])
+    assert "move_ms" in e.timings_ms  # the estimate jumped by 1 m: moves again

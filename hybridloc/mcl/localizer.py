@@ -379,6 +379,41 @@ class MonteCarloLocalizer:
         self._log_w = self._log_w + ll
         self._normalize()
 
+    def move(self, iterations: int = 2, pos_std_m: float = 0.05, yaw_std_rad: float = 0.02) -> int:
+        """Resample-move on the last scan (Gilks & Berzuini 2001): resample to equal weights, then
+        ``iterations`` random-walk Metropolis–Hastings steps per particle (Gaussian steps of
+        ``pos_std_m`` / ``yaw_std_rad``) whose target is the scan likelihood of the last
+        :meth:`correct` (beam_weight applied); proposals off free space are refused.
+
+        It lets a cloud that was spread around a rough hypothesis climb to the scan's optimum within
+        a few frames instead of diffusing there by motion noise. The target leaves out the motion
+        prior, so it is meant for the steps after a (re-)initialization, not for steady tracking.
+        Returns the number of accepted moves. Draws come from the localizer's generator.
+        """
+        lf_e = getattr(self, "_last_endpoints", None)
+        if not self.initialized or lf_e is None or lf_e[1].shape[0] == 0 or iterations < 1:
+            return 0
+        lf, e = lf_e
+        w = np.exp(self._log_w)
+        self._poses = np.ascontiguousarray(self._poses[RESAMPLERS[self.params.resampling.method](w, self.rng,
+                                                                                                 self.n)])
+        self._log_w = np.full(self.n, -math.log(self.n))
+        ll = lf.log_likelihood_endpoints(self._poses, e)
+        step = np.array([pos_std_m, pos_std_m, yaw_std_rad], dtype=np.float64)
+        accepted = 0
+        for _ in range(int(iterations)):
+            prop = self._poses + self.rng.standard_normal(self._poses.shape) * step
+            prop[:, 2] = wrap_angle(prop[:, 2])
+            ll_p = lf.log_likelihood_endpoints(prop, e)
+            ok = (np.log(self.rng.random(self.n)) < ll_p - ll) & self.grid.is_free(prop[:, :2])
+            self._poses[ok] = prop[ok]
+            ll[ok] = ll_p[ok]
+            accepted += int(ok.sum())
+        self._ess = float(self.n)
+        self._flag("moved")
+        self._refresh_estimate(count_fit=False)
+        return accepted
+
     def _normalize(self) -> None:
         self._log_w, total = normalize_log_weights(self._log_w)
         if total == -np.inf and self.n:
@@ -445,11 +480,16 @@ class MonteCarloLocalizer:
             self._injected = 0
 
     # ------------------------------------------------------------------ estimate
-    def _refresh_estimate(self) -> None:
+    def _refresh_estimate(self, count_fit: bool = True) -> None:
+        """Recompute the Estimate; ``count_fit=False`` (a second refresh in the same step) does not count
+        a low fit towards ``cluster.lost_after`` again."""
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
-        self._low_fit = self._low_fit + 1 if self._fit < cp.lost_fit else 0
+        if self._fit >= cp.lost_fit:
+            self._low_fit = 0
+        elif count_fit:
+            self._low_fit += 1
         if self._low_fit >= cp.lost_after:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:

@@ -322,3 +322,37 @@ def test_non_numeric_inputs_are_input_errors(tracking_loc):
                  lambda: loc.reweight(["a"] * loc.n), lambda: loc.update(["x", 0, 0], scan(np.ones(360), 30))):
         with pytest.raises(InputError):
             call()
+
+
+def test_resample_move_climbs_to_the_scan_optimum(run_data):
+    """A cloud parked 0.3 m / 0.1 rad off the truth (too tight to contain it) stays off under plain
+    updates on one scan, but 25 resample-move steps bring it within 3 cm (measured 0.014 m); moves never leave
+    free space and the same seed gives the same cloud."""
+    odom, ranges = run_data
+    i = 40
+    off = GT[i] + np.array([0.3, -0.2, 0.1])
+
+    def cloud(seed):
+        loc = MonteCarloLocalizer(GRID, MCLParams(n_particles=500), np.random.default_rng(seed), LIDAR)
+        loc.init_gaussian(off, np.diag([0.02**2, 0.02**2, 0.01**2]))
+        loc.update(odom[i], scan(ranges[i], i))
+        return loc
+
+    plain = cloud(0)
+    for _ in range(10):
+        plain.correct(scan(ranges[i], i))
+    e_plain = float(np.hypot(*(plain.estimate().pose[:2] - GT[i, :2])))
+    loc = cloud(0)
+    assert loc.move(0) == 0  # no iterations: nothing happens
+    acc = sum(loc.move(2, 0.05, 0.02) for _ in range(25))
+    e_move = float(np.hypot(*(loc.estimate().pose[:2] - GT[i, :2])))
+    assert e_plain > 0.25 and e_move < 0.03, (e_plain, e_move)
+    assert 0 < acc < 25 * 2 * 500
+    assert GRID.is_free(loc.poses[:, :2]).all()
+    assert np.allclose(np.exp(loc.log_weights), 1.0 / loc.n)
+    twin = cloud(0)
+    for _ in range(25):
+        twin.move(2, 0.05, 0.02)
+    assert np.array_equal(twin.poses, loc.poses)
+    fresh = MonteCarloLocalizer(GRID, MCLParams(n_particles=10), np.random.default_rng(0), LIDAR)
+    assert fresh.move(2) == 0  # uninitialized, no scan yet
