@@ -16,6 +16,14 @@
   blanked (it shows the old heading), so the network also learns to localize when the image carries
   no information (modality dropout). Without it the network must see every position at every
   heading and it memorizes the training trajectories.
+- Map-rendered samples (:func:`map_scan_batch`): scans ray-cast on the dataset's occupancy grid at
+  poses drawn uniformly over its free space, with a few person-sized occluders, and a blank image.
+  A pose regressor only interpolates between the poses it was trained on; the recorded trajectories
+  cover a small part of a building, so test frames a few metres off them are guessed. The map covers
+  all of it. Everything a robot owner needs is the map MCL uses anyway. The image of such a sample
+  is blank (mean grey), as for rotated samples. In the simulator the map is the world the LiDAR is
+  simulated in, so these scans are close to real ones; on a real SLAM map they are approximate (the
+  beam noise and dropped beams of :func:`augment_batch` are applied to them as to recorded scans).
 """
 
 from __future__ import annotations
@@ -29,7 +37,7 @@ from hybridloc.errors import InputError, SequenceError
 from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["PoseNormalizer", "FrameArrays", "resize_images", "image_tensor", "scan_tensor", "pose_targets",
-           "augment_batch", "rotate_batch", "rotation_ok", "load_split"]
+           "augment_batch", "rotate_batch", "rotation_ok", "map_scan_batch", "load_split"]
 
 _IMG_MEAN, _IMG_STD = 0.5, 0.25
 
@@ -167,12 +175,48 @@ def rotate_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, q: torch.T
     return images_f, ranges, q
 
 
+def map_scan_batch(grid, n: int, lidar: LidarSpec, rng: np.random.Generator, clearance_m: float = 0.2,
+                   max_people: int = 3, person_radius_m: float = 0.25) -> tuple[np.ndarray, np.ndarray]:
+    """``n`` map-rendered training samples: poses (n, 3) uniform over the free space of ``grid`` at least
+    ``clearance_m`` from obstacles (heading uniform), and their noise-free scans (n, B) float32 in m
+    (+inf = no return within range_max) ray-cast from the sensor pose (robot pose ⊕ mount_pose).
+
+    Each scan gets 0..``max_people`` circular occluders of radius ``person_radius_m`` at a random
+    bearing and a range uniform in [0.5 m, min(6 m, the wall behind)]: the beams they cover are
+    shortened to the circle's near side, like the people of the simulated and real logs.
+    """
+    from hybridloc.geometry import compose
+
+    poses = grid.sample_free_poses(int(n), rng, clearance_m=clearance_m)
+    sensor = compose(poses, np.asarray(lidar.mount_pose, dtype=np.float64))
+    ang = lidar.angles
+    r = grid.raycast_poses(sensor, ang, lidar.range_max_m)
+    r[r >= lidar.range_max_m] = np.inf
+    b = ang.shape[0]
+    inc = abs(float(lidar.angle_increment_rad))
+    for i in range(int(n)):
+        for _ in range(int(rng.integers(0, max_people + 1))) if max_people > 0 else ():
+            c = int(rng.integers(0, b))
+            behind = r[i, c] if np.isfinite(r[i, c]) else lidar.range_max_m
+            hi = min(6.0, behind - person_radius_m)
+            if hi <= 0.5:
+                continue
+            d = float(rng.uniform(0.5, hi))
+            half = np.arcsin(min(1.0, person_radius_m / d))
+            k = np.arange(-int(half / inc), int(half / inc) + 1)
+            idx = (c + k) % b
+            near = d * np.cos(k * inc) - np.sqrt(np.maximum(person_radius_m ** 2 - (d * np.sin(k * inc)) ** 2, 0.0))
+            r[i, idx] = np.minimum(r[i, idx], near)
+    return poses, r.astype(np.float32)
+
+
 @dataclass
 class FrameArrays:
     """All frames of a split in memory.
 
     images: (N, h, w, 3) uint8 resized, or None; ranges: (N, B) float32 (m); poses: (N, 3) ground truth;
-    seq: (N,) int index into ``names``; names: sequence names; lidar / camera: the sensors.
+    seq: (N,) int index into ``names``; names: sequence names; lidar / camera: the sensors;
+    map_path: the map YAML of the first sequence (None when the sequences name none).
     """
 
     images: np.ndarray | None
@@ -182,6 +226,7 @@ class FrameArrays:
     names: list
     lidar: LidarSpec
     camera: CameraSpec | None
+    map_path: object = None
 
     def __len__(self):
         return int(self.ranges.shape[0])
@@ -202,12 +247,12 @@ def load_split(dataset_path, split: str, mp, stride: int = 1, progress: bool = T
         raise SequenceError(f"{dataset_path}: split '{split}' has no sequences")
     need_img = mp.mode in ("fusion", "image")
     imgs, rngs, poses, seq_idx, names = [], [], [], [], []
-    lidar = camera = None
+    lidar = camera = map_path = None
     for k, s in enumerate(seqs):
         if s.gt is None:
             raise SequenceError(f"{dataset_path}/{s.name}: no ground-truth poses; cannot train or evaluate")
         if lidar is None:
-            lidar, camera = s.lidar, s.camera
+            lidar, camera, map_path = s.lidar, s.camera, s.map_path
         elif s.lidar.num_beams != lidar.num_beams:
             raise SequenceError(f"{dataset_path}/{s.name}: {s.lidar.num_beams} beams, other sequences have "
                                 f"{lidar.num_beams}")
@@ -221,4 +266,4 @@ def load_split(dataset_path, split: str, mp, stride: int = 1, progress: bool = T
         seq_idx.append(np.full(len(sel), k, dtype=np.int64))
         names.append(s.name)
     return FrameArrays(np.concatenate(imgs) if need_img else None, np.concatenate(rngs), np.concatenate(poses),
-                       np.concatenate(seq_idx), names, lidar, camera)
+                       np.concatenate(seq_idx), names, lidar, camera, map_path)

@@ -155,7 +155,8 @@ class ScanEncoder(nn.Module):
     """Circular 1-D CNN over the beams (the scan wraps around 360°), then mean, max and 32-sector pooling
     → token (N, D).
 
-    Input (N, 2, B): channel 0 = range / range_max with no-return beams set to 0, channel 1 = valid (0/1).
+    Input (N, 2, B): channel 0 = range / range_max with no-return beams set to 0, channel 1 = valid (0/1);
+    average-pooled over ``scan_pool`` beams first when that is > 1.
     """
 
     def __init__(self, mp: ModelParams):
@@ -165,6 +166,7 @@ class ScanEncoder(nn.Module):
             layers.append(_conv_bn(cin, c, mp.scan_kernel, 2, dims=1, circular=True))
             cin = c
         self.cnn = nn.Sequential(*layers)
+        self.scan_pool = int(mp.scan_pool)
         self.pool = nn.AdaptiveAvgPool1d(self.SECTORS)
         self.fc = nn.Linear(cin * (2 + self.SECTORS), mp.token_dim)
 
@@ -173,6 +175,8 @@ class ScanEncoder(nn.Module):
     SECTORS = 32
 
     def forward(self, scan):
+        if self.scan_pool > 1:
+            scan = F.avg_pool1d(scan, self.scan_pool, self.scan_pool)
         f = self.cnn(scan)
         return F.relu(self.fc(torch.cat([f.mean(-1), f.amax(-1), self.pool(f).flatten(1)], dim=1)))
 

@@ -30,6 +30,9 @@ class ModelParams:
         image_channels: channel widths of the small image CNN (ignored by resnet34).
         scan_channels: channel widths of the circular 1-D scan CNN (each layer halves the beam count).
         scan_kernel: kernel size of the scan convolutions (odd).
+        scan_pool: the scan is average-pooled over groups of this many beams before the CNN (both
+            channels: mean normalized range with no-returns as 0, share of valid beams); 1 = off. A
+            1150-beam scan costs the CNN most of its time; 4 (1.25° per input) keeps the geometry.
         token_dim: D, size of each modality token.
         attention_heads: heads of the fusion multi-head self-attention.
         dropout_p: MC-dropout probability on the attention output (the only dropout).
@@ -44,6 +47,7 @@ class ModelParams:
     image_channels: tuple = (16, 32, 64)
     scan_channels: tuple = (16, 32, 64, 64)
     scan_kernel: int = 5
+    scan_pool: int = 1
     token_dim: int = 128
     attention_heads: int = 4
     dropout_p: float = 0.2
@@ -61,6 +65,8 @@ class ModelParams:
         if self.token_dim % self.attention_heads:
             raise ConfigError(f"model.token_dim ({self.token_dim}) must be divisible by attention_heads "
                               f"({self.attention_heads})")
+        if isinstance(self.scan_pool, bool) or not isinstance(self.scan_pool, int) or self.scan_pool < 1:
+            raise ConfigError(f"model.scan_pool must be an integer >= 1, got {self.scan_pool!r}")
         if self.scan_kernel % 2 != 1:
             raise ConfigError(f"model.scan_kernel must be odd, got {self.scan_kernel}")
         if not self.log_var_min < self.log_var_max:
@@ -90,6 +96,11 @@ class TrainParams:
         rotate_share: share of training samples turned on the spot by a random angle (circular scan
             shift, target heading turned, image blanked in fusion mode); 0 = off. Needs a 360° LiDAR
             at the robot centre (else it is switched off with a warning); not used in image mode.
+        map_share: map-rendered samples added to each batch, as a share of batch_size (0 = off): scans
+            ray-cast on the training data's map at random free poses, blank image (see
+            ``hybridloc.net.data.map_scan_batch``). Needs the sequences to name their map.
+        map_clearance_m: the rendered poses keep at least this distance from obstacles (m).
+        map_max_people: up to this many person-sized occluders in each rendered scan.
         select_by: which epoch becomes best.pt: 'val_loss' (the paper's loss on validation, dropout off) or
             'val_aurc' (area under the validation risk–coverage curve of position error ranked by the
             aleatoric σ_p², in m: rewards accuracy and a useful ranking, what the gate needs).
@@ -109,6 +120,9 @@ class TrainParams:
     scan_noise_m: float = 0.02
     beam_drop_max: float = 0.1
     rotate_share: float = 0.0
+    map_share: float = 0.0
+    map_clearance_m: float = 0.2
+    map_max_people: int = 3
     select_by: str = "val_loss"
     num_threads: int = 2
     time_budget_min: float = 0.0
@@ -124,6 +138,10 @@ class TrainParams:
             raise ConfigError(f"train.select_by: expected 'val_loss' or 'val_aurc', got {self.select_by!r}")
         if not 0 <= self.rotate_share <= 1:
             raise ConfigError(f"train.rotate_share must be in [0, 1], got {self.rotate_share}")
+        if not 0 <= self.map_share <= 4:
+            raise ConfigError(f"train.map_share must be in [0, 4], got {self.map_share}")
+        if self.map_clearance_m < 0 or self.map_max_people < 0:
+            raise ConfigError("train.map_clearance_m and train.map_max_people must be >= 0")
         if self.frame_stride < 1:
             raise ConfigError("train.frame_stride must be >= 1")
 
@@ -145,9 +163,17 @@ def load_net_params(source=None, **overrides) -> NetParams:
 ARCH_VERSION = 2  # bump when the network code changes shape for the same ModelParams
 
 
+# fields added after ARCH_VERSION 2 with the default that keeps the old network: left out of the hash
+# at that default, so earlier checkpoints still load
+_LATER_FIELDS = {"scan_pool": 1}
+
+
 def params_hash(model: ModelParams) -> str:
     """Short hash of the architecture (ModelParams + ARCH_VERSION); a checkpoint loads only into the same hash."""
     d = dict(params_to_dict(model), arch_version=ARCH_VERSION)
+    for k, v in _LATER_FIELDS.items():
+        if d.get(k) == v:
+            d.pop(k)
     return hashlib.sha1(json.dumps(d, sort_keys=True).encode()).hexdigest()[:12]
 
 

@@ -38,6 +38,7 @@ from hybridloc.net.data import (
     augment_batch,
     image_tensor,
     load_split,
+    map_scan_batch,
     pose_targets,
     rotate_batch,
     rotation_ok,
@@ -116,11 +117,39 @@ def _write_log(out: Path, history: list[dict]) -> None:
     atomic_write_text(out / "train_log.csv", buf.getvalue())
 
 
+def _map_grid(tp, mp, train_arr: FrameArrays, grid):
+    """The occupancy grid of the map-rendered samples, or None when they are off."""
+    if tp.map_share <= 0 or mp.mode == "image":
+        return None
+    if grid is not None:
+        return grid
+    if train_arr.map_path is None:
+        raise InputError("train.map_share > 0 needs a map, but the training sequences name none "
+                         "(set train.map_share: 0 or give the sequences a map)")
+    from hybridloc.grid import load_map
+
+    return load_map(train_arr.map_path)
+
+
+def _map_samples(grid, n: int, train_arr: FrameArrays, norm: PoseNormalizer, tp, mode: str, img,
+                 gen: torch.Generator):
+    """n map-rendered samples (blank images) as tensors, seeded from ``gen``."""
+    r_np = np.random.default_rng(int(torch.randint(0, 2 ** 62, (1,), generator=gen)))
+    poses, ranges = map_scan_batch(grid, n, train_arr.lidar, r_np, tp.map_clearance_m, tp.map_max_people)
+    p, q = pose_targets(poses, norm)
+    im = None if mode == "scan" else torch.zeros((n, *img.shape[1:]), dtype=img.dtype)
+    return im, torch.from_numpy(ranges), p, q
+
+
 def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: NetParams, out,
                  seed: int = 0, resume: bool = False, progress: bool = True, fit_gate: bool = True,
-                 gate_mc_samples: int = 32) -> dict:
+                 gate_mc_samples: int = 32, grid=None) -> dict:
     """Train on in-memory arrays; writes the run folder ``out``. Returns a summary dict
-    (epochs_run, best_epoch, best_val_loss, seconds, history)."""
+    (epochs_run, best_epoch, best_val_loss, seconds, history).
+
+    ``grid`` (an OccupancyGrid) is the map of the map-rendered samples (``train.map_share``); when
+    None it is loaded from ``train_arr.map_path``.
+    """
     tp, mp = params.train, params.model
     world, rank = _dist()
     torch.set_num_threads(max(1, tp.num_threads))
@@ -168,6 +197,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     if rot_share > 0 and not rotation_ok(lid):
         log.warning("rotation augmentation off: the LiDAR does not cover 360 deg at the robot centre")
         rot_share = 0.0
+    grid = _map_grid(tp, mp, train_arr, grid)
+    n_map = int(round(tp.map_share * tp.batch_size)) if grid is not None else 0
     t_start = time.monotonic()
     n = len(train_arr)
     epoch = start_epoch - 1
@@ -188,10 +219,14 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             idx = np.sort(perm[b * tp.batch_size:(b + 1) * tp.batch_size]) if len(perm) >= tp.batch_size \
                 else np.sort(perm)
             img, rng, p, q = _batch(train_arr, idx, norm, mp.mode)
+            if n_map > 0:
+                m_img, m_rng, m_p, m_q = _map_samples(grid, n_map, train_arr, norm, tp, mp.mode, img, gen)
+                img = None if img is None else torch.cat([img, m_img])
+                rng, p, q = torch.cat([rng, m_rng]), torch.cat([p, m_p]), torch.cat([q, m_q])
             if rot_share > 0:
                 img, rng, q = rotate_batch(img, rng, q, rot_share, lid.angle_increment_rad, gen)
             img, rng = augment_batch(img, rng, tp, gen)
-            mask = model.dropout.sample_mask((len(idx), model.z_dim), gen)  # dropout from our generator
+            mask = model.dropout.sample_mask((rng.shape[0], model.z_dim), gen)  # dropout from our generator
             o = ddp(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m), mask)
             loss = heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q, use_variance=use_var)
             opt.zero_grad(set_to_none=True)

@@ -96,3 +96,58 @@ def test_rotation_augmentation_is_an_exact_rotation(room_arrays):
     from dataclasses import replace
 
     assert rotation_ok(LIDAR) and not rotation_ok(replace(LIDAR, mount_pose=(0.2, 0.0, 0.0)))
+
+
+def _room_grid(res=0.05):
+    """The synthetic room [0, 6] x [0, 4] as an occupancy grid: a one-cell wall just outside it."""
+    from netroom import ROOM
+
+    from hybridloc.grid import OccupancyGrid
+
+    w, h = int(round(ROOM[0] / res)) + 2, int(round(ROOM[1] / res)) + 2
+    d = np.zeros((h, w), dtype=np.int16)
+    d[0, :] = d[-1, :] = 100
+    d[:, 0] = d[:, -1] = 100
+    return OccupancyGrid(d, res, (-res, -res, 0.0))
+
+
+def test_map_rendered_scans_match_the_analytic_room():
+    """Rendered scans at the drawn poses equal the analytic box ranges within one cell; the poses are
+    in free space at the clearance; occluders only shorten beams; same seed, same batch."""
+    from netroom import LIDAR, ROOM, room_ranges
+
+    from hybridloc.net.data import map_scan_batch
+
+    grid = _room_grid()
+    poses, r = map_scan_batch(grid, 40, LIDAR, np.random.default_rng(1), clearance_m=0.5, max_people=0)
+    assert poses.shape == (40, 3) and r.shape == (40, LIDAR.num_beams) and r.dtype == np.float32
+    assert np.all((poses[:, 0] > 0.45) & (poses[:, 0] < ROOM[0] - 0.45))
+    assert np.all((poses[:, 1] > 0.45) & (poses[:, 1] < ROOM[1] - 0.45))
+    assert np.max(np.abs(r - room_ranges(poses))) <= 0.05 * 1.5
+    p2, r2 = map_scan_batch(grid, 40, LIDAR, np.random.default_rng(1), clearance_m=0.5, max_people=0)
+    assert np.array_equal(poses, p2) and np.array_equal(r, r2)
+    _, rp = map_scan_batch(grid, 40, LIDAR, np.random.default_rng(1), clearance_m=0.5, max_people=3)
+    assert np.all(rp <= r + 1e-6)  # people only shorten beams
+    short = rp < r - 0.05
+    assert short.any() and short.mean() < 0.2
+    assert np.all(rp[short] >= 0.5 - 0.25 - 1e-6)  # the near side of a person 0.5..6 m away
+
+
+def test_map_share_adds_rendered_samples(tiny_params, room_arrays, tmp_path):
+    """map_share needs a map; with one, training runs, is seeded, and differs from training without it."""
+    from hybridloc.errors import InputError
+
+    arr = room_arrays(16, images=False)
+    params = tiny_params("scan", epochs=1, map_share=1.0)
+    with pytest.raises(InputError, match="map_share"):
+        train_arrays(arr, arr, params, tmp_path / "x", seed=0, progress=False, fit_gate=False)
+    grid = _room_grid()
+    a = train_arrays(arr, arr, params, tmp_path / "a", seed=0, progress=False, fit_gate=False, grid=grid)
+    b = train_arrays(arr, arr, params, tmp_path / "b", seed=0, progress=False, fit_gate=False, grid=grid)
+    c = train_arrays(arr, arr, tiny_params("scan", epochs=1), tmp_path / "c", seed=0, progress=False,
+                     fit_gate=False)
+    assert a["history"][0]["train_loss"] == b["history"][0]["train_loss"]
+    assert a["history"][0]["train_loss"] != c["history"][0]["train_loss"]
+    f = train_arrays(room_arrays(16), None, tiny_params("fusion", epochs=1, map_share=0.5), tmp_path / "f",
+                     seed=0, progress=False, fit_gate=False, grid=grid)
+    assert np.isfinite(f["history"][0]["train_loss"])
