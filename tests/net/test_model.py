@@ -44,3 +44,24 @@ def test_log_variance_is_clamped():
 def test_bad_model_params(kw, match):
     with pytest.raises(ConfigError, match=match):
         ModelParams(**kw)
+
+
+def test_scan_pool_averages_groups_of_beams_and_keeps_old_hashes():
+    """scan_pool=k feeds the scan CNN the mean of each group of k beams (both channels); the default 1
+    leaves the architecture hash of earlier checkpoints unchanged."""
+    from hybridloc.net.params import params_hash
+
+    base = ModelParams(mode="scan", scan_channels=(4,), scan_kernel=3, token_dim=8, attention_heads=2)
+    pooled = dataclasses.replace(base, scan_pool=4)
+    assert params_hash(base) == params_hash(dataclasses.replace(base, scan_pool=1))
+    assert params_hash(pooled) != params_hash(base)
+    torch.manual_seed(0)
+    net = FusionLocNet(pooled).eval()
+    seen = {}
+    net.scan_encoder.cnn.register_forward_hook(lambda m, inp, out: seen.update(x=inp[0]))
+    scan = torch.arange(2 * 16, dtype=torch.float32).reshape(1, 2, 16)
+    net(None, scan)
+    expect = torch.tensor([[[1.5, 5.5, 9.5, 13.5], [17.5, 21.5, 25.5, 29.5]]])
+    assert torch.equal(seen["x"], expect)
+    with pytest.raises(ConfigError, match="scan_pool"):
+        ModelParams(scan_pool=0)
