@@ -81,6 +81,7 @@ class HybridParams:
         disagree_count: that many consecutive disagreeing accepted poses make the estimate suspect.
         switch_margin: a network hypothesis must beat the estimate's fit by this (per beam) to switch.
         switch_candidates: poses drawn around the network pose for the scan check.
+        switch_refine_rounds: coarse-to-fine rounds that refine the best candidates before the check.
         switch_confirmations: consecutive frames on which the hypothesis (carried by odometry, refined
             locally) must beat the estimate before the switch (more guards against one-frame look-alikes).
         switch_pos_std_m / switch_yaw_std_rad: spread of the particles around a verified hypothesis.
@@ -118,6 +119,7 @@ class HybridParams:
     disagree_count: int = 3
     switch_margin: float = 0.3
     switch_candidates: int = 1000
+    switch_refine_rounds: int = 2
     switch_confirmations: int = 1
     switch_pos_std_m: float = 0.15
     switch_yaw_std_rad: float = 0.08
@@ -144,6 +146,7 @@ class HybridParams:
         need(self.kde_bandwidth_m > 0 and self.kde_bandwidth_rad > 0, "kde_bandwidth_*", "must be > 0")
         need(self.disagree_count >= 1, "disagree_count", "must be >= 1")
         need(self.switch_candidates >= 1, "switch_candidates", "must be >= 1")
+        need(self.switch_refine_rounds >= 0, "switch_refine_rounds", "must be >= 0")
         need(self.switch_confirmations >= 1, "switch_confirmations", "must be >= 1")
         need(self.move_steps >= 0 and self.move_iterations >= 0, "move_steps / move_iterations", "must be >= 0")
         need(self.move_pos_std_m > 0 and self.move_yaw_std_rad > 0, "move_*_std", "must be > 0")
@@ -527,11 +530,10 @@ class HybridLocalizer:
             cand[:, 2] = wrap_angle(cand[:, 2])
             cand = cand[self.grid.is_free(cand[:, :2])]
             if len(cand):
-                fits = self._fit_at(cand, scan)
-                b = int(np.argmax(fits))
-                if fits[b] > cur + p.switch_margin:
+                best, best_fit = self._best_candidate(cand, scan)
+                if best_fit > cur + p.switch_margin:
                     why = "scan fit" if suspect_fit else f"{self._disagree} disagreeing network poses"
-                    self._pending = (cand[b], self._odom.copy(), 1, why)
+                    self._pending = (best, self._odom.copy(), 1, why)
                 else:
                     flags.append("network_hypothesis_rejected")
         if self._pending is not None and self._pending[2] >= p.switch_confirmations:
@@ -544,6 +546,26 @@ class HybridLocalizer:
                                    f"({fit:.2f} vs {cur:.2f} per beam)")
             return self.mcl.estimate()
         return None
+
+    def _best_candidate(self, cand: np.ndarray, scan: Scan) -> tuple[np.ndarray, float]:
+        """The best-fitting of candidate poses (N, 3), refined coarse to fine: each of
+        ``switch_refine_rounds`` rounds draws ``switch_candidates // 2`` poses around the 10 best so far
+        with the step halved (0.2 m / 0.1 rad first). Returns (pose (3,), mean per-beam fit)."""
+        p = self.params
+        fits = self._fit_at(cand, scan)
+        step = np.array([0.2, 0.2, 0.1])
+        for _ in range(p.switch_refine_rounds):
+            top = cand[np.argsort(fits)[-10:]]
+            m = max(p.switch_candidates // 2, 10)
+            new = top[self.rng.integers(0, len(top), m)] + self.rng.standard_normal((m, 3)) * step
+            new[:, 2] = wrap_angle(new[:, 2])
+            new = new[self.grid.is_free(new[:, :2])]
+            if len(new):
+                cand = np.vstack([top, new])
+                fits = np.concatenate([np.sort(fits)[-10:], self._fit_at(new, scan)])
+            step = step / 2
+        b = int(np.argmax(fits))
+        return cand[b], float(fits[b])
 
     def _uninitialized_estimate(self, pred, accepted, flags, timings, stamp) -> HybridEstimate:
         x0, y0, x1, y1 = self.grid.bounds

@@ -167,3 +167,26 @@ def test_resample_move_after_initialization_and_after_a_jump(lab_map_path):
     loc.mcl.init_gaussian(gt[6] + np.array([1.0, 0.0, 0.0]), np.diag([0.02**2, 0.02**2, 0.01**2]))
     e = loc.step(None, scans[6], gt[6])
     assert "move_ms" in e.timings_ms  # the estimate jumped by 1 m: moves again
+
+
+def test_switch_candidates_are_refined_coarse_to_fine(lab_map_path):
+    """Candidates drawn 0.3-0.6 m around the truth: the refined best lies within 15 cm of the truth and
+    fits the scan better than every raw candidate; without refinement rounds it is the raw best."""
+    grid = load_map(lab_map_path)
+    gt = _path(2)
+    scan = _scans_along(grid, gt)[0]
+    loc = _loc(grid, switch_candidates=200)
+    loc.initialize(gt[0], np.diag([0.01, 0.01, 0.005]))
+    loc.step(None, scan, gt[0])
+    rng = np.random.default_rng(3)
+    ang = rng.uniform(-np.pi, np.pi, 30)
+    rad = rng.uniform(0.3, 0.6, 30)
+    cand = gt[0] + np.column_stack([rad * np.cos(ang), rad * np.sin(ang), rng.normal(0, 0.05, 30)])
+    raw = loc._fit_at(cand, scan)
+    best, fit = loc._best_candidate(cand.copy(), scan)
+    assert fit > raw.max() and np.hypot(*(best[:2] - gt[0, :2])) < 0.15  # measured 0.63 vs 0.27, 0.11 m
+    loc0 = _loc(grid, switch_refine_rounds=0)
+    loc0.initialize(gt[0], np.diag([0.01, 0.01, 0.005]))
+    loc0.step(None, scan, gt[0])
+    b0, f0 = loc0._best_candidate(cand.copy(), scan)
+    assert f0 == pytest.approx(raw.max()) and np.array_equal(b0, cand[np.argmax(raw)])
