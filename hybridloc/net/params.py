@@ -98,7 +98,8 @@ class TrainParams:
             at the robot centre (else it is switched off with a warning); not used in image mode.
         map_share: map-rendered samples added to each batch, as a share of batch_size (0 = off): scans
             ray-cast on the training data's map at random free poses, blank image (see
-            ``hybridloc.net.data.map_scan_batch``). Needs the sequences to name their map.
+            ``hybridloc.net.data.map_scan_batch``). Uses the map the sequences name; without one they are
+            off (a warning says so).
         map_clearance_m: the rendered poses keep at least this distance from obstacles (m).
         map_max_people: up to this many person-sized occluders in each rendered scan.
         select_by: which epoch becomes best.pt: 'val_loss' (the paper's loss on validation, dropout off) or

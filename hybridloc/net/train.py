@@ -118,14 +118,16 @@ def _write_log(out: Path, history: list[dict]) -> None:
 
 
 def _map_grid(tp, mp, train_arr: FrameArrays, grid):
-    """The occupancy grid of the map-rendered samples, or None when they are off."""
+    """The occupancy grid of the map-rendered samples, or None when they are off (map_share 0, image mode, or
+    no map named by the sequences: then with a warning)."""
     if tp.map_share <= 0 or mp.mode == "image":
         return None
     if grid is not None:
         return grid
     if train_arr.map_path is None:
-        raise InputError("train.map_share > 0 needs a map, but the training sequences name none "
-                         "(set train.map_share: 0 or give the sequences a map)")
+        log.warning("train.map_share = %g but the training sequences name no map: map-rendered samples off",
+                    tp.map_share)
+        return None
     from hybridloc.grid import load_map
 
     return load_map(train_arr.map_path)

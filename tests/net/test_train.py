@@ -133,14 +133,14 @@ def test_map_rendered_scans_match_the_analytic_room():
     assert np.all(rp[short] >= 0.5 - 0.25 - 1e-6)  # the near side of a person 0.5..6 m away
 
 
-def test_map_share_adds_rendered_samples(tiny_params, room_arrays, tmp_path):
-    """map_share needs a map; with one, training runs, is seeded, and differs from training without it."""
-    from hybridloc.errors import InputError
-
+def test_map_share_adds_rendered_samples(tiny_params, room_arrays, tmp_path, caplog):
+    """Without a map, map_share falls back to off with a warning (same loss as map_share 0); with one,
+    training runs, is seeded, and differs from training without it."""
     arr = room_arrays(16, images=False)
     params = tiny_params("scan", epochs=1, map_share=1.0)
-    with pytest.raises(InputError, match="map_share"):
-        train_arrays(arr, arr, params, tmp_path / "x", seed=0, progress=False, fit_gate=False)
+    with caplog.at_level("WARNING", logger="hybridloc.net.train"):
+        x = train_arrays(arr, arr, params, tmp_path / "x", seed=0, progress=False, fit_gate=False)
+    assert "name no map" in caplog.text
     grid = _room_grid()
     a = train_arrays(arr, arr, params, tmp_path / "a", seed=0, progress=False, fit_gate=False, grid=grid)
     b = train_arrays(arr, arr, params, tmp_path / "b", seed=0, progress=False, fit_gate=False, grid=grid)
@@ -148,6 +148,7 @@ def test_map_share_adds_rendered_samples(tiny_params, room_arrays, tmp_path):
                      fit_gate=False)
     assert a["history"][0]["train_loss"] == b["history"][0]["train_loss"]
     assert a["history"][0]["train_loss"] != c["history"][0]["train_loss"]
+    assert x["history"][0]["train_loss"] == c["history"][0]["train_loss"]
     f = train_arrays(room_arrays(16), None, tiny_params("fusion", epochs=1, map_share=0.5), tmp_path / "f",
                      seed=0, progress=False, fit_gate=False, grid=grid)
     assert np.isfinite(f["history"][0]["train_loss"])
