@@ -531,6 +531,14 @@ class HybridLocalizer:
             cand = cand[self.grid.is_free(cand[:, :2])]
             if len(cand):
                 best, best_fit = self._best_candidate(cand, scan)
+                if best_fit > cur + p.switch_margin and p.switch_refine_rounds > 0:
+                    # compare like with like: the estimate refined the same way (a correct but slightly
+                    # offset estimate in clutter fits worse than a refined look-alike elsewhere)
+                    m = max(p.switch_candidates // 4, 10)
+                    near = est.pose + self.rng.standard_normal((m, 3)) * [0.1, 0.1, 0.05]
+                    near[:, 2] = wrap_angle(near[:, 2])
+                    near = np.vstack([est.pose, near[self.grid.is_free(near[:, :2])]])
+                    cur = max(cur, self._best_candidate(near, scan)[1])
                 if best_fit > cur + p.switch_margin:
                     why = "scan fit" if suspect_fit else f"{self._disagree} disagreeing network poses"
                     self._pending = (best, self._odom.copy(), 1, why)
