@@ -92,7 +92,10 @@ class HybridParams:
             estimate jumped by more than ``move_jump_m`` from where odometry carried the previous one
             (a recovery through injected particles), the filter also runs
             :meth:`MonteCarloLocalizer.move` (resample-move on the scan), so the cloud climbs to the
-            scan's optimum instead of diffusing there by motion noise (0 = off).
+            scan's optimum instead of diffusing there by motion noise (0 = off). Kept short (8 steps, 1 s
+            at 8 Hz): the move target is the scan likelihood alone, and over longer stretches it pulls a
+            converged cloud toward look-alike optima (restaurant kidnap trials 4 and 10: first-segment
+            error 0.150 / 0.159 m with 40 steps, 0.083 / 0.077 m with 8, 0.082 / 0.078 m for MCL).
         move_jump_m: the jump that restarts those steps (m).
         move_iterations: Metropolis–Hastings steps per particle in each of those steps.
         move_pos_std_m / move_yaw_std_rad: their random-walk step sizes.
@@ -125,7 +128,7 @@ class HybridParams:
     switch_yaw_std_rad: float = 0.08
     recovering_steps: int = 16
     converged_std_m: float = 0.3
-    move_steps: int = 40
+    move_steps: int = 8
     move_jump_m: float = 0.5
     move_iterations: int = 2
     move_pos_std_m: float = 0.05
