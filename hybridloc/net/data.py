@@ -182,31 +182,28 @@ def map_scan_batch(grid, n: int, lidar: LidarSpec, rng: np.random.Generator, cle
     (+inf = no return within range_max) ray-cast from the sensor pose (robot pose ⊕ mount_pose).
 
     Each scan gets 0..``max_people`` circular occluders of radius ``person_radius_m`` at a random
-    bearing and a range uniform in [0.5 m, min(6 m, the wall behind)]: the beams they cover are
-    shortened to the circle's near side, like the people of the simulated and real logs.
+    bearing and a range uniform in [0.5 m, min(6 m, the wall behind)], cast with the simulator's
+    people kernel (the beams they cross end on the circle), like the people of the simulated and
+    real logs.
     """
     from hybridloc.geometry import compose
+    from hybridloc.sim._kernels import people_ranges
 
     poses = grid.sample_free_poses(int(n), rng, clearance_m=clearance_m)
     sensor = compose(poses, np.asarray(lidar.mount_pose, dtype=np.float64))
-    ang = lidar.angles
+    ang = np.ascontiguousarray(lidar.angles, dtype=np.float64)
     r = grid.raycast_poses(sensor, ang, lidar.range_max_m)
     r[r >= lidar.range_max_m] = np.inf
-    b = ang.shape[0]
-    inc = abs(float(lidar.angle_increment_rad))
+    radius = np.array([person_radius_m])
     for i in range(int(n)):
-        for _ in range(int(rng.integers(0, max_people + 1))) if max_people > 0 else ():
-            c = int(rng.integers(0, b))
-            behind = r[i, c] if np.isfinite(r[i, c]) else lidar.range_max_m
-            hi = min(6.0, behind - person_radius_m)
+        for _ in range(int(rng.integers(0, max_people + 1))):
+            c = int(rng.integers(0, ang.shape[0]))
+            hi = min(6.0, (r[i, c] if np.isfinite(r[i, c]) else lidar.range_max_m) - person_radius_m)
             if hi <= 0.5:
                 continue
-            d = float(rng.uniform(0.5, hi))
-            half = np.arcsin(min(1.0, person_radius_m / d))
-            k = np.arange(-int(half / inc), int(half / inc) + 1)
-            idx = (c + k) % b
-            near = d * np.cos(k * inc) - np.sqrt(np.maximum(person_radius_m ** 2 - (d * np.sin(k * inc)) ** 2, 0.0))
-            r[i, idx] = np.minimum(r[i, idx], near)
+            d, a = float(rng.uniform(0.5, hi)), sensor[i, 2] + ang[c]
+            centre = np.array([[sensor[i, 0] + d * np.cos(a), sensor[i, 1] + d * np.sin(a)]])
+            people_ranges(float(sensor[i, 0]), float(sensor[i, 1]), float(sensor[i, 2]), ang, centre, radius, r[i])
     return poses, r.astype(np.float32)
 
 
