@@ -537,11 +537,9 @@ class HybridLocalizer:
                 if best_fit > cur + p.switch_margin and p.switch_refine_rounds > 0:
                     # compare like with like: the estimate refined the same way (a correct but slightly
                     # offset estimate in clutter fits worse than a refined look-alike elsewhere)
-                    m = max(p.switch_candidates // 4, 10)
-                    near = est.pose + self.rng.standard_normal((m, 3)) * [0.1, 0.1, 0.05]
-                    near[:, 2] = wrap_angle(near[:, 2])
-                    near = np.vstack([est.pose, near[self.grid.is_free(near[:, :2])]])
-                    cur = max(cur, self._best_candidate(near, scan)[1])
+                    near = self._jitter_free(np.tile(est.pose, (max(p.switch_candidates // 4, 10), 1)),
+                                             np.array([0.1, 0.1, 0.05]))
+                    cur = max(cur, self._best_candidate(np.vstack([est.pose, near]), scan)[1])
                 if best_fit > cur + p.switch_margin:
                     why = "scan fit" if suspect_fit else f"{self._disagree} disagreeing network poses"
                     self._pending = (best, self._odom.copy(), 1, why)
@@ -558,6 +556,12 @@ class HybridLocalizer:
             return self.mcl.estimate()
         return None
 
+    def _jitter_free(self, centres: np.ndarray, std: np.ndarray) -> np.ndarray:
+        """centres (M, 3) plus Gaussian noise of std (3,), heading wrapped; the draws in free space."""
+        x = centres + self.rng.standard_normal(centres.shape) * std
+        x[:, 2] = wrap_angle(x[:, 2])
+        return x[self.grid.is_free(x[:, :2])]
+
     def _best_candidate(self, cand: np.ndarray, scan: Scan) -> tuple[np.ndarray, float]:
         """The best-fitting of candidate poses (N, 3), refined coarse to fine: each of
         ``switch_refine_rounds`` rounds draws ``switch_candidates // 2`` poses around the 10 best so far
@@ -567,10 +571,7 @@ class HybridLocalizer:
         step = np.array([0.2, 0.2, 0.1])
         for _ in range(p.switch_refine_rounds):
             top = cand[np.argsort(fits)[-10:]]
-            m = max(p.switch_candidates // 2, 10)
-            new = top[self.rng.integers(0, len(top), m)] + self.rng.standard_normal((m, 3)) * step
-            new[:, 2] = wrap_angle(new[:, 2])
-            new = new[self.grid.is_free(new[:, :2])]
+            new = self._jitter_free(top[self.rng.integers(0, len(top), max(p.switch_candidates // 2, 10))], step)
             if len(new):
                 cand = np.vstack([top, new])
                 fits = np.concatenate([np.sort(fits)[-10:], self._fit_at(new, scan)])
