@@ -1,6 +1,7 @@
 """The synthetic room of the network tests: pose -> sensors is exact (ranges analytic, images encode the pose)."""
 
 import numpy as np
+from pose_images import pose_coded_images
 
 from hybridloc.sensors import CameraSpec, LidarSpec
 
@@ -23,16 +24,7 @@ def room_ranges(poses):
 
 def room_images(poses):
     """(N, 24, 32, 3) uint8 images whose colours encode the pose (a smooth function of x, y, θ)."""
-    n = poses.shape[0]
-    u = np.linspace(0, 1, CAMERA.width_px)[None, None, :]
-    v = np.linspace(0, 1, CAMERA.height_px)[None, :, None]
-    x, y, t = (poses[:, i][:, None, None] for i in range(3))
-    shape = (n, CAMERA.height_px, CAMERA.width_px)
-    r = np.broadcast_to(0.5 + 0.5 * np.sin(t + 3 * u) * (0.6 + 0.4 * v), shape)
-    g = np.broadcast_to(x / ROOM[0] * (0.5 + 0.5 * v), shape)
-    b = np.broadcast_to(y / ROOM[1] * (1 - 0.5 * u), shape)
-    return (np.stack([r, g, b], -1) * 255).clip(0, 255).astype(np.uint8).reshape(n, CAMERA.height_px,
-                                                                                CAMERA.width_px, 3)
+    return pose_coded_images(poses, CAMERA.width_px, CAMERA.height_px, ROOM)
 
 
 def room_poses(n, seed):

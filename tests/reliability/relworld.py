@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 
 import numpy as np
+from pose_images import pose_coded_images
 
 from hybridloc.grid import OccupancyGrid
 from hybridloc.sensors import CameraSpec, LidarSpec
@@ -47,16 +48,7 @@ def ranges_at(grid: OccupancyGrid, poses: np.ndarray, rng: np.random.Generator |
 
 def images_at(poses: np.ndarray) -> np.ndarray:
     """(N, 24, 32, 3) uint8 images whose colours encode the pose."""
-    poses = np.asarray(poses, dtype=np.float64)
-    n = poses.shape[0]
-    u = np.linspace(0, 1, CAMERA.width_px)[None, None, :]
-    v = np.linspace(0, 1, CAMERA.height_px)[None, :, None]
-    x, y, t = (poses[:, i][:, None, None] for i in range(3))
-    shape = (n, CAMERA.height_px, CAMERA.width_px)
-    r = np.broadcast_to(0.5 + 0.5 * np.sin(t + 3 * u) * (0.6 + 0.4 * v), shape)
-    g = np.broadcast_to(x / SIZE_M[0] * (0.5 + 0.5 * v), shape)
-    b = np.broadcast_to(y / SIZE_M[1] * (1 - 0.5 * u), shape)
-    return (np.stack([r, g, b], -1) * 255).clip(0, 255).astype(np.uint8)
+    return pose_coded_images(poses, CAMERA.width_px, CAMERA.height_px, SIZE_M)
 
 
 def free_poses(grid: OccupancyGrid, n: int, seed: int, clearance_m: float = 0.3) -> np.ndarray:

@@ -23,7 +23,7 @@ TRIALS = 3
 
 PRELUDE = textwrap.dedent(f"""
     import sys, time
-    sys.path.insert(0, {str(HERE)!r})
+    sys.path[:0] = [{str(HERE)!r}, {str(HERE.parent)!r}]  # relworld, and the shared pose_images
     import numpy as np
     import relworld
     out = sys.argv[1]
@@ -253,7 +253,7 @@ def test_first_write_killed_leaves_nothing(tmp_path):
 # ------------------------------------------------------------------ training: kill and resume
 TRAIN_CHILD = textwrap.dedent(f"""
     import sys
-    sys.path.insert(0, {str(HERE)!r})
+    sys.path[:0] = [{str(HERE)!r}, {str(HERE.parent)!r}]  # relworld, and the shared pose_images
     import relworld
     from hybridloc.net.train import train_arrays
     grid = relworld.make_grid()
