@@ -6,7 +6,9 @@ to ``maps/`` (``<name>.yaml`` + ``.pgm`` + ``.appearance.yaml``):
 * ``restaurant`` — a 25 × 18 m hall with tables, chairs, counters and pillars (like TheGardenParty);
 * ``office`` — 40 × 30 m of rooms, corridors, an open-plan area and clutter (like ETRI);
 * ``hotel`` — a 64 m corridor lined with 32 near-identical rooms and doors (like SusungHotel:
-  single scans are geometrically ambiguous).
+  single scans are geometrically ambiguous). Like a real hotel corridor, each wing of four rooms
+  has its own wall colour and each wall section between two doors its own picture, so the camera
+  can tell places apart that the LiDAR cannot.
 
 A world is a list of :class:`Element` s (axis-aligned boxes and circles, each with a height and a
 texture). The occupancy grid is their rasterization; the camera renderer uses an id raster
@@ -567,6 +569,7 @@ def _hotel(rng: np.random.Generator):
     b.add("obstacle", "box", (X0 + 2.2, Y1 - 0.8, X0 + 3.6, Y1 - 0.3), 0.45, "plain", (0.5, 0.2, 0.2),
           (0.3, 0.1, 0.1), 0.3)  # a sofa
     door_off = 0.5
+    corridor_walls = []
     open_rooms = {(side, k) for side in (0, 1) for k in range(n_rooms) if (k + side) % 3 == 0}
     for side in (0, 1):
         wall_y = yc0 if side == 0 else yc1
@@ -607,18 +610,49 @@ def _hotel(rng: np.random.Generator):
             wy = wall_y - sgn * 0.25
             b.add("wardrobe", "box", (rx0 + 2.4 + j(), min(wy, wy - sgn * 0.6), rx0 + 3.6, max(wy, wy - sgn * 0.6)),
                   2.0, "wood", (0.55, 0.4, 0.28), (0.4, 0.28, 0.2), 0.6)
-        b.wall_with_gaps(xr0, wall_y, X1 - 0.15, wall_y, gaps, corridor)
+        corridor_walls.append(b.wall_with_gaps(xr0, wall_y, X1 - 0.15, wall_y, gaps, corridor))
     # lobby/corridor partition: the lobby opens onto the corridor only
     b.wall_with_gaps(xr0, ys0, xr0, Y1, [(yc0 - 0.8, yc1 + 0.8)], corridor)
     # regularly spaced corridor fixtures (fire extinguisher cabinets) on the south wall
     for k in range(0, n_rooms, 2):
         fx = xr0 + k * room_w + 2.6
         b.add("fixture", "box", (fx, yc0, fx + 0.3, yc0 + 0.12), 1.2, "plain", (0.8, 0.1, 0.1), (0.5, 0.1, 0.1), 0.3)
+    _hotel_decor(b, corridor_walls, rng.spawn(1)[0])
     app = Appearance("hotel", 0, "elements", b.els,
                      {"color_a": [0.45, 0.15, 0.18], "color_b": [0.38, 0.12, 0.15], "tile_m": 1.0},
                      {"color": [0.93, 0.92, 0.88], "height_m": CEILING_M, "light_color": [1.0, 0.95, 0.85],
                       "light_period_m": 4.0})
     return X1 + m, Y1 + m, [(X0, Y0, X1, Y1)], app
+
+
+# wing paint (corridor wall colour) and poster hues of the hotel's corridor decor
+_HOTEL_WING_PAINT = ((0.88, 0.84, 0.74), (0.74, 0.82, 0.88), (0.78, 0.86, 0.74), (0.90, 0.78, 0.78))
+_HOTEL_POSTER_HUES = 8
+
+
+def _hotel_decor(b: _Builder, corridor_walls, rng: np.random.Generator) -> None:
+    """Paint the hotel corridor like a real one: each wing of four rooms has its own wall colour and
+    every wall section between two doors carries a framed picture of its own colour.
+
+    Only the look changes: the corridor wall elements keep their geometry, so the occupancy grid
+    (and with it the scan aliasing the hotel exists for) is exactly that of plain walls. The
+    camera, like a guest reading room numbers, can tell the rooms apart; the LiDAR cannot. ``rng``
+    is a child stream, so the geometry draws are the same as without the decor.
+    """
+    import colorsys
+    from dataclasses import replace
+
+    for side, segments in enumerate(corridor_walls):
+        # segments[0] is the short piece before the first door; segments[k + 1] follows door k
+        for k, e in enumerate(segments[1:]):
+            wing = k // 4
+            if k % _HOTEL_POSTER_HUES == 0:
+                hues = rng.permutation(_HOTEL_POSTER_HUES)
+            hue = (hues[k % _HOTEL_POSTER_HUES] + 0.5 * side) / _HOTEL_POSTER_HUES
+            poster = colorsys.hsv_to_rgb(hue % 1.0, 0.75, rng.uniform(0.55, 0.8))
+            length = abs(e.geom[2] - e.geom[0])
+            b.els[e.id - 1] = replace(e, texture="panels", color_a=b.jitter(_HOTEL_WING_PAINT[wing], 0.02),
+                                      color_b=tuple(float(c) for c in poster), scale_m=float(length))
 
 
 _GENERATORS = {"restaurant": _restaurant, "office": _office, "hotel": _hotel}

@@ -24,3 +24,25 @@ def test_hotel_is_ambiguous_restaurant_is_not():
     assert hotel["lookalike_share"] >= 0.5
     assert rest["lookalike_share"] == 0.0
     assert rest["median_best_other_m"] > 10 * rest["noise_level_m"]
+
+
+def test_hotel_camera_tells_aliased_places_apart():
+    """Two corridor poses 24 m apart (rooms k and k + 6, the period of open
+    doors and fixtures): the LiDAR sees the same scan,
+    the camera sees a different wing colour and picture (the corridor decor)."""
+    from hybridloc.sensors import CameraSpec, LidarSpec
+    from hybridloc.sim.camera import Lighting, Renderer
+    from hybridloc.sim.lidar import true_ranges
+
+    w = load_world("hotel")
+    spec = LidarSpec()
+    y_mid = 0.5 + 5.0 + 1.2  # corridor centre line
+    a, b = np.array([20.0, y_mid, np.pi / 2]), np.array([44.0, y_mid, np.pi / 2])
+    ra, rb = true_ranges(w.grid, a, spec), true_ranges(w.grid, b, spec)
+    assert scan_distance(ra, rb, spec.range_max_m) < 0.02  # aliased: within the 3 cm noise level
+    cam = Renderer(w, CameraSpec())
+    ia = cam.render(a, Lighting()).astype(float)
+    ib = cam.render(b, Lighting()).astype(float)
+    same = cam.render(a, Lighting()).astype(float)
+    assert np.abs(ia - same).max() == 0.0
+    assert np.abs(ia - ib).mean() > 10.0  # grey levels, 0-255
