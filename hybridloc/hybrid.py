@@ -73,7 +73,13 @@ class HybridParams:
         inject_rejected_fraction: the same for outputs the gate rejected (a proposal only: its density is
             divided out, so it adds no evidence; 0 = rejected outputs are ignored entirely).
         inject_when_agreeing: also inject while tracking when the network pose lies within
-            ``disagree_mahalanobis`` of the estimate (off: those particles would land in the cloud anyway).
+            ``disagree_mahalanobis`` of the estimate and within ``inject_agree_dist_m`` of it (off: those
+            particles would land in the cloud anyway).
+        inject_agree_dist_m: a network pose farther than this (m) from the estimate is injected even when
+            its Mahalanobis distance agrees: a broad network distribution (u_p of several m²) "agrees" with
+            a look-alike place metres away, and without injected particles near the network pose the filter
+            could never leave that place (office kidnaps: estimates parked 4.8 m off, fit 0.3 vs 0.62
+            per beam at the truth).
         kidnap_prior: ε_k, prior probability per step that the robot was moved (uniform floor of π).
         kde_bandwidth_m / kde_bandwidth_rad: kernel size of the predicted-prior density π.
         lost_fit: estimate suspect when its mean per-beam log-likelihood is below this.
@@ -114,6 +120,7 @@ class HybridParams:
     inject_fraction: float = 0.05
     inject_rejected_fraction: float = 0.05
     inject_when_agreeing: bool = False
+    inject_agree_dist_m: float = 1.0
     kidnap_prior: float = 0.01
     kde_bandwidth_m: float = 0.3
     kde_bandwidth_rad: float = 0.2
@@ -145,6 +152,7 @@ class HybridParams:
         need(0 <= self.net_outlier_eps < 1, "net_outlier_eps", "must be in [0, 1)")
         need(0 <= self.inject_fraction < 1, "inject_fraction", "must be in [0, 1)")
         need(0 <= self.inject_rejected_fraction < 1, "inject_rejected_fraction", "must be in [0, 1)")
+        need(self.inject_agree_dist_m >= 0, "inject_agree_dist_m", "must be >= 0")
         need(0 < self.kidnap_prior < 1, "kidnap_prior", "must be in (0, 1)")
         need(self.kde_bandwidth_m > 0 and self.kde_bandwidth_rad > 0, "kde_bandwidth_*", "must be > 0")
         need(self.disagree_count >= 1, "disagree_count", "must be >= 1")
@@ -328,7 +336,8 @@ class HybridLocalizer:
             # accepts count as evidence (the measurement update and the switch check)
             phi = p.inject_fraction if accepted else p.inject_rejected_fraction
             if phi > 0 and not p.inject_when_agreeing and self.status == "tracking" and self._last_est is not None \
-                    and self._mahalanobis(pred.pose, net_cov, self._last_est) <= p.disagree_mahalanobis:
+                    and self._mahalanobis(pred.pose, net_cov, self._last_est) <= p.disagree_mahalanobis \
+                    and math.dist(pred.pose[:2], self._last_est.pose[:2]) <= p.inject_agree_dist_m:
                 phi = 0.0  # the hypothesis lies inside the tracked cloud: particles are already there
             if phi > 0:
                 def proposal(mean=pred.pose, cov=net_cov, phi=phi):

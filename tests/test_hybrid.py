@@ -190,3 +190,46 @@ def test_switch_candidates_are_refined_coarse_to_fine(lab_map_path):
     loc0.step(None, scan, gt[0])
     b0, f0 = loc0._best_candidate(cand.copy(), scan)
     assert f0 == pytest.approx(raw.max()) and np.array_equal(b0, cand[np.argmax(raw)])
+
+
+def _corridor_with_alcoves():
+    """A 14 x 2 m corridor at 0.05 m with alcoves every 3 m along its north wall, and one extra alcove
+    at x = 1 m: poses 3 m apart see nearly the same scan, and near the west end the extra alcove
+    makes the true pose fit better than its look-alike."""
+    from hybridloc.grid import OccupancyGrid
+
+    res = 0.05
+    d = np.full((int(3.0 / res), int(14.0 / res)), 100, np.int16)
+    d[int(0.1 / res):int(2.0 / res), int(0.1 / res):int(13.9 / res)] = 0
+    for x0 in (1.0, 3.5, 6.5, 9.5, 12.5):
+        d[int(2.0 / res):int(2.6 / res), int(x0 / res):int((x0 + 0.6) / res)] = 0
+    return OccupancyGrid(d, res, (0.0, 0.0, 0.0))
+
+
+def test_broad_network_pose_metres_away_is_injected_even_when_mahalanobis_agrees():
+    """The estimate is parked on a look-alike 3 m east of the truth. The network pose lies at the truth
+    with u_p = 2 m2, so its Mahalanobis distance (about 1.5) "agrees" with the estimate. Injecting
+    particles from it anyway (``inject_agree_dist_m`` = 1 m) lets the filter find the truth in most
+    seeds; with the old rule (agreeing = no injection, ``inject_agree_dist_m`` = inf) it mostly stays
+    on look-alikes."""
+    from hybridloc.eval.methods import PredictionCache, _CachedGate, _CachedPredictor
+
+    grid = _corridor_with_alcoves()
+    gt = np.array([[2.0 + 0.02 * k, 1.0, 0.0] for k in range(100)])
+    scans = _scans_along(grid, gt)
+    preds = {(0, k): _pred(gt[k], u_p=2.0, u_q=0.05) for k in range(len(gt))}
+    cache = PredictionCache(preds, {key: True for key in preds}, "scan", LIDAR)
+    found = {}
+    for dist in (1.0, math.inf):
+        found[dist] = 0
+        for seed in range(1, 7):
+            cp = _CachedPredictor(cache)
+            loc = HybridLocalizer(grid, cp, _CachedGate(cache, cp), LIDAR, MCLParams(n_particles=1000),
+                                  HybridParams(inject_agree_dist_m=dist), np.random.default_rng(seed))
+            loc.initialize(gt[0] + np.array([3.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
+            assert loc._mahalanobis(gt[0], prediction_covariance(preds[(0, 0)]) * 4.0, loc.mcl.estimate()) < 4.0
+            for k in range(len(gt)):
+                cp.current = (0, k)
+                e = loc.step(None, scans[k], gt[k])
+            found[dist] += int(np.hypot(*(e.pose[:2] - gt[-1, :2])) < 0.1)
+    assert found[1.0] >= 5 and found[math.inf] <= 2, found  # measured 5 of 6 vs 2 of 6
