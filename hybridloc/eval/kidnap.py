@@ -172,11 +172,36 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
             "cold_start_found": int(sum(np.isfinite(c) for c in cold)),
             "step_ms_median": float(np.median(step_med)),
         }
+    if "mcl" in cfg.methods:
+        for name in cfg.methods:
+            summary[name].update(_tracking_vs_mcl(results, name))
     return summary
+
+
+def _tracking_vs_mcl(results: list[dict], name: str) -> dict:
+    """Tracking error against ``mcl`` on the same trials: the mean over the trials where both methods
+    converged in the first segment (``mcl`` is given its start; a method that starts cold and never
+    converges there has no tracking steps, and averaging it over other trials would compare different
+    stretches of road). ``tracking_ratio_vs_mcl`` = method mean / mcl mean on those trials."""
+    pairs = [(r["methods"][name]["tracking_error_m"]["mean"], r["methods"]["mcl"]["tracking_error_m"]["mean"])
+             for r in results
+             if r["methods"][name]["tracking_error_m"]["count"] and r["methods"]["mcl"]["tracking_error_m"]["count"]]
+    if not pairs:
+        return {"tracking_paired_trials": 0, "tracking_paired_m": float("nan"), "tracking_paired_mcl_m": float("nan"),
+                "tracking_ratio_vs_mcl": float("nan")}
+    a, b = (float(np.mean(v)) for v in zip(*pairs))
+    return {"tracking_paired_trials": len(pairs), "tracking_paired_m": a, "tracking_paired_mcl_m": b,
+            "tracking_ratio_vs_mcl": a / b if b > 0 else float("nan")}
 
 
 def _f(v, fmt="{:.2f}"):
     return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
+
+
+def _ratio(s: dict) -> str:
+    if not s.get("tracking_paired_trials"):
+        return "n/a"
+    return f"{s['tracking_ratio_vs_mcl']:.2f} ({s['tracking_paired_trials']} trials)"
 
 
 def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping recovery") -> str:
@@ -184,14 +209,14 @@ def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping 
              f"{cfg.trials} trials x {cfg.kidnaps_per_trial} kidnaps, budget {cfg.budget_s:g} s, recovered = "
              f"error < 0.5 m and 10 deg held {cfg.hold_s:g} s; seed {cfg.seed}.", "",
              "| method | recovered | rate | TTR median (s) | TTR p90 (s) | error after (m) | false reinit / 1k steps "
-             "| tracking error (m) | cold start median (s) | step median (ms) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| tracking error (m) | tracking / mcl, same trials | cold start median (s) | step median (ms) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, s in summary.items():
         lines.append(
             f"| {name} | {s['recovered']}/{s['kidnaps']} | {_f(100 * s['recovery_rate'], '{:.1f} %')} | "
             f"{_f(s['time_to_recover_median_s'])} | {_f(s['time_to_recover_p90_s'])} | "
             f"{_f(s['error_after_recovery_m'], '{:.3f}')} | {_f(s['false_reinits_per_1000_steps'], '{:.3f}')} | "
-            f"{_f(s['tracking_error_mean_m'], '{:.3f}')} | {_f(s['cold_start_median_s'])} "
+            f"{_f(s['tracking_error_mean_m'], '{:.3f}')} | {_ratio(s)} | {_f(s['cold_start_median_s'])} "
             f"({s['cold_start_found']} found) | {_f(s['step_ms_median'], '{:.1f}')} |")
     return "\n".join(lines) + "\n"
 
