@@ -30,7 +30,7 @@ elements:
   geom:
   - 0.5
   - 0.5
-  - 68.5
+  - 4.5
   - 0.65
   height_m: 2.6
   texture: plain
@@ -53,7 +53,7 @@ elements:
   geom:
   - 0.5
   - 12.75
-  - 68.5
+  - 4.5
   - 12.9
   height_m: 2.6
   texture: plain
@@ -2794,9 +2794,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8678
-  - 0.8297
-  - 0.744
+  - 0.7878
+  - 0.4897
+  - 0.404
   color_b:
   - 0.6739
   - 0.1685
@@ -2817,9 +2817,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8929
-  - 0.8275
-  - 0.7333
+  - 0.8129
+  - 0.4875
+  - 0.3933
   color_b:
   - 0.6952
   - 0.5648
@@ -2840,9 +2840,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8757
-  - 0.8555
-  - 0.7423
+  - 0.7957
+  - 0.5155
+  - 0.4023
   color_b:
   - 0.4625
   - 0.185
@@ -2863,9 +2863,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8975
-  - 0.8344
-  - 0.7572
+  - 0.8175
+  - 0.4944
+  - 0.4172
   color_b:
   - 0.1748
   - 0.3058
@@ -2886,9 +2886,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7273
-  - 0.8002
-  - 0.8879
+  - 0.4373
+  - 0.5802
+  - 0.8579
   color_b:
   - 0.1595
   - 0.638
@@ -2909,9 +2909,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7522
-  - 0.8261
-  - 0.8799
+  - 0.4622
+  - 0.6061
+  - 0.8499
   color_b:
   - 0.6751
   - 0.1688
@@ -2932,9 +2932,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7453
-  - 0.8373
-  - 0.8999
+  - 0.4553
+  - 0.6173
+  - 0.8699
   color_b:
   - 0.1805
   - 0.7218
@@ -2955,9 +2955,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7415
-  - 0.8237
-  - 0.8649
+  - 0.4515
+  - 0.6037
+  - 0.8349
   color_b:
   - 0.4191
   - 0.6706
@@ -2978,9 +2978,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7717
-  - 0.8708
-  - 0.751
+  - 0.4917
+  - 0.7608
+  - 0.511
   color_b:
   - 0.4471
   - 0.7153
@@ -3001,9 +3001,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7718
-  - 0.854
-  - 0.7577
+  - 0.4918
+  - 0.744
+  - 0.5177
   color_b:
   - 0.759
   - 0.6167
@@ -3024,9 +3024,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7662
-  - 0.8434
-  - 0.7317
+  - 0.4862
+  - 0.7334
+  - 0.4917
   color_b:
   - 0.1722
   - 0.3013
@@ -3047,9 +3047,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7718
-  - 0.8511
-  - 0.7216
+  - 0.4918
+  - 0.7411
+  - 0.4816
   color_b:
   - 0.1488
   - 0.5952
@@ -3070,9 +3070,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8823
-  - 0.7619
-  - 0.7832
+  - 0.8323
+  - 0.7319
+  - 0.4032
   color_b:
   - 0.3629
   - 0.1451
@@ -3093,9 +3093,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8815
-  - 0.7846
-  - 0.7701
+  - 0.8315
+  - 0.7546
+  - 0.3901
   color_b:
   - 0.1765
   - 0.7058
@@ -3116,9 +3116,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.9076
-  - 0.7959
-  - 0.7687
+  - 0.8576
+  - 0.7659
+  - 0.3887
   color_b:
   - 0.5882
   - 0.1471
@@ -3139,9 +3139,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.9065
-  - 0.7632
-  - 0.7724
+  - 0.8565
+  - 0.7332
+  - 0.3924
   color_b:
   - 0.5502
   - 0.1376
@@ -5784,9 +5784,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8864
-  - 0.8277
-  - 0.7346
+  - 0.8064
+  - 0.4877
+  - 0.3946
   color_b:
   - 0.2493
   - 0.1813
@@ -5807,9 +5807,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8875
-  - 0.8458
-  - 0.7425
+  - 0.8075
+  - 0.5058
+  - 0.4025
   color_b:
   - 0.1774
   - 0.7095
@@ -5830,9 +5830,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8761
-  - 0.8355
-  - 0.7404
+  - 0.7961
+  - 0.4955
+  - 0.4004
   color_b:
   - 0.7718
   - 0.193
@@ -5853,9 +5853,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8746
-  - 0.8336
-  - 0.7474
+  - 0.7946
+  - 0.4936
+  - 0.4074
   color_b:
   - 0.6456
   - 0.1781
@@ -5876,9 +5876,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7529
-  - 0.8071
-  - 0.8845
+  - 0.4629
+  - 0.5871
+  - 0.8545
   color_b:
   - 0.5757
   - 0.3059
@@ -5899,9 +5899,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7205
-  - 0.8073
-  - 0.877
+  - 0.4305
+  - 0.5873
+  - 0.847
   color_b:
   - 0.2364
   - 0.6879
@@ -5922,9 +5922,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7459
-  - 0.8014
-  - 0.8804
+  - 0.4559
+  - 0.5814
+  - 0.8504
   color_b:
   - 0.5815
   - 0.6416
@@ -5945,9 +5945,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7593
-  - 0.8193
-  - 0.861
+  - 0.4693
+  - 0.5993
+  - 0.831
   color_b:
   - 0.1784
   - 0.513
@@ -5968,9 +5968,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7895
-  - 0.8677
-  - 0.7507
+  - 0.5095
+  - 0.7577
+  - 0.5107
   color_b:
   - 0.575
   - 0.1438
@@ -5991,9 +5991,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7698
-  - 0.8783
-  - 0.7388
+  - 0.4898
+  - 0.7683
+  - 0.4988
   color_b:
   - 0.1845
   - 0.5304
@@ -6014,9 +6014,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.766
-  - 0.8579
-  - 0.7531
+  - 0.486
+  - 0.7479
+  - 0.5131
   color_b:
   - 0.2643
   - 0.1923
@@ -6037,9 +6037,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.7956
-  - 0.8567
-  - 0.7541
+  - 0.5156
+  - 0.7467
+  - 0.5141
   color_b:
   - 0.706
   - 0.1948
@@ -6060,9 +6060,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8894
-  - 0.7763
-  - 0.7818
+  - 0.8394
+  - 0.7463
+  - 0.4018
   color_b:
   - 0.2432
   - 0.7075
@@ -6083,9 +6083,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.9199
-  - 0.7773
-  - 0.7683
+  - 0.8699
+  - 0.7473
+  - 0.3883
   color_b:
   - 0.1398
   - 0.5593
@@ -6106,9 +6106,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.9057
-  - 0.7817
-  - 0.7821
+  - 0.8557
+  - 0.7517
+  - 0.4021
   color_b:
   - 0.6787
   - 0.7489
@@ -6129,9 +6129,9 @@ elements:
   height_m: 2.6
   texture: panels
   color_a:
-  - 0.8869
-  - 0.7696
-  - 0.7682
+  - 0.8369
+  - 0.7396
+  - 0.3882
   color_b:
   - 0.7719
   - 0.41
@@ -6371,3 +6371,739 @@ elements:
   - 0.88
   - 0.11
   - 0.11
+- id: 277
+  kind: wall
+  shape: box
+  geom:
+  - 4.5
+  - 0.5
+  - 8.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8071
+  - 0.4933
+  - 0.3887
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 278
+  kind: wall
+  shape: box
+  geom:
+  - 8.5
+  - 0.5
+  - 12.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8054
+  - 0.5057
+  - 0.419
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 279
+  kind: wall
+  shape: box
+  geom:
+  - 12.5
+  - 0.5
+  - 16.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.816
+  - 0.5051
+  - 0.4191
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 280
+  kind: wall
+  shape: box
+  geom:
+  - 16.5
+  - 0.5
+  - 20.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.7806
+  - 0.4803
+  - 0.4186
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 281
+  kind: wall
+  shape: box
+  geom:
+  - 20.5
+  - 0.5
+  - 24.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4313
+  - 0.5999
+  - 0.8383
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 282
+  kind: wall
+  shape: box
+  geom:
+  - 24.5
+  - 0.5
+  - 28.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4429
+  - 0.6089
+  - 0.8631
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 283
+  kind: wall
+  shape: box
+  geom:
+  - 28.5
+  - 0.5
+  - 32.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.456
+  - 0.6109
+  - 0.8529
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 284
+  kind: wall
+  shape: box
+  geom:
+  - 32.5
+  - 0.5
+  - 36.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4543
+  - 0.5821
+  - 0.8492
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 285
+  kind: wall
+  shape: box
+  geom:
+  - 36.5
+  - 0.5
+  - 40.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4811
+  - 0.74
+  - 0.4902
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 286
+  kind: wall
+  shape: box
+  geom:
+  - 40.5
+  - 0.5
+  - 44.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.5088
+  - 0.7312
+  - 0.5083
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 287
+  kind: wall
+  shape: box
+  geom:
+  - 44.5
+  - 0.5
+  - 48.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.509
+  - 0.7408
+  - 0.4974
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 288
+  kind: wall
+  shape: box
+  geom:
+  - 48.5
+  - 0.5
+  - 52.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4903
+  - 0.7402
+  - 0.4805
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 289
+  kind: wall
+  shape: box
+  geom:
+  - 52.5
+  - 0.5
+  - 56.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8681
+  - 0.7541
+  - 0.4016
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 290
+  kind: wall
+  shape: box
+  geom:
+  - 56.5
+  - 0.5
+  - 60.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8382
+  - 0.7601
+  - 0.4005
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 291
+  kind: wall
+  shape: box
+  geom:
+  - 60.5
+  - 0.5
+  - 64.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8435
+  - 0.7582
+  - 0.3958
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 292
+  kind: wall
+  shape: box
+  geom:
+  - 64.5
+  - 0.5
+  - 68.5
+  - 0.65
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8376
+  - 0.7611
+  - 0.4108
+  color_b:
+  - 0.6158
+  - 0.6283
+  - 0.5709
+  scale_m: 0.5455
+  top:
+  - 0.9685
+  - 0.9875
+  - 0.8822
+- id: 293
+  kind: wall
+  shape: box
+  geom:
+  - 4.5
+  - 12.75
+  - 8.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.7947
+  - 0.5006
+  - 0.4052
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 294
+  kind: wall
+  shape: box
+  geom:
+  - 8.5
+  - 12.75
+  - 12.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.7934
+  - 0.4822
+  - 0.4153
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 295
+  kind: wall
+  shape: box
+  geom:
+  - 12.5
+  - 12.75
+  - 16.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.809
+  - 0.5184
+  - 0.3921
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 296
+  kind: wall
+  shape: box
+  geom:
+  - 16.5
+  - 12.75
+  - 20.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.7958
+  - 0.4931
+  - 0.4108
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 297
+  kind: wall
+  shape: box
+  geom:
+  - 20.5
+  - 12.75
+  - 24.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4342
+  - 0.618
+  - 0.8539
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 298
+  kind: wall
+  shape: box
+  geom:
+  - 24.5
+  - 12.75
+  - 28.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4506
+  - 0.6181
+  - 0.836
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 299
+  kind: wall
+  shape: box
+  geom:
+  - 28.5
+  - 12.75
+  - 32.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4526
+  - 0.593
+  - 0.8391
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 300
+  kind: wall
+  shape: box
+  geom:
+  - 32.5
+  - 12.75
+  - 36.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4316
+  - 0.5812
+  - 0.8571
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 301
+  kind: wall
+  shape: box
+  geom:
+  - 36.5
+  - 12.75
+  - 40.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.5151
+  - 0.7652
+  - 0.5194
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 302
+  kind: wall
+  shape: box
+  geom:
+  - 40.5
+  - 12.75
+  - 44.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.5017
+  - 0.7591
+  - 0.5025
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 303
+  kind: wall
+  shape: box
+  geom:
+  - 44.5
+  - 12.75
+  - 48.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.4856
+  - 0.7324
+  - 0.4859
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 304
+  kind: wall
+  shape: box
+  geom:
+  - 48.5
+  - 12.75
+  - 52.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.5
+  - 0.7626
+  - 0.4916
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 305
+  kind: wall
+  shape: box
+  geom:
+  - 52.5
+  - 12.75
+  - 56.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8681
+  - 0.7342
+  - 0.3951
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 306
+  kind: wall
+  shape: box
+  geom:
+  - 56.5
+  - 12.75
+  - 60.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8363
+  - 0.7632
+  - 0.3821
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 307
+  kind: wall
+  shape: box
+  geom:
+  - 60.5
+  - 12.75
+  - 64.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8691
+  - 0.7304
+  - 0.4143
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183
+- id: 308
+  kind: wall
+  shape: box
+  geom:
+  - 64.5
+  - 12.75
+  - 68.5
+  - 12.9
+  height_m: 2.6
+  texture: plain
+  color_a:
+  - 0.8303
+  - 0.7348
+  - 0.3965
+  color_b:
+  - 0.609
+  - 0.637
+  - 0.6171
+  scale_m: 0.4762
+  top:
+  - 0.9861
+  - 0.9919
+  - 0.9183

@@ -6,9 +6,9 @@ to ``maps/`` (``<name>.yaml`` + ``.pgm`` + ``.appearance.yaml``):
 * ``restaurant`` — a 25 × 18 m hall with tables, chairs, counters and pillars (like TheGardenParty);
 * ``office`` — 40 × 30 m of rooms, corridors, an open-plan area and clutter (like ETRI);
 * ``hotel`` — a 64 m corridor lined with 32 near-identical rooms and doors (like SusungHotel:
-  single scans are geometrically ambiguous). Like a real hotel corridor, each wing of four rooms
-  has its own wall colour and each wall section between two doors its own picture, so the camera
-  can tell places apart that the LiDAR cannot.
+  single scans are geometrically ambiguous). Like a real hotel, each wing of four rooms is
+  colour-coded and each wall section between two doors has its own picture, so the camera can tell
+  places apart that the LiDAR cannot.
 
 A world is a list of :class:`Element` s (axis-aligned boxes and circles, each with a height and a
 texture). The occupancy grid is their rasterization; the camera renderer uses an id raster
@@ -553,8 +553,7 @@ def _hotel(rng: np.random.Generator):
     room_style = ("plain", (0.90, 0.88, 0.82), (0.6, 0.6, 0.6), 0.5)
     door_w = 1.1
     # outer shell: lobby at the west end is wider (elevators), window wall at the east end
-    b.wall(X0, ys0, X1, ys0 + 0.15, room_style)
-    b.wall(X0, Y1 - 0.15, X1, Y1, room_style)
+    back_walls = [b.wall(X0, ys0, X1, ys0 + 0.15, room_style), b.wall(X0, Y1 - 0.15, X1, Y1, room_style)]
     b.wall(X0, ys0, X0 + 0.15, Y1, ("panels", (0.8, 0.78, 0.7), (0.55, 0.55, 0.6), 1.4))  # elevators
     b.add("wall", "box", (X1 - 0.15, yc0 - 0.3, X1, yc1 + 0.3), CEILING_M, "panels", (0.7, 0.8, 0.9),
           (0.5, 0.7, 0.95), 0.8)  # window at the corridor end
@@ -617,7 +616,7 @@ def _hotel(rng: np.random.Generator):
     for k in range(0, n_rooms, 2):
         fx = xr0 + k * room_w + 2.6
         b.add("fixture", "box", (fx, yc0, fx + 0.3, yc0 + 0.12), 1.2, "plain", (0.8, 0.1, 0.1), (0.5, 0.1, 0.1), 0.3)
-    _hotel_decor(b, corridor_walls, rng.spawn(1)[0])
+    _hotel_decor(b, corridor_walls, back_walls, [xr0 + k * room_w for k in range(n_rooms + 1)], rng.spawn(1)[0])
     app = Appearance("hotel", 0, "elements", b.els,
                      {"color_a": [0.45, 0.15, 0.18], "color_b": [0.38, 0.12, 0.15], "tile_m": 1.0},
                      {"color": [0.93, 0.92, 0.88], "height_m": CEILING_M, "light_color": [1.0, 0.95, 0.85],
@@ -625,34 +624,46 @@ def _hotel(rng: np.random.Generator):
     return X1 + m, Y1 + m, [(X0, Y0, X1, Y1)], app
 
 
-# wing paint (corridor wall colour) and poster hues of the hotel's corridor decor
-_HOTEL_WING_PAINT = ((0.88, 0.84, 0.74), (0.74, 0.82, 0.88), (0.78, 0.86, 0.74), (0.90, 0.78, 0.78))
+# wing colours (corridor walls and the rooms' back walls) and poster hues of the hotel's decor
+_HOTEL_WING_PAINT = ((0.80, 0.50, 0.40), (0.45, 0.60, 0.85), (0.50, 0.75, 0.50), (0.85, 0.75, 0.40))
+_HOTEL_ROOMS_PER_WING = 4
 _HOTEL_POSTER_HUES = 8
 
 
-def _hotel_decor(b: _Builder, corridor_walls, rng: np.random.Generator) -> None:
-    """Paint the hotel corridor like a real one: each wing of four rooms has its own wall colour and
-    every wall section between two doors carries a framed picture of its own colour.
+def _hotel_decor(b: _Builder, corridor_walls, back_walls, room_x, rng: np.random.Generator) -> None:
+    """Decorate the hotel like a real one: each wing of four rooms is colour-coded (its corridor walls
+    and the back walls of its rooms), and every wall section between two doors carries a framed
+    picture of its own colour.
 
-    Only the look changes: the corridor wall elements keep their geometry, so the occupancy grid
-    (and with it the scan aliasing the hotel exists for) is exactly that of plain walls. The
-    camera, like a guest reading room numbers, can tell the rooms apart; the LiDAR cannot. ``rng``
-    is a child stream, so the geometry draws are the same as without the decor.
+    Only the look changes. The corridor walls keep their geometry, and each long back wall is split
+    at the room boundaries (multiples of the grid resolution) into pieces whose union rasterizes to
+    the same cells, so the occupancy grid, and with it the scan aliasing the hotel exists for, is
+    exactly that of plain walls. Look-alike scans lie 24 m apart (the period of open doors and
+    corridor fixtures), always in different wings: the camera can tell them apart, the LiDAR cannot.
+    ``rng`` is a child stream, so the geometry draws are the same as without the decor.
     """
     import colorsys
     from dataclasses import replace
 
+    def paint(wing):
+        return b.jitter(_HOTEL_WING_PAINT[wing % len(_HOTEL_WING_PAINT)], 0.02)
+
     for side, segments in enumerate(corridor_walls):
         # segments[0] is the short piece before the first door; segments[k + 1] follows door k
         for k, e in enumerate(segments[1:]):
-            wing = k // 4
             if k % _HOTEL_POSTER_HUES == 0:
                 hues = rng.permutation(_HOTEL_POSTER_HUES)
             hue = (hues[k % _HOTEL_POSTER_HUES] + 0.5 * side) / _HOTEL_POSTER_HUES
             poster = colorsys.hsv_to_rgb(hue % 1.0, 0.75, rng.uniform(0.55, 0.8))
-            length = abs(e.geom[2] - e.geom[0])
-            b.els[e.id - 1] = replace(e, texture="panels", color_a=b.jitter(_HOTEL_WING_PAINT[wing], 0.02),
-                                      color_b=tuple(float(c) for c in poster), scale_m=float(length))
+            b.els[e.id - 1] = replace(e, texture="panels", color_a=paint(k // _HOTEL_ROOMS_PER_WING),
+                                      color_b=tuple(float(c) for c in poster), scale_m=float(abs(e.geom[2] - e.geom[0])))
+    for e in back_walls:
+        x0, y0, x1, y1 = e.geom
+        b.els[e.id - 1] = replace(e, geom=(x0, y0, float(room_x[0]), y1))  # the lobby's piece keeps its look
+        for k, (a, c) in enumerate(zip(room_x[:-1], room_x[1:])):
+            b.add("wall", "box", (a, y0, c, y1), e.height_m, "plain", paint(k // _HOTEL_ROOMS_PER_WING),
+                  e.color_b, e.scale_m, top=e.top)
+        assert abs(room_x[-1] - x1) < 1e-9, "the rooms end where the back wall ends"
 
 
 _GENERATORS = {"restaurant": _restaurant, "office": _office, "hotel": _hotel}

@@ -29,7 +29,7 @@ def test_hotel_is_ambiguous_restaurant_is_not():
 def test_hotel_camera_tells_aliased_places_apart():
     """Two corridor poses 24 m apart (rooms k and k + 6, the period of open
     doors and fixtures): the LiDAR sees the same scan,
-    the camera sees a different wing colour and picture (the corridor decor)."""
+    the camera sees another wing colour and picture (the corridor decor)."""
     from hybridloc.sensors import CameraSpec, LidarSpec
     from hybridloc.sim.camera import Lighting, Renderer
     from hybridloc.sim.lidar import true_ranges
@@ -45,4 +45,4 @@ def test_hotel_camera_tells_aliased_places_apart():
     ib = cam.render(b, Lighting()).astype(float)
     same = cam.render(a, Lighting()).astype(float)
     assert np.abs(ia - same).max() == 0.0
-    assert np.abs(ia - ib).mean() > 10.0  # grey levels, 0-255
+    assert np.abs(ia - ib).mean() > 15.0  # grey levels, 0-255: 38.9 measured, 6.4 with the plain corridor
