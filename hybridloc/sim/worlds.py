@@ -655,8 +655,9 @@ def _hotel_decor(b: _Builder, corridor_walls, back_walls, room_x, rng: np.random
                 hues = rng.permutation(_HOTEL_POSTER_HUES)
             hue = (hues[k % _HOTEL_POSTER_HUES] + 0.5 * side) / _HOTEL_POSTER_HUES
             poster = colorsys.hsv_to_rgb(hue % 1.0, 0.75, rng.uniform(0.55, 0.8))
+            length = float(abs(e.geom[2] - e.geom[0]))
             b.els[e.id - 1] = replace(e, texture="panels", color_a=paint(k // _HOTEL_ROOMS_PER_WING),
-                                      color_b=tuple(float(c) for c in poster), scale_m=float(abs(e.geom[2] - e.geom[0])))
+                                      color_b=tuple(float(c) for c in poster), scale_m=length)
     for e in back_walls:
         x0, y0, x1, y1 = e.geom
         b.els[e.id - 1] = replace(e, geom=(x0, y0, float(room_x[0]), y1))  # the lobby's piece keeps its look
