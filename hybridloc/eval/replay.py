@@ -87,6 +87,23 @@ def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float, good=None) -> 
     return n
 
 
+def wrong_reinits(reinit_steps, kidnap_steps, t, good, hold_s: float = 2.0) -> int:
+    """Re-initializations that landed on a wrong pose: ``hold_s`` after the re-initialization the
+    estimate is not correct (``good``: per-step bool, error within tolerance). Inside or outside the
+    kidnap windows alike: this counts switches to a wrong hypothesis (a look-alike place, a wrong
+    network output), not thrown-away tracks. The cold-start initialization (first entry) is not
+    counted, nor a re-initialization followed by a kidnap within ``hold_s`` or by the end of the run.
+    """
+    t = np.asarray(t)
+    n = 0
+    for r in list(reinit_steps)[1:]:
+        j = int(np.searchsorted(t, t[r] + hold_s))
+        if j >= len(t) or any(r < k <= j for k in kidnap_steps):
+            continue
+        n += int(not good[j])
+    return n
+
+
 def _not_kidnapped_mask(t, kidnap_steps, budget_s: float) -> np.ndarray:
     m = np.ones(len(t), dtype=bool)
     for k in kidnap_steps:
@@ -128,6 +145,7 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
         "reinit_reasons": run.reasons,
         "false_reinits": nfalse,
         "late_reinits": nlate,
+        "wrong_reinits": wrong_reinits(run.reinit_steps, stream.kidnap_steps, t, good, hold_s),
         "steady_steps": n_steady,
         "false_reinits_per_1000_steps": 1000.0 * nfalse / max(n_steady, 1),
         "network_accept_rate": float(run.accepted.mean()) if run.accepted is not None else None,
