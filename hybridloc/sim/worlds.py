@@ -638,8 +638,10 @@ def _hotel_decor(b: _Builder, corridor_walls, back_walls, room_x, rng: np.random
     Only the look changes. The corridor walls keep their geometry, and each long back wall is split
     at the room boundaries (multiples of the grid resolution) into pieces whose union rasterizes to
     the same cells, so the occupancy grid, and with it the scan aliasing the hotel exists for, is
-    exactly that of plain walls. Look-alike scans lie 24 m apart (the period of open doors and
-    corridor fixtures), always in different wings: the camera can tell them apart, the LiDAR cannot.
+    exactly that of plain walls. A full 12 m scan in the corridor repeats every 24 m (the period of
+    open doors and corridor fixtures), always in another wing; inside a room, or with the view
+    blocked, scans alias every 4 m (the room pitch), where only the pictures differ. The camera can
+    tell these places apart, the LiDAR cannot.
     ``rng`` is a child stream, so the geometry draws are the same as without the decor.
     """
     import colorsys
