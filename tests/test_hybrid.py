@@ -141,6 +141,11 @@ def test_kde_kernel_matches_numpy_reference(rng):
     d[..., 2] = angle_diff(x[:, None, 2], ref[None, :, 2]) / h[2]
     expect = np.logaddexp.reduce(lw[None] - 0.5 * (d**2).sum(-1), axis=1) - np.log(h).sum() - 1.5 * np.log(2 * np.pi)
     np.testing.assert_allclose(log_kde_se2(x, ref, lw, h), expect, rtol=1e-10)
+    # the parallel kernel (used for large particle sets) gives bit-identical values, far-away poses included
+    far = np.vstack([x, [[1e3, 1e3, 0.0]]])
+    serial = log_kde_se2(far, ref, lw, h, parallel=False)
+    np.testing.assert_array_equal(log_kde_se2(far, ref, lw, h, parallel=True), serial)
+    assert np.isfinite(serial).all() and serial[-1] < -1e6
 
 
 def test_resample_move_after_initialization_and_after_a_jump(lab_map_path):
