@@ -642,7 +642,8 @@ def _hotel_decor(b: _Builder, corridor_walls, back_walls, room_x, rng: np.random
     open doors and corridor fixtures), always in another wing; inside a room, or with the view
     blocked, scans alias every 4 m (the room pitch), where only the pictures differ. The camera can
     tell these places apart, the LiDAR cannot.
-    ``rng`` is a child stream, so the geometry draws are the same as without the decor.
+    All decor draws (picture hues from ``rng``, a child stream; paint jitter from the builder's
+    generator) come after the last geometry draw, so the geometry is the same as without the decor.
     """
     import colorsys
     from dataclasses import replace
@@ -662,11 +663,11 @@ def _hotel_decor(b: _Builder, corridor_walls, back_walls, room_x, rng: np.random
                                       color_b=tuple(float(c) for c in poster), scale_m=length)
     for e in back_walls:
         x0, y0, x1, y1 = e.geom
+        assert abs(room_x[-1] - x1) < 1e-9, "the rooms end where the back wall ends"
         b.els[e.id - 1] = replace(e, geom=(x0, y0, float(room_x[0]), y1))  # the lobby's piece keeps its look
         for k, (a, c) in enumerate(zip(room_x[:-1], room_x[1:])):
             b.add("wall", "box", (a, y0, c, y1), e.height_m, "plain", paint(k // _HOTEL_ROOMS_PER_WING),
                   e.color_b, e.scale_m, top=e.top)
-        assert abs(room_x[-1] - x1) < 1e-9, "the rooms end where the back wall ends"
 
 
 _GENERATORS = {"restaurant": _restaurant, "office": _office, "hotel": _hotel}
