@@ -2,8 +2,9 @@
 
 Used by the hybrid localizer's mixture proposal (the predicted prior π of
 :meth:`hybridloc.hybrid.HybridLocalizer._inject`). Serial below ``PARALLEL_MIN_PAIRS`` pose-kernel
-pairs (at 2k x 64 an OpenMP region costs more than the work), parallel over poses above it (20k
-particles: the injection step went from 26 ms to about half on 2 cores). Each pose's value is
+pairs (at 2k x 64 an OpenMP region costs more than the work), parallel over poses above it
+(20k particles x 64 kernels: the injection step went from 26 to 19 ms on 2 cores in
+``hybridloc bench hybrid``). Each pose's value is
 computed by the same operations in the same order either way, so both give bit-identical results.
 A NumPy reference lives in the tests.
 """
