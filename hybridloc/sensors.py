@@ -13,7 +13,10 @@ import numpy as np
 
 from hybridloc.errors import ConfigError, InputError
 
-__all__ = ["LidarSpec", "Scan", "CameraSpec", "valid_returns"]
+__all__ = ["LidarSpec", "Scan", "CameraSpec", "valid_returns", "check_scan", "as_scan", "as_odometry", "ODOM_MAX_M"]
+
+#: |x|, |y| of an odometry pose beyond this (m) make it invalid: float64 steps lose precision there.
+ODOM_MAX_M = 1e9
 
 
 @dataclass(frozen=True)
@@ -179,3 +182,36 @@ class Scan:
         if self._valid is None:
             self._valid = valid_returns(self.ranges, self.range_min, self.range_max)
         return self._valid
+
+
+def check_scan(scan, lidar: LidarSpec | None) -> Scan:
+    """``scan`` itself if it is a :class:`Scan` with the beam count of ``lidar`` (any count without one).
+
+    Raises InputError naming the field otherwise.
+    """
+    if not isinstance(scan, Scan):
+        raise InputError(f"scan: expected a hybridloc.sensors.Scan, got {type(scan).__name__}")
+    if lidar is not None and scan.num_beams != lidar.num_beams:
+        raise InputError(f"scan.ranges: {scan.num_beams} beams, but this sensor has {lidar.num_beams} beams")
+    return scan
+
+
+def as_scan(scan, lidar: LidarSpec) -> Scan:
+    """A :class:`Scan` from a Scan or from ranges (B,) of the sensor ``lidar`` (InputError on a mismatch)."""
+    if isinstance(scan, Scan):
+        return check_scan(scan, lidar)
+    return Scan.from_spec(scan, lidar)
+
+
+def as_odometry(odom) -> np.ndarray | None:
+    """A cumulative odometry pose as a (3,) float64 array, or None when it is not usable (a NaN / inf
+    entry, or |x| or |y| above :data:`ODOM_MAX_M`). Anything that is not 3 numbers is an InputError."""
+    try:
+        o = np.asarray(odom, dtype=np.float64) if odom is not None else None
+    except (TypeError, ValueError):
+        raise InputError(f"odom: expected 3 numbers (x, y, theta), got {odom!r:.80}") from None
+    if o is None or o.shape != (3,):
+        raise InputError(f"odom: expected a (3,) pose (x, y, theta), got {None if o is None else o.shape}")
+    if not np.all(np.isfinite(o)) or np.max(np.abs(o[:2])) > ODOM_MAX_M:
+        return None
+    return o

@@ -1,45 +1,49 @@
 # MonteCarloLocalizer defaults (hybridloc.mcl.MCLParams): tracking from a known start.
-# load with hybridloc.config.load_params(MCLParams, "configs/mcl/default.yaml")
-n_particles: 2000
-init_clearance_m: 0.1
-motion:            # Probabilistic Robotics table 5.6 (amcl odom_alpha1..4)
-  alpha1: 0.2      # rot noise from rot
-  alpha2: 0.2      # rot noise from trans
-  alpha3: 0.2      # trans noise from trans
-  alpha4: 0.2      # trans noise from rot
-  update_min_d_m: 0.05
-  update_min_a_rad: 0.05
-  max_step_d_m: 5.0      # larger single odometry steps are jumps: not applied, flagged
-  max_step_a_rad: 2.0
-likelihood:        # likelihood field, PR table 6.3, log domain
-  z_hit: 0.95
-  z_rand: 0.05
-  sigma_hit_m: 0.2
-  max_distance_m: 2.0
-  max_beams: 60
-  beam_weight: 1.0
-  parallel_min_evals: 2000000   # smaller scan updates run single-threaded
-resampling:
-  method: systematic     # systematic | stratified | residual | multinomial
-  ess_fraction: 0.5
-kld:
-  enabled: false
-  min_particles: 500
-  max_particles: 5000
-  bin_x_m: 0.5
-  bin_y_m: 0.5
-  bin_theta_rad: 0.17453292519943295   # 10 deg
-  epsilon: 0.05
-  delta_quantile: 0.99
-augmented:         # PR table 8.3 (amcl recovery_alpha_slow / _fast)
-  enabled: false
-  alpha_slow: 0.001
-  alpha_fast: 0.1
-  clearance_m: 0.1
-  max_inject_fraction: 0.5
-  recovering_p: 0.25     # status 'recovering' above this injection probability
-cluster:
-  bin_xy_m: 0.5
-  bin_theta_rad: 0.17453292519943295
-  lost_fit: -2.5
-  lost_after: 3          # consecutive filter steps below lost_fit before the status says lost
+# load with hybridloc.schema.load_config("configs/mcl/default.yaml").mcl
+mcl:
+  n_particles: 2000
+  init_clearance_m: 0.1
+  motion:            # Probabilistic Robotics table 5.6 (amcl odom_alpha1..4)
+    alpha1: 0.2      # rot noise from rot
+    alpha2: 0.2      # rot noise from trans
+    alpha3: 0.2      # trans noise from trans
+    alpha4: 0.2      # trans noise from rot
+    update_min_d_m: 0.05
+    update_min_a_rad: 0.05
+    max_step_d_m: 5.0      # larger single odometry steps are jumps: not applied, flagged
+    max_step_a_rad: 2.0
+  likelihood:        # likelihood field, PR table 6.3, log domain
+    z_hit: 0.95
+    z_rand: 0.05
+    sigma_hit_m: 0.2
+    max_distance_m: 2.0
+    max_beams: 60
+    beam_weight: 1.0
+    parallel_min_evals: 2000000   # smaller scan updates run single-threaded
+  resampling:
+    method: systematic     # systematic | stratified | residual | multinomial
+    ess_fraction: 0.5
+  kld:
+    enabled: false
+    min_particles: 500
+    max_particles: 5000
+    bin_x_m: 0.5
+    bin_y_m: 0.5
+    bin_theta_rad: 0.17453292519943295   # 10 deg
+    epsilon: 0.05
+    delta_quantile: 0.99
+  augmented:         # PR table 8.3 (amcl recovery_alpha_slow / _fast)
+    enabled: false
+    alpha_slow: 0.001
+    alpha_fast: 0.1
+    clearance_m: 0.1
+    max_inject_fraction: 0.5
+    recovering_p: 0.25     # status 'recovering' above this injection probability
+  cluster:
+    bin_xy_m: 0.5
+    bin_theta_rad: 0.17453292519943295
+  lost:              # the one lost detector (hybridloc.mcl.lost)
+    fit_threshold: -2.5    # mean per-beam log-likelihood at the estimate ...
+    fit_after: 3           # ... on this many consecutive filter steps: status 'lost'
+    disagree_mahalanobis: 4.0   # hybrid only: an accepted network pose this far (Mahalanobis) disagrees
+    disagree_after: 3           # ... this many in a row make the estimate suspect

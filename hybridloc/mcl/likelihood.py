@@ -110,6 +110,13 @@ class LikelihoodField:
             out *= self.params.beam_weight
         return out
 
+    def mean_log_likelihood_endpoints(self, poses, endpoints_m) -> np.ndarray:
+        """The scan fit: mean per-beam log-likelihood (beam_weight not applied) of endpoints (K, 2) at
+        poses (N, 3): (N,) float64 (0 where K = 0). This is the scale of :attr:`Estimate.fit`."""
+        k = np.asarray(endpoints_m).reshape(-1, 2).shape[0]
+        bw = self.params.beam_weight if self.params.beam_weight > 0 else 1.0
+        return self.log_likelihood_endpoints(poses, endpoints_m) / (bw * max(k, 1))
+
     def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
                        reference: bool = False) -> tuple[np.ndarray, int]:
         """Scan log-likelihood of robot poses (N, 3): ((N,) float64, number of beams used K).

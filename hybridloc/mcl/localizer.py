@@ -4,7 +4,11 @@ KLD sampling, augmented-MCL injection and the heaviest-cluster estimate.
 Filter step (``update``): propagate -> reweight -> normalize -> maybe resample -> estimate, run when
 the odometry has moved more than ``update_min_d_m`` / ``update_min_a_rad`` since the last filter
 step (as amcl; the first scan after an initialization always runs). Between filter steps the
-reported pose is the last estimate moved by the odometry since then.
+reported pose is the last estimate moved by the odometry since then. The parts it composes live in
+their own modules: :mod:`~hybridloc.mcl.odometry` (odometry bookkeeping), :mod:`~hybridloc.mcl.motion`,
+:mod:`~hybridloc.mcl.likelihood`, :mod:`~hybridloc.mcl.resampling`, :mod:`~hybridloc.mcl.kld`,
+:mod:`~hybridloc.mcl.augmented`, :mod:`~hybridloc.mcl.cluster`, :mod:`~hybridloc.mcl.lost` and
+:mod:`~hybridloc.mcl.move`.
 
 Conditions that do not raise but are reported in ``Estimate.flags`` (the flags of the latest call):
 
@@ -19,7 +23,7 @@ Conditions that do not raise but are reported in ``Estimate.flags`` (the flags o
   the current particles.
 * ``nan_log_lik``: ``reweight`` received NaN values -> counted as -inf.
 * ``injected``: augmented MCL replaced some particles with uniform free-space poses.
-* ``resampled``: the set was resampled.
+* ``resampled``: the set was resampled; ``moved``: resample-move ran.
 * ``uninitialized``: an update before any initialization (only the odometry is tracked).
 
 Particles always stay inside the map bounds: after every motion update x and y are clipped to the
@@ -30,27 +34,26 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from hybridloc.errors import InputError, MapError
-from hybridloc.geometry import compose, relative, wrap_angle
+from hybridloc.geometry import compose, wrap_angle
 from hybridloc.grid import OccupancyGrid
+from hybridloc.mcl.augmented import AugmentedTracker
 from hybridloc.mcl.cluster import heaviest_cluster
+from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
 from hybridloc.mcl.kld import kld_prefix_size
 from hybridloc.mcl.likelihood import LikelihoodField
+from hybridloc.mcl.lost import LostDetector
 from hybridloc.mcl.motion import sample_odometry_motion
+from hybridloc.mcl.move import metropolis_moves
+from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
 from hybridloc.mcl.resampling import RESAMPLERS, normalize_log_weights
-from hybridloc.sensors import LidarSpec, Scan
+from hybridloc.sensors import LidarSpec, Scan, check_scan
 
 __all__ = ["MonteCarloLocalizer", "Estimate"]
-
-_UNINIT_COV = np.diag([1e6, 1e6, math.pi**2 / 3.0])
-
-
-_ODOM_MAX_M = 1e9  # |x|, |y| of the odometry beyond this are 'odom_invalid' (float64 steps lose precision)
 
 
 def _floats(x, name: str) -> np.ndarray:
@@ -59,42 +62,6 @@ def _floats(x, name: str) -> np.ndarray:
         return np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
         raise InputError(f"{name}: expected numbers, got {x!r:.80}") from None
-
-
-@dataclass
-class Estimate:
-    """What the localizer believes after a step.
-
-    Attributes:
-        pose: (3,) robot pose (m, m, rad), the mean of the heaviest cluster (zeros if uninitialized).
-        cov: (3, 3) covariance of that cluster (m², m·rad, rad²), symmetric PSD; a huge diagonal if
-            uninitialized.
-        status: 'uninitialized' | 'tracking' | 'lost' (fit below ``cluster.lost_fit`` on ``cluster.lost_after``
-            consecutive filter steps) |
-            'recovering' (augmented MCL injecting with probability above ``augmented.recovering_p``, or
-            the heaviest cluster holds < 50 % of the weight).
-        n_particles: current particle count; ess: effective sample size 1 / Σ w² (before resampling).
-        fit: mean per-beam log-likelihood of the scan at ``pose`` (NaN-free; -inf never; the
-            off-map floor log(z_rand / range_max) at worst; 0.0 before the first scan).
-        reason: why the particles were last (re-)initialized ('init_gaussian', 'init_uniform',
-            'inject', 'all_weights_-inf') or None.
-        flags: conditions seen during the latest call (see the module docstring).
-        timings_ms: time per stage of the latest filter step (motion, scan, resample, estimate).
-        stamp: the latest valid scan stamp (s) or None.
-        cluster_weight: fraction of the total weight in the heaviest cluster (0..1).
-    """
-
-    pose: np.ndarray
-    cov: np.ndarray
-    status: str
-    n_particles: int
-    ess: float
-    fit: float
-    reason: str | None = None
-    flags: tuple[str, ...] = ()
-    timings_ms: dict[str, float] = field(default_factory=dict)
-    stamp: float | None = None
-    cluster_weight: float = 0.0
 
 
 class MonteCarloLocalizer:
@@ -107,6 +74,9 @@ class MonteCarloLocalizer:
         lidar: the sensor description; gives the mounting pose and the beam count that scans are
             checked against (InputError on mismatch). Without it scans are used as they come and
             the sensor sits at the robot origin.
+
+    Attributes:
+        lost: the :class:`~hybridloc.mcl.lost.LostDetector` (fed the fit of every estimate).
     """
 
     def __init__(self, grid: OccupancyGrid, params: MCLParams | None = None,
@@ -128,8 +98,10 @@ class MonteCarloLocalizer:
         self._hi = np.array([x1, y1]) - 1e-6 * grid.resolution
         self._poses = np.zeros((0, 3))
         self._log_w = np.zeros(0)
-        self._odom_ref: np.ndarray | None = None  # odometry at the last filter step
-        self._odom_last: np.ndarray | None = None  # latest accepted odometry
+        self._normals: np.ndarray | None = None  # (3, N) work buffer of the motion model
+        self.odometry = OdometryTracker(self.params.motion)
+        self.augmented = AugmentedTracker(self.params.augmented)
+        self.lost = LostDetector(self.params.lost)
         self._stamp_last: float | None = None
         self._force = False
         self._reason: str | None = None
@@ -138,10 +110,8 @@ class MonteCarloLocalizer:
         self._ess = 0.0
         self._fit = 0.0
         self._injected = 0
-        self._log_w_slow: float | None = None
-        self._log_w_fast: float | None = None
         self._est: Estimate | None = None
-        self._low_fit = 0  # consecutive filter steps with the fit below cluster.lost_fit
+        self._last_endpoints: tuple[LikelihoodField, np.ndarray] | None = None
 
     # ------------------------------------------------------------------ state
     @property
@@ -189,8 +159,8 @@ class MonteCarloLocalizer:
         self._reason = reason
         self._force = True
         self._est = None
-        self._low_fit = 0
-        self._log_w_slow = self._log_w_fast = None
+        self.lost.reset()
+        self.augmented.reset()
         self._ess = self.n_eff()
 
     def init_gaussian(self, mean, cov, n: int | None = None) -> None:
@@ -229,11 +199,14 @@ class MonteCarloLocalizer:
     def init_uniform(self, n: int | None = None) -> None:
         """Global localization: n particles uniform over free space (area-uniform, θ uniform)."""
         n = self._n(n)
+        self._set(self._free_poses(n, self.params.init_clearance_m), None, "init_uniform")
+
+    def _free_poses(self, n: int, clearance_m: float) -> np.ndarray:
+        """n uniform free-space poses at least ``clearance_m`` from obstacles (any free cell if none is)."""
         try:
-            poses = self.grid.sample_free_poses(n, self.rng, self.params.init_clearance_m)
+            return self.grid.sample_free_poses(n, self.rng, clearance_m)
         except MapError:
-            poses = self.grid.sample_free_poses(n, self.rng, 0.0)
-        self._set(poses, None, "init_uniform")
+            return self.grid.sample_free_poses(n, self.rng, 0.0)
 
     def propose(self, poses, log_weights) -> None:
         """Replace the particle set by a proposal step's output (same count), keeping the filter state.
@@ -285,65 +258,30 @@ class MonteCarloLocalizer:
         self._reason = "inject"
         self._ess = self.n_eff()
 
-    # ------------------------------------------------------------------ odometry
-    def _accept_odom(self, odom) -> bool:
-        """Validate odometry (3,), handle NaN and jumps; True if it is usable."""
-        try:
-            o = np.asarray(odom, dtype=np.float64) if odom is not None else None
-        except (TypeError, ValueError):
-            raise InputError(f"odom: expected 3 numbers (x, y, theta), got {odom!r:.80}") from None
-        if o is None or o.shape != (3,):
-            raise InputError(f"odom: expected a pose of shape (3,), got {None if o is None else o.shape}")
-        if not np.all(np.isfinite(o)) or np.max(np.abs(o[:2])) > _ODOM_MAX_M:
-            self._flag("odom_invalid")
-            return False
-        o = o.copy()
-        o[2] = wrap_angle(o[2])
-        if self._odom_last is None:
-            self._odom_ref = self._odom_last = o
-            return True
-        step = relative(self._odom_last, o)
-        mp = self.params.motion
-        if math.hypot(step[0], step[1]) > mp.max_step_d_m or abs(step[2]) > mp.max_step_a_rad:
-            self._flag("odom_jump")
-            # drop the jump and the motion not yet applied (below update_min_d / update_min_a);
-            # re-anchoring through compose(o, inverse(pending)) loses metres to cancellation at large |o|
-            self._odom_ref = o
-        self._odom_last = o
-        return True
-
+    # ------------------------------------------------------------------ motion
     def _update_due(self) -> bool:
         if not self.initialized:
             self._flag("uninitialized")
             return False
-        d = relative(self._odom_ref, self._odom_last)
-        mp = self.params.motion
-        return self._force or math.hypot(d[0], d[1]) >= mp.update_min_d_m or abs(d[2]) >= mp.update_min_a_rad
+        return self._force or self.odometry.due()
 
     def _propagate(self) -> None:
-        if self.n and not np.array_equal(self._odom_ref, self._odom_last):
-            buf = getattr(self, "_normals", None)
-            if buf is None or buf.shape != (3, self.n):
-                buf = self._normals = np.empty((3, self.n))
-            self._poses = sample_odometry_motion(self._poses, self._odom_ref, self._odom_last,
-                                                 self.params.motion, self.rng, normals=buf)
+        od = self.odometry
+        if self.n and od.moved():
+            if self._normals is None or self._normals.shape != (3, self.n):
+                self._normals = np.empty((3, self.n))
+            self._poses = sample_odometry_motion(self._poses, od.reference, od.latest, self.params.motion, self.rng,
+                                                 normals=self._normals)
             np.clip(self._poses[:, :2], self._lo, self._hi, out=self._poses[:, :2])
-        self._odom_ref = self._odom_last
+        od.advance()
 
     def predict(self, odom) -> None:
         """Motion update only: move the particles by the odometry since the last step (no thresholds)."""
         self._begin()
-        if self._accept_odom(odom):
+        if self.odometry.accept(odom, self._flag):
             self._propagate()
 
     # ------------------------------------------------------------------ measurements
-    def _check_scan(self, scan) -> Scan:
-        if not isinstance(scan, Scan):
-            raise InputError(f"scan: expected a hybridloc.sensors.Scan, got {type(scan).__name__}")
-        if self.lidar is not None and scan.num_beams != self.lidar.num_beams:
-            raise InputError(f"scan.ranges: {scan.num_beams} beams but the LidarSpec has {self.lidar.num_beams}")
-        return scan
-
     def _scan_field(self, scan: Scan) -> LikelihoodField:
         rmax = self.lidar.range_max_m if self.lidar is not None else scan.range_max
         if not (math.isfinite(rmax) and rmax > 0):
@@ -352,7 +290,7 @@ class MonteCarloLocalizer:
 
     def correct(self, scan: Scan) -> None:
         """Scan update: add the likelihood-field log-likelihood of every particle, then normalize."""
-        scan = self._check_scan(scan)
+        scan = check_scan(scan, self.lidar)
         if not self.initialized:
             self._flag("uninitialized")
             return
@@ -363,7 +301,7 @@ class MonteCarloLocalizer:
             self._flag("no_valid_beams")
             return
         ll = lf.log_likelihood_endpoints(self._poses, e)
-        self._augmented_track(ll, e.shape[0])
+        self.augmented.update(self._log_w, ll, e.shape[0])
         self._log_w = self._log_w + ll
         self._normalize()
         self._force = False
@@ -380,38 +318,24 @@ class MonteCarloLocalizer:
         self._normalize()
 
     def move(self, iterations: int = 2, pos_std_m: float = 0.05, yaw_std_rad: float = 0.02) -> int:
-        """Resample-move on the last scan (Gilks & Berzuini 2001): resample to equal weights, then
+        """Resample-move on the last scan (:mod:`hybridloc.mcl.move`): resample to equal weights, then
         ``iterations`` random-walk Metropolis–Hastings steps per particle (Gaussian steps of
         ``pos_std_m`` / ``yaw_std_rad``) whose target is the scan likelihood of the last
-        :meth:`correct` (beam_weight applied); proposals off free space are refused.
-
-        It lets a cloud that was spread around a rough hypothesis climb to the scan's optimum within
-        a few frames instead of diffusing there by motion noise. The target leaves out the motion
-        prior, so it is meant for the steps after a (re-)initialization, not for steady tracking.
-        Returns the number of accepted moves. Draws come from the localizer's generator.
+        :meth:`correct` (beam_weight applied); proposals off free space are refused. Returns the number
+        of accepted moves. Draws come from the localizer's generator.
         """
-        lf_e = getattr(self, "_last_endpoints", None)
+        lf_e = self._last_endpoints
         if not self.initialized or lf_e is None or lf_e[1].shape[0] == 0 or iterations < 1:
             return 0
         lf, e = lf_e
-        w = np.exp(self._log_w)
-        self._poses = np.ascontiguousarray(self._poses[RESAMPLERS[self.params.resampling.method](w, self.rng,
-                                                                                                 self.n)])
+        pick = RESAMPLERS[self.params.resampling.method]
+        self._poses = np.ascontiguousarray(self._poses[pick(np.exp(self._log_w), self.rng, self.n)])
         self._log_w = np.full(self.n, -math.log(self.n))
-        ll = lf.log_likelihood_endpoints(self._poses, e)
-        step = np.array([pos_std_m, pos_std_m, yaw_std_rad], dtype=np.float64)
-        accepted = 0
-        for _ in range(int(iterations)):
-            prop = self._poses + self.rng.standard_normal(self._poses.shape) * step
-            prop[:, 2] = wrap_angle(prop[:, 2])
-            ll_p = lf.log_likelihood_endpoints(prop, e)
-            ok = (np.log(self.rng.random(self.n)) < ll_p - ll) & self.grid.is_free(prop[:, :2])
-            self._poses[ok] = prop[ok]
-            ll[ok] = ll_p[ok]
-            accepted += int(ok.sum())
+        accepted = metropolis_moves(self._poses, lambda x: lf.log_likelihood_endpoints(x, e), self.grid.is_free,
+                                    self.rng, iterations, np.array([pos_std_m, pos_std_m, yaw_std_rad]))
         self._ess = float(self.n)
         self._flag("moved")
-        self._refresh_estimate(count_fit=False)
+        self._refresh_estimate(same_step=True)
         return accepted
 
     def _normalize(self) -> None:
@@ -420,26 +344,9 @@ class MonteCarloLocalizer:
             self._flag("all_weights_-inf")
             self._reason = "all_weights_-inf"
 
-    def _augmented_track(self, ll: np.ndarray, k: int) -> None:
-        """w_slow / w_fast (PR table 8.3) in the log domain, on the per-beam average likelihood."""
-        ap = self.params.augmented
-        if not ap.enabled:
-            return
-        lw_avg = float(np.logaddexp.reduce(self._log_w + ll)) / k  # log of Σ w p(z|x), per beam
-        if self._log_w_slow is None:
-            self._log_w_slow = self._log_w_fast = lw_avg
-            return
-        self._log_w_slow = float(np.logaddexp(math.log1p(-ap.alpha_slow) + self._log_w_slow,
-                                              math.log(ap.alpha_slow) + lw_avg))
-        self._log_w_fast = float(np.logaddexp(math.log1p(-ap.alpha_fast) + self._log_w_fast,
-                                              math.log(ap.alpha_fast) + lw_avg))
-
     def inject_probability(self) -> float:
-        """max(0, 1 - w_fast / w_slow), capped at ``augmented.max_inject_fraction`` (0 when off)."""
-        ap = self.params.augmented
-        if not ap.enabled or self._log_w_slow is None:
-            return 0.0
-        return float(min(ap.max_inject_fraction, max(0.0, 1.0 - math.exp(self._log_w_fast - self._log_w_slow))))
+        """Augmented MCL: max(0, 1 - w_fast / w_slow), capped at ``augmented.max_inject_fraction`` (0 when off)."""
+        return self.augmented.inject_probability()
 
     # ------------------------------------------------------------------ resampling
     def n_eff(self) -> float:
@@ -461,11 +368,7 @@ class MonteCarloLocalizer:
         self._injected = int(self.rng.binomial(poses.shape[0], p_inj)) if p_inj > 0 else 0
         if self._injected:
             where = self.rng.choice(poses.shape[0], size=self._injected, replace=False)
-            try:
-                fresh = self.grid.sample_free_poses(self._injected, self.rng, self.params.augmented.clearance_m)
-            except MapError:
-                fresh = self.grid.sample_free_poses(self._injected, self.rng, 0.0)
-            poses[where] = fresh
+            poses[where] = self._free_poses(self._injected, self.params.augmented.clearance_m)
             self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
         self._poses = np.ascontiguousarray(poses)
         self._log_w = np.full(self.n, -math.log(self.n))
@@ -480,17 +383,14 @@ class MonteCarloLocalizer:
             self._injected = 0
 
     # ------------------------------------------------------------------ estimate
-    def _refresh_estimate(self, count_fit: bool = True) -> None:
-        """Recompute the Estimate; ``count_fit=False`` (a second refresh in the same step) does not count
-        a low fit towards ``cluster.lost_after`` again."""
+    def _refresh_estimate(self, same_step: bool = False) -> None:
+        """Recompute the Estimate and feed its fit to the lost detector; ``same_step=True`` (a second
+        refresh within the same filter step) re-judges that step instead of counting another one."""
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
-        if self._fit >= cp.lost_fit:
-            self._low_fit = 0
-        elif count_fit:
-            self._low_fit += 1
-        if self._low_fit >= cp.lost_after:
+        self.lost.observe_fit(self._fit, same_step=same_step)
+        if self.lost.low_fit:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:
             status = "recovering"
@@ -501,26 +401,29 @@ class MonteCarloLocalizer:
 
     def fit_at(self, pose) -> float:
         """Mean per-beam log-likelihood (beam_weight not applied) of the last scan at a pose (3,)."""
-        lf_e = getattr(self, "_last_endpoints", None)
+        return float(self.fits_at(np.asarray(pose, dtype=np.float64).reshape(1, 3))[0])
+
+    def fits_at(self, poses) -> np.ndarray:
+        """:meth:`fit_at` for poses (N, 3): (N,) mean per-beam log-likelihoods of the last scan."""
+        poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
+        lf_e = self._last_endpoints
         if lf_e is None or lf_e[1].shape[0] == 0:
-            return self._fit
+            return np.full(poses.shape[0], self._fit)
         lf, e = lf_e
-        s = lf.log_likelihood_endpoints(np.asarray(pose, dtype=np.float64).reshape(1, 3), e)[0]
-        bw = lf.params.beam_weight
-        return float(s / (bw * e.shape[0])) if bw > 0 else float(s / e.shape[0])
+        return lf.mean_log_likelihood_endpoints(poses, e)
 
     def estimate(self) -> Estimate:
         """The current estimate: the last filter step's cluster estimate moved by the odometry since."""
         flags, timings = tuple(dict.fromkeys(self._flags)), dict(self._timings)
         if not self.initialized:
-            return Estimate(np.zeros(3), _UNINIT_COV.copy(), "uninitialized", 0, 0.0, 0.0, self._reason,
+            return Estimate(np.zeros(3), UNINITIALIZED_COV.copy(), "uninitialized", 0, 0.0, 0.0, self._reason,
                             flags, timings, self._stamp_last)
         if self._est is None:
             self._refresh_estimate()
         e = self._est
         pose = e.pose
-        if self._odom_ref is not None and self._odom_last is not None:
-            pose = compose(e.pose, relative(self._odom_ref, self._odom_last))
+        if self.odometry.reference is not None and self.odometry.latest is not None:
+            pose = compose(e.pose, self.odometry.pending())
         return Estimate(pose.copy(), e.cov.copy(), e.status, self.n, e.ess, e.fit, self._reason, flags, timings,
                         self._stamp_last, e.cluster_weight)
 
@@ -533,7 +436,7 @@ class MonteCarloLocalizer:
         self._flags, self._timings = [], {}
         if scan is None:
             return True
-        self._check_scan(scan)
+        check_scan(scan, self.lidar)
         st = scan.stamp
         if st is not None and not (isinstance(st, (int, float, np.floating, np.integer)) and math.isfinite(st)):
             self._flag("invalid_stamp")  # NaN / inf / non-number: the time check is skipped for this scan
@@ -554,10 +457,10 @@ class MonteCarloLocalizer:
         """One filter step from the cumulative odometry pose (3,) and a scan: returns the Estimate.
 
         Optional hooks (used by the hybrid localizer): ``proposal()`` runs after the motion update
-        (e.g. to :meth:`inject` particles), ``measurement(poses (N, 3)) -> log_lik (N,)`` is an extra
+        (e.g. to :meth:`propose` particles), ``measurement(poses (N, 3)) -> log_lik (N,)`` is an extra
         measurement applied after the scan update.
         """
-        if self._begin(scan) and self._accept_odom(odom) and self._update_due():
+        if self._begin(scan) and self.odometry.accept(odom, self._flag) and self._update_due():
             self._timed("motion", self._propagate)
             if proposal is not None:
                 self._timed("inject", proposal)

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass, field
 
 from hybridloc.errors import ConfigError
+from hybridloc.mcl.lost import LostParams
 
 __all__ = [
     "MotionParams",
@@ -20,6 +21,7 @@ __all__ = [
     "KLDParams",
     "AugmentedParams",
     "ClusterParams",
+    "LostParams",
     "MCLParams",
 ]
 
@@ -184,20 +186,13 @@ class ClusterParams:
 
     Attributes:
         bin_xy_m, bin_theta_rad: bin size of the cluster histogram (amcl's pf kd-tree uses 0.5 m, 10°).
-        lost_fit: status 'lost' when the estimate's mean per-beam log-likelihood is below this ...
-        lost_after: ... on this many consecutive filter steps (hysteresis: one cluttered scan of a real
-            environment does not make a good track 'lost'; 1 = the first low fit).
     """
 
     bin_xy_m: float = 0.5
     bin_theta_rad: float = math.radians(10.0)
-    lost_fit: float = -2.5
-    lost_after: int = 3
 
     def __post_init__(self):
         _check(self.bin_xy_m > 0 and self.bin_theta_rad > 0, "cluster.bin_*", "must be > 0")
-        _check(isinstance(self.lost_after, int) and self.lost_after >= 1, "cluster.lost_after",
-               f"must be an integer >= 1, got {self.lost_after!r}")
 
 
 @dataclass
@@ -207,6 +202,8 @@ class MCLParams:
     Attributes:
         n_particles: M, particle count (fixed unless KLD sampling is on; then the initial count).
         motion, likelihood, resampling, kld, augmented, cluster: the model parameters.
+        lost: the lost detector (:mod:`hybridloc.mcl.lost`): scan-fit threshold and hysteresis, and the
+            network-disagreement rule the hybrid localizer feeds it.
         init_clearance_m: uniform / Gaussian initialization keeps poses in free cells at least this
             far from obstacles (the Gaussian falls back to any free cell, then to the map bounds).
     """
@@ -218,6 +215,7 @@ class MCLParams:
     kld: KLDParams = field(default_factory=KLDParams)
     augmented: AugmentedParams = field(default_factory=AugmentedParams)
     cluster: ClusterParams = field(default_factory=ClusterParams)
+    lost: LostParams = field(default_factory=LostParams)
     init_clearance_m: float = 0.1
 
     def __post_init__(self):

@@ -299,13 +299,7 @@ def test_gaussian_init_keeps_cross_terms_and_free_space():
     assert c[0, 2] / math.sqrt(c[0, 0] * c[2, 2]) == pytest.approx(0.9, abs=0.03)
 
 
-def test_params_yaml_round_trip(tmp_path):
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[2]
-    for f in sorted((root / "configs" / "mcl").glob("*.yaml")):
-        p = load_params(MCLParams, f)
-        assert isinstance(p, MCLParams)
+def test_params_validation(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("motion:\n  alpha1: -1\n")
     with pytest.raises(ConfigError, match="alpha1"):

@@ -1,11 +1,12 @@
-"""Status 'lost' needs cluster.lost_after consecutive filter steps with a fit below cluster.lost_fit."""
+"""The one lost detector: fit hysteresis, re-judging a step, network disagreement; MCL status 'lost'."""
 
 import math
 
 import numpy as np
+import pytest
 
 from hybridloc.grid import load_map
-from hybridloc.mcl import ClusterParams, MCLParams, MonteCarloLocalizer
+from hybridloc.mcl import LostDetector, LostParams, MCLParams, MonteCarloLocalizer, mahalanobis
 from hybridloc.sensors import LidarSpec, Scan
 
 LIDAR = LidarSpec(num_beams=90, angle_min_rad=-math.pi, angle_increment_rad=2 * math.pi / 90, range_max_m=10.0)
@@ -16,7 +17,7 @@ def test_lost_after_consecutive_low_fits(lab_map_path):
     pose = np.array([1.0, 1.0, 0.0])
     good = Scan.from_spec(grid.raycast_poses(pose, LIDAR.angles, 10.0)[0].astype(np.float32), LIDAR)
     bad = Scan.from_spec(np.full(90, 9.5, np.float32), LIDAR)  # endpoints far from any wall: fit near the floor
-    mcl = MonteCarloLocalizer(grid, MCLParams(n_particles=300, cluster=ClusterParams(lost_after=3)),
+    mcl = MonteCarloLocalizer(grid, MCLParams(n_particles=300, lost=LostParams(fit_after=3)),
                               np.random.default_rng(0), lidar=LIDAR)
     mcl.init_gaussian(pose, np.diag([1e-4, 1e-4, 1e-5]))
     odom = np.zeros(3)
@@ -26,7 +27,40 @@ def test_lost_after_consecutive_low_fits(lab_map_path):
         e = mcl.update(odom, scan)
         statuses.append(e.status)
         fits.append(e.fit)
-    lost_fit = ClusterParams().lost_fit
-    assert fits[0] > lost_fit and all(f < lost_fit for f in fits[1:])  # the premise: three low fits in a row
+    th = LostParams().fit_threshold
+    assert fits[0] > th and all(f < th for f in fits[1:])  # the premise: three low fits in a row
     assert statuses[:3] == ["tracking", "tracking", "tracking"]  # one or two cluttered scans: not lost yet
-    assert statuses[3] == "lost"
+    assert statuses[3] == "lost" and mcl.lost.low_fit_steps == 3
+    mcl.init_gaussian(pose, np.diag([1e-4, 1e-4, 1e-5]))
+    assert mcl.lost.low_fit_steps == 0 and not mcl.lost.suspect  # a (re-)initialization forgets the evidence
+
+
+def test_detector_counts_rejudges_and_disagreements():
+    d = LostDetector(LostParams(fit_threshold=-2.0, fit_after=2, disagree_mahalanobis=4.0, disagree_after=2))
+    d.observe_fit(-3.0)
+    assert d.low_fit_steps == 1 and not d.low_fit
+    d.observe_fit(-1.0, same_step=True)  # a second estimate within the step re-judges it: not low after all
+    assert d.low_fit_steps == 0
+    d.observe_fit(-3.0, same_step=True)  # ... and back
+    assert d.low_fit_steps == 1
+    d.observe_fit(-2.5)
+    assert d.low_fit and d.suspect
+    d.observe_fit(float("nan"))  # an undefined fit counts as low
+    assert d.low_fit_steps == 3
+    d.observe_fit(-2.0)  # at the threshold is not low
+    assert d.low_fit_steps == 0 and not d.suspect
+    d.observe_network(5.0)
+    assert not d.disagreeing
+    d.observe_network(4.5)
+    assert d.disagreeing and d.suspect
+    d.observe_network(3.9)  # one agreeing pose resets the count
+    assert d.disagreements == 0
+    with pytest.raises(Exception, match="fit_after"):
+        LostParams(fit_after=0)
+
+
+def test_mahalanobis_hand_value():
+    # d = (1, 0, pi/2 - (-pi/2) wrapped = pi); S = diag(0.5 + 0.5 + 1e-4, 1 + 1e-4, 0.1 + 1e-4)
+    got = mahalanobis(np.array([1.0, 0.0, math.pi / 2]), np.diag([0.5, 1.0, 0.05]), np.array([0.0, 0.0, -math.pi / 2]),
+                      np.diag([0.5, 0.0, 0.05]))
+    assert got == pytest.approx(math.sqrt(1 / 1.0001 + math.pi**2 / 0.1001), rel=1e-12)

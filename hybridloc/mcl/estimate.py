@@ -1,0 +1,48 @@
+"""What a localizer believes after a step: the :class:`Estimate` (DESIGN.md section 3)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["Estimate", "UNINITIALIZED_COV"]
+
+#: Covariance reported before any initialization: nothing is known (m², m², rad²; θ uniform).
+UNINITIALIZED_COV = np.diag([1e6, 1e6, math.pi**2 / 3.0])
+
+
+@dataclass
+class Estimate:
+    """What the localizer believes after a step.
+
+    Attributes:
+        pose: (3,) robot pose (m, m, rad), the mean of the heaviest cluster (zeros if uninitialized).
+        cov: (3, 3) covariance of that cluster (m², m·rad, rad²), symmetric PSD; a huge diagonal if
+            uninitialized.
+        status: 'uninitialized' | 'tracking' | 'lost' (the lost detector's scan fit verdict, see
+            :mod:`hybridloc.mcl.lost`) | 'recovering' (augmented MCL injecting with probability above
+            ``augmented.recovering_p``, or the heaviest cluster holds < 50 % of the weight).
+        n_particles: current particle count; ess: effective sample size 1 / Σ w² (before resampling).
+        fit: mean per-beam log-likelihood of the scan at ``pose`` (NaN-free; -inf never; the
+            off-map floor log(z_rand / range_max) at worst; 0.0 before the first scan).
+        reason: why the particles were last (re-)initialized ('init_gaussian', 'init_uniform',
+            'inject', 'all_weights_-inf') or None.
+        flags: conditions seen during the latest call (see :mod:`hybridloc.mcl.localizer`).
+        timings_ms: time per stage of the latest filter step (motion, scan, resample, estimate).
+        stamp: the latest valid scan stamp (s) or None.
+        cluster_weight: fraction of the total weight in the heaviest cluster (0..1).
+    """
+
+    pose: np.ndarray
+    cov: np.ndarray
+    status: str
+    n_particles: int
+    ess: float
+    fit: float
+    reason: str | None = None
+    flags: tuple[str, ...] = ()
+    timings_ms: dict[str, float] = field(default_factory=dict)
+    stamp: float | None = None
+    cluster_weight: float = 0.0
