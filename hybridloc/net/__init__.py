@@ -1,9 +1,21 @@
 """The uncertainty-aware FusionLoc network (the only package that imports torch).
 
 ``from hybridloc.net import Predictor, Prediction, Gate``; training in :mod:`hybridloc.net.train`.
+The torch-free parts (:mod:`~hybridloc.net.params`, :mod:`~hybridloc.net.gate`) import without torch:
+the names below are loaded on first use.
 """
 
-from hybridloc.net.gate import Gate
-from hybridloc.net.predictor import Prediction, Predictor
+from __future__ import annotations
+
+import importlib
 
 __all__ = ["Predictor", "Prediction", "Gate"]
+
+_WHERE = {"Predictor": "hybridloc.net.predictor", "Prediction": "hybridloc.net.predictor",
+          "Gate": "hybridloc.net.gate"}
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        return getattr(importlib.import_module(_WHERE[name]), name)
+    raise AttributeError(f"module 'hybridloc.net' has no attribute {name!r}")

@@ -96,7 +96,7 @@ def evaluate_arrays(predictor: Predictor, arr: FrameArrays, val_th=None, progres
 def evaluate_run(run_dir, data, split: str = "test", mc_samples: int = 32, seed: int = 0,
                  progress: bool = True) -> EvalResult:
     """Load RUN, predict the ``split`` of dataset ``data`` and compute every metric."""
-    pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed, gate_percentile=None)
+    pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed)
     arr = load_split(data, split, pred.params.model, progress=progress)
     if arr.lidar.num_beams != pred.lidar.num_beams:
         from hybridloc.errors import InputError

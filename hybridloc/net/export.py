@@ -70,7 +70,7 @@ def export_onnx(run_dir, out, opset: int = 17) -> Path:
     from hybridloc.io_utils import atomic_path
     from hybridloc.net.predictor import Predictor
 
-    pred = Predictor.load(run_dir, mc_samples=1, gate_percentile=None)
+    pred = Predictor.load(run_dir, mc_samples=1)
     graph = MCDropoutGraph(pred.model)
     ins = example_inputs(pred, n=1)
     names = (["image"] if pred.model.image_encoder is not None else []) + (

@@ -12,7 +12,8 @@ Units of a :class:`Prediction`:
   component variances. The first-order approximation holds while u_q ≪ 1 (σ_θ below ~30°); beyond
   that the heading is barely known and u_q underestimates var(θ) (a uniform heading has
   var(θ) = π²/3 ≈ 3.29 but E‖δq‖² = 2).
-- ``accepted``: the gate's decision when the predictor carries a gate (RUN/gate.json), else None.
+
+The gate (:class:`hybridloc.net.gate.Gate`, RUN/gate.json) is separate: the predictor only predicts.
 
 Bad input raises InputError: an image that is not (H, W, 3) uint8 with the camera's H × W, a missing
 image for a fusion/image model, a scan with the wrong beam count or a non-numeric dtype, a scan with no
@@ -33,7 +34,6 @@ from hybridloc.errors import CheckpointError, HybridlocError, InputError
 from hybridloc.geometry import wrap_angle
 from hybridloc.net.checkpoint import load_checkpoint, read_run_config
 from hybridloc.net.data import PoseNormalizer, image_tensor, resize_images, scan_tensor
-from hybridloc.net.gate import Gate
 from hybridloc.net.mc_dropout import draw_masks, mc_moments, sample_cached
 from hybridloc.net.model import FusionLocNet
 from hybridloc.net.params import NetParams
@@ -54,11 +54,10 @@ class Prediction:
     u_q_epistemic: float
     u_q_aleatoric: float
     heading_var_rad2: float
-    accepted: bool | None = None
 
 
 class Predictor:
-    """A trained network with its normalization, sensors and (optionally) its gate.
+    """A trained network with its normalization and sensors.
 
     Args:
         model: FusionLocNet (put in eval mode here).
@@ -67,11 +66,10 @@ class Predictor:
         lidar, camera: sensors the network was trained on (camera None for scan-only data).
         mc_samples: T, MC-dropout samples per frame.
         seed: seeds the torch.Generator that draws the dropout masks.
-        gate: optional Gate; sets Prediction.accepted.
     """
 
     def __init__(self, model: FusionLocNet, params: NetParams, normalizer: PoseNormalizer, lidar: LidarSpec,
-                 camera: CameraSpec | None, mc_samples: int = 32, seed: int = 0, gate: Gate | None = None):
+                 camera: CameraSpec | None, mc_samples: int = 32, seed: int = 0):
         if mc_samples < 1:
             raise InputError(f"mc_samples must be >= 1, got {mc_samples}")
         self.model = model.eval()
@@ -81,19 +79,17 @@ class Predictor:
         self.camera = camera
         self.mc_samples = int(mc_samples)
         self.generator = torch.Generator().manual_seed(int(seed))
-        self.gate = gate
 
     @property
     def mode(self) -> str:
         return self.params.model.mode
 
     @classmethod
-    def load(cls, run_dir, mc_samples: int = 32, seed: int = 0, checkpoint: str = "best",
-             gate_percentile: int | None = 70) -> Predictor:
+    def load(cls, run_dir, mc_samples: int = 32, seed: int = 0, checkpoint: str = "best") -> Predictor:
         """Load RUN/config.yaml + RUN/<checkpoint>.pt (falls back to last.pt when best.pt is missing).
 
-        With ``gate_percentile`` and a RUN/gate.json the predictions carry ``accepted``.
         CheckpointError when the run is incomplete or the checkpoint belongs to another configuration.
+        The gate is loaded apart: :meth:`hybridloc.net.gate.Gate.load`.
         """
         run_dir = Path(run_dir)
         params = read_run_config(run_dir)
@@ -101,10 +97,7 @@ class Predictor:
         if not path.is_file() and checkpoint == "best":
             path = run_dir / "last.pt"
         ckpt = load_checkpoint(path, expect=params)
-        pred = cls.from_checkpoint(ckpt, mc_samples=mc_samples, seed=seed, where=str(path), params=params)
-        if gate_percentile is not None and (run_dir / "gate.json").is_file():
-            pred.gate = Gate.load(run_dir, gate_percentile)
-        return pred
+        return cls.from_checkpoint(ckpt, mc_samples=mc_samples, seed=seed, where=str(path), params=params)
 
     @classmethod
     def from_checkpoint(cls, ckpt: dict, mc_samples: int = 32, seed: int = 0, where: str = "checkpoint",
@@ -178,15 +171,14 @@ class Predictor:
         a = self.predict_arrays(images, ranges, batch_size, progress)
         out = []
         for i in range(a["pose"].shape[0]):
-            acc = None if a["accepted"] is None else bool(a["accepted"][i])
             out.append(Prediction(a["pose"][i].copy(), *(float(a[k][i]) for k in (
                 "u_p", "u_q", "u_p_epistemic", "u_p_aleatoric", "u_q_epistemic", "u_q_aleatoric",
-                "heading_var_rad2")), accepted=acc))
+                "heading_var_rad2"))))
         return out
 
     def predict_arrays(self, images, ranges, batch_size: int = 64, progress: bool = False,
                        resized: bool = False) -> dict:
-        """Like predict_batch but returns arrays: pose (N, 3), u_p … heading_var_rad2 (N,), accepted (N,) | None.
+        """Like predict_batch but returns arrays: pose (N, 3), u_p … heading_var_rad2 (N,).
 
         ``resized=True`` accepts images already resized to the model input (as data.load_split gives).
         """
@@ -231,12 +223,11 @@ class Predictor:
             raise InputError("network produced a non-finite pose (corrupt weights or input)")
         res["pose"] = pose
         res["heading_var_rad2"] = res["u_q"].copy()
-        res["accepted"] = None if self.gate is None else self.gate.accept_arrays(res["u_p"], res["u_q"])
         return res
 
     def __repr__(self):
         return (f"Predictor(mode={self.mode!r}, T={self.mc_samples}, beams={self.lidar.num_beams}, "
-                f"scale={self.normalizer.scale:.3f} m, gate={self.gate})")
+                f"scale={self.normalizer.scale:.3f} m)")
 
 
 def heading_std_deg(u_q: float) -> float:

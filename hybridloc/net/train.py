@@ -285,7 +285,7 @@ def fit_gate_on(run_dir, val_arr: FrameArrays, mc_samples: int = 32, seed: int =
     """Predict the validation frames with RUN/best.pt and write RUN/gate.json."""
     from hybridloc.net.predictor import Predictor
 
-    pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed, gate_percentile=None)
+    pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed)
     a = pred.predict_arrays(val_arr.images, val_arr.ranges, resized=True)
     return fit_gate_file(run_dir, a["u_p"], a["u_q"], fitted_on="val")
 

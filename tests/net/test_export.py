@@ -20,7 +20,7 @@ def shipped_run():
 
 def test_onnx_matches_torch_for_same_masks(tmp_path, shipped_run):
     out = export_onnx(shipped_run, tmp_path / "model.onnx")
-    pred = Predictor.load(shipped_run, mc_samples=8, gate_percentile=None)
+    pred = Predictor.load(shipped_run, mc_samples=8)
     sess = onnxruntime.InferenceSession(str(out), providers=["CPUExecutionProvider"])
     for n, t in ((1, 32), (1, 8)):  # dynamic T
         ins = example_inputs(pred, n=n, t=t, generator=torch.Generator().manual_seed(n))

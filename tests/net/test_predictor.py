@@ -60,7 +60,6 @@ def test_prediction_units_follow_the_formula_and_scale(runs):
     np.testing.assert_allclose(out.pose[:2], xy, rtol=1e-9)
     q = m["q_star"].numpy()[0]
     assert out.pose[2] == pytest.approx(np.arctan2(q[1], q[0]))
-    assert out.accepted in (True, False)
 
 
 def test_seeded_and_batch_equals_single(runs):
