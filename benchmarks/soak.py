@@ -116,7 +116,7 @@ class FaultSchedule:
 def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, network_every: int = 2,
              mc_samples: int = 4, warmup: int = 2000, progress: bool = True, rates: dict | None = None) -> dict:
     """Run the soak; returns the figures as a dict (see the module docstring)."""
-    from hybridloc.hybrid import HybridLocalizer, HybridParams
+    from hybridloc.hybrid import HybridLocalizer, HybridParams, InitParams, SwitchParams
     from hybridloc.mcl import MCLParams
     from hybridloc.net import Gate, Predictor
 
@@ -130,7 +130,8 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
     pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed)
     gate = Gate.load(run_dir, 90)
     loc = HybridLocalizer(grid, pred, gate, relworld.LIDAR, MCLParams(n_particles=particles),
-                          HybridParams(init_particles=particles, switch_candidates=60, network_every=network_every),
+                          HybridParams(network_every=network_every, init=InitParams(particles=particles),
+                                       switch=SwitchParams(candidates=60)),
                           np.random.default_rng(seed))
     rng = np.random.default_rng(seed + 1)
     lap = relworld.loop_trajectory(4000)  # one lap is ~2,600 steps at 0.4 m/s, 8 Hz

@@ -7,6 +7,7 @@ unknown keys and wrong types with a :class:`ConfigError` naming the file and the
 from __future__ import annotations
 
 import dataclasses
+import types
 import typing
 from pathlib import Path
 
@@ -37,6 +38,11 @@ def read_yaml(path) -> dict:
 
 def _coerce(value, typ, where: str):
     origin = typing.get_origin(typ)
+    if origin in (typing.Union, types.UnionType):  # X | None: None, or the value read as X
+        args = [a for a in typing.get_args(typ) if a is not type(None)]
+        if value is None and len(args) < len(typing.get_args(typ)):
+            return None
+        return _coerce(value, args[0], where) if len(args) == 1 else value
     if typ is float or typ == "float":
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{where}: expected a number, got {value!r}")

@@ -52,7 +52,7 @@ def test_evo_reads_the_tum_files_and_agrees(kidnapped):
 
 def test_scan_only_localizer_runs_with_no_image(demo_seq, tmp_path):
     from hybridloc.grid import load_map
-    from hybridloc.hybrid import HybridLocalizer, HybridParams
+    from hybridloc.hybrid import GateParams, HybridLocalizer, HybridParams
     from hybridloc.net import Gate, Predictor
     from hybridloc.net.data import FrameArrays
     from hybridloc.net.params import ModelParams, NetParams, TrainParams
@@ -69,7 +69,7 @@ def test_scan_only_localizer_runs_with_no_image(demo_seq, tmp_path):
     pred = Predictor.load(tmp_path / "run", mc_samples=8, seed=0)
     assert pred.mode == "scan"
     loc = HybridLocalizer(load_map(demo_seq.map_path), pred, Gate.load(tmp_path / "run", 100), demo_seq.lidar,
-                          params=HybridParams(use_gate=False), rng=np.random.default_rng(0))
+                          params=HybridParams(gate=GateParams(enabled=False)), rng=np.random.default_rng(0))
     for k in range(40):
         f = demo_seq[k]
         e = loc.step(None, f.scan, f.odom, stamp=f.t)  # no camera at all

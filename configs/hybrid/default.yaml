@@ -1,11 +1,21 @@
-# Default configuration of the hybrid localizer (HybridLocalizer.from_config, hybridloc replay / kidnap).
-# Section 'mcl' -> hybridloc.mcl.MCLParams, section 'hybrid' -> hybridloc.hybrid.HybridParams.
+# Default configuration of the localization commands (hybridloc replay / kidnap) and of
+# HybridLocalizer.from_config. One schema for every file in configs/ (hybridloc.schema): sections
+# mcl (hybridloc.mcl.MCLParams), amcl, hybrid (hybridloc.hybrid.HybridParams), sim, net.
 mcl:
   n_particles: 2000
   augmented:           # uniform injection when the scan fit drops (w_fast / w_slow): the fallback when
     enabled: true      # no network hypothesis is accepted
+  lost:                # the one lost detector (hybridloc.mcl.lost), fed by the MCL and the hybrid
+    fit_threshold: -2.0    # mean per-beam log-likelihood at the estimate
+    fit_after: 1           # consecutive low filter steps
+    disagree_mahalanobis: 4.0
+    disagree_after: 3      # consecutive disagreeing accepted network poses
 hybrid:
-  use_gate: true
-  gate_percentile: 70
-  init_particles: 2000
-  inject_fraction: 0.05
+  network_every: 1
+  gate: {enabled: true, percentile: 70}
+  init: {particles: 2000, inflation: 2.0, pos_std_floor_m: 0.25, yaw_std_floor_rad: 0.15}
+  network: {enabled: true, outlier_eps: 0.3, cov_inflation: 4.0}
+  injection: {fraction: 0.05, rejected_fraction: 0.05, agree_dist_m: 1.0, kidnap_prior: 0.01}
+  switch: {margin: 0.3, candidates: 1000, refine_rounds: 2, confirmations: 1}
+  move: {steps: 8, jump_m: 0.5, iterations: 2}
+  status: {recovering_steps: 16, converged_std_m: 0.3}

@@ -17,7 +17,7 @@ def bench(model, sequence, particles, beams: int = 180, steps: int = 200, mc_sam
 
     from hybridloc.formats import read_sequence
     from hybridloc.grid import load_map
-    from hybridloc.hybrid import HybridLocalizer, HybridParams
+    from hybridloc.hybrid import HybridLocalizer, HybridParams, InitParams
     from hybridloc.mcl import LikelihoodFieldParams, MCLParams
     from hybridloc.net import Gate, Predictor
 
@@ -29,7 +29,7 @@ def bench(model, sequence, particles, beams: int = 180, steps: int = 200, mc_sam
     rows = []
     for n in particles:
         mp = MCLParams(n_particles=n, likelihood=LikelihoodFieldParams(max_beams=beams))
-        loc = HybridLocalizer(grid, pred, gate, seq.lidar, mp, HybridParams(init_particles=n),
+        loc = HybridLocalizer(grid, pred, gate, seq.lidar, mp, HybridParams(init=InitParams(particles=n)),
                               np.random.default_rng(seed))
         loc.initialize(seq.gt[0], np.diag([0.05, 0.05, 0.01]))
         per_stage: dict[str, list] = {}

@@ -65,12 +65,10 @@ class KidnapConfig:
 
 
 def _params(cfg: KidnapConfig):
-    from hybridloc.config import load_params
-    from hybridloc.hybrid import HybridParams
-    from hybridloc.mcl import MCLParams
+    from hybridloc.schema import load_config
 
-    return (load_params(MCLParams, dict(cfg.mcl_config), where="mcl"),
-            load_params(HybridParams, dict(cfg.hybrid_config), where="hybrid"))
+    c = load_config({"mcl": dict(cfg.mcl_config), "hybrid": dict(cfg.hybrid_config)})
+    return c.mcl, c.hybrid
 
 
 def run_trial(trial: int, cfg: KidnapConfig, grid, sequences, cache, lidar) -> dict:

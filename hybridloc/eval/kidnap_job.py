@@ -14,11 +14,12 @@ from hybridloc.errors import ConfigError
 
 
 def kidnap_job(args) -> str:
+    from hybridloc.config import params_to_dict
     from hybridloc.eval.kidnap import KidnapConfig, config_dict, run_experiment, summarize, summary_markdown
     from hybridloc.eval.methods import NEEDS_NETWORK, PredictionCache
     from hybridloc.eval.replay import write_json
     from hybridloc.formats import Dataset
-    from hybridloc.hybrid import read_localization_config
+    from hybridloc.schema import load_config
 
     ds = Dataset(args.data)
     seqs = [s for s in ds.sequences(args.split) if s.gt is not None]
@@ -27,7 +28,8 @@ def kidnap_job(args) -> str:
     map_path = args.map or seqs[0].map_path
     if map_path is None:
         raise ConfigError(f"{args.data}: the sequences name no map; pass --map")
-    mcl_cfg, hybrid_cfg, _ = read_localization_config(args.config)
+    lc = load_config(args.config)
+    mcl_cfg, hybrid_cfg = params_to_dict(lc.mcl), params_to_dict(lc.hybrid)
     cfg = KidnapConfig(methods=tuple(args.methods), trials=args.trials, kidnaps_per_trial=args.kidnaps,
                        segment_s=args.segment_s, budget_s=args.budget_s, seed=args.seed,
                        cold_start=not args.no_cold_start, mcl_config=mcl_cfg, hybrid_config=hybrid_cfg)
@@ -38,7 +40,7 @@ def kidnap_job(args) -> str:
         from hybridloc.net import Gate, Predictor
 
         pred = Predictor.load(args.model, mc_samples=args.mc_samples, seed=args.seed)
-        gate = Gate.load(args.model, percentile=int(hybrid_cfg.get("gate_percentile", 70)))
+        gate = Gate.load(args.model, percentile=int(lc.hybrid.gate.percentile))
         refs = np.array([(s, i) for s, seq in enumerate(seqs) for i in range(len(seq))])
         cache = PredictionCache.build(pred, gate, seqs, refs)
     results = run_experiment(cfg, map_path, seqs, cache, seqs[0].lidar, workers=args.workers, backend=args.backend)

@@ -71,26 +71,11 @@ class PredictionCache:
                 acc[k] = bool(gate.accept(p)) if gate is not None else True
         return cls(preds, acc, predictor.mode, predictor.lidar)
 
+    def output(self, ref):
+        """The :class:`hybridloc.hybrid.NetworkOutput` of frame ``ref`` = (sequence index, frame index)."""
+        from hybridloc.hybrid import NetworkOutput
 
-class _CachedPredictor:
-    """Looks like a Predictor to the HybridLocalizer; returns the cached prediction of the current frame."""
-
-    def __init__(self, cache: PredictionCache):
-        self.cache = cache
-        self.mode = cache.mode
-        self.lidar = cache.lidar
-        self.current = None
-
-    def predict(self, img, ranges):
-        return self.cache.preds[self.current]
-
-
-class _CachedGate:
-    def __init__(self, cache: PredictionCache, owner: _CachedPredictor):
-        self.cache, self.owner = cache, owner
-
-    def accept(self, pred) -> bool:
-        return self.cache.accepted[self.owner.current]
+        return NetworkOutput(self.preds[ref], self.accepted[ref])
 
 
 class _MCLMethod:
@@ -138,18 +123,18 @@ class _E2EMethod:
 
 
 class _HybridMethod:
+    """The hybrid localizer fed the cached network outputs (:meth:`HybridLocalizer.update`)."""
+
     def __init__(self, grid, cache: PredictionCache, mcl_params, hybrid_params, rng, use_gate: bool):
         from hybridloc.hybrid import HybridLocalizer
 
-        self.pred = _CachedPredictor(cache)
-        gate = _CachedGate(cache, self.pred)
-        hp = dataclasses.replace(hybrid_params, use_gate=use_gate)
-        self.loc = HybridLocalizer(grid, self.pred, gate, cache.lidar, mcl_params, hp, rng)
+        self.cache = cache
+        hp = dataclasses.replace(hybrid_params, gate=dataclasses.replace(hybrid_params.gate, enabled=use_gate))
+        self.loc = HybridLocalizer(grid, None, None, cache.lidar, mcl_params, hp, rng)
         self.n_events = 0
 
     def step(self, ref, img, scan, odom, t) -> StepOut:
-        self.pred.current = ref
-        est = self.loc.step(img, scan, odom, stamp=t)
+        est = self.loc.update(scan, odom, self.cache.output(ref), stamp=t)
         reinit = len(self.loc.events) > self.n_events
         self.n_events = len(self.loc.events)
         return StepOut(est.pose, est.status, reinit, est.reason if reinit else None, est.network_accepted,
@@ -161,6 +146,7 @@ def make_method(name: str, grid, lidar, rng, *, cache: PredictionCache | None = 
     """Build a fresh method instance for one run."""
     from hybridloc.hybrid import HybridParams
     from hybridloc.mcl import MCLParams
+    from hybridloc.schema import amcl_from_mcl
 
     if name not in METHODS:
         raise ConfigError(f"unknown method {name!r}; choose from {', '.join(METHODS)}")
@@ -174,15 +160,8 @@ def make_method(name: str, grid, lidar, rng, *, cache: PredictionCache | None = 
                                     kld=dataclasses.replace(mcl_params.kld, enabled=False))
         return _MCLMethod(grid, lidar, plain, rng, start_pose, cold)
     if name == "amcl":
-        return _MCLMethod(grid, lidar, amcl_params or amcl_defaults(mcl_params), rng, start_pose,
+        return _MCLMethod(grid, lidar, amcl_params or amcl_from_mcl(mcl_params), rng, start_pose,
                           cold or start_pose is None)
     if name in ("e2e", "e2e-gated"):
         return _E2EMethod(cache, gated=name == "e2e-gated")
     return _HybridMethod(grid, cache, mcl_params, hybrid_params or HybridParams(), rng, use_gate=name == "hybrid")
-
-
-def amcl_defaults(mcl_params):
-    """The AMCL-style baseline: the same MCL with augmented recovery and KLD sampling switched on."""
-    aug = dataclasses.replace(mcl_params.augmented, enabled=True)
-    kld = dataclasses.replace(mcl_params.kld, enabled=True)
-    return dataclasses.replace(mcl_params, augmented=aug, kld=kld)

@@ -73,7 +73,7 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
     from hybridloc.formats import read_sequence
     from hybridloc.formats.tum import write_tum
     from hybridloc.grid import load_map
-    from hybridloc.hybrid import load_localization_config
+    from hybridloc.schema import load_config
 
     seq = read_sequence(sequence) if not hasattr(sequence, "ranges") else sequence
     if seq.gt is None:
@@ -83,7 +83,8 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
     if mp is None:
         raise ConfigError(f"{seq.path}: the sequence names no map; pass --map MAP.yaml")
     grid = load_map(mp)
-    mcl_params, hybrid_params = load_localization_config(config)
+    lc = load_config(config)
+    mcl_params, hybrid_params = lc.mcl, lc.hybrid
     rng = np.random.default_rng(seed)
     if kidnaps > 0:
         pool = [seq] + _siblings(seq)
@@ -99,7 +100,7 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
         from hybridloc.net import Gate, Predictor
 
         pred = Predictor.load(model, mc_samples=mc_samples, seed=seed)
-        gate = Gate.load(model, percentile=int(hybrid_params.gate_percentile))
+        gate = Gate.load(model, percentile=int(hybrid_params.gate.percentile))
         cache = PredictionCache.build(pred, gate, stream.sequences, stream.refs, progress=progress)
     m = make_method(method, grid, seq.lidar, rng, cache=cache, mcl_params=mcl_params, hybrid_params=hybrid_params,
                     start_pose=stream.gt[0])

@@ -12,7 +12,7 @@ from hypothesis.extra import numpy as hnp
 from relworld import BEAMS, CAMERA, LIDAR, examples, free_poses, images_at, ranges_at
 
 from hybridloc.errors import InputError
-from hybridloc.hybrid import HybridLocalizer, HybridParams, prediction_covariance
+from hybridloc.hybrid import GateParams, HybridLocalizer, HybridParams, InitParams, SwitchParams, prediction_covariance
 from hybridloc.mcl import MCLParams
 
 H, W = CAMERA.height_px, CAMERA.width_px
@@ -87,7 +87,8 @@ def test_predictor_bad_ranges(fusion_predictor, ranges):
 
 def make_loc(grid, predictor, gate, seed, use_gate=False, network_every=1):
     mp = MCLParams(n_particles=200)
-    hp = HybridParams(use_gate=use_gate, network_every=network_every, init_particles=200, switch_candidates=40)
+    hp = HybridParams(network_every=network_every, gate=GateParams(enabled=use_gate), init=InitParams(particles=200),
+                      switch=SwitchParams(candidates=40))
     return HybridLocalizer(grid, predictor, gate, LIDAR, mp, hp, np.random.default_rng(seed))
 
 

@@ -1,0 +1,343 @@
+"""HybridLocalizer: the uncertainty-gated network and Monte Carlo localization joined (DESIGN.md 4.3).
+
+One ``step(img, scan, odom)`` per sensor frame composes small parts:
+
+1. **Network and gate** (optional per step): pose*, u_p, u_q from one image + one scan (MC dropout,
+   encoders once); the percentile gate decides whether to trust it (:class:`NetworkOutput`).
+2. **Initialization**: the first accepted network pose spreads the particles as a Gaussian with the
+   network's uncertainty (``init``), clipped to free space.
+3. **Filter step** of the MCL with two hooks: the **mixture proposal** (:mod:`~hybridloc.hybrid.proposal`)
+   after the motion update, the heavy-tailed **network measurement** (:mod:`~hybridloc.hybrid.measurement`)
+   after the scan update; then **resample-move** (``move``) for a few steps after each
+   (re-)initialization and after each jump of the estimate.
+4. **Lost detection and recovery**: the MCL's lost detector (:mod:`hybridloc.mcl.lost`: scan fit and
+   disagreeing network poses) marks the estimate suspect; the **switch check**
+   (:mod:`~hybridloc.hybrid.recovery`) re-initializes only at a network hypothesis that explains the scan
+   better than the estimate.
+5. **Status** (:mod:`~hybridloc.hybrid.status`).
+
+``update(scan, odom, network)`` is the same step with a precomputed network output (what experiments
+that cache the network's outputs call). Every (re-)initialization is given as ``Estimate.reason`` and
+appended to ``events``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from functools import partial
+
+import numpy as np
+
+from hybridloc.errors import ConfigError, InputError
+from hybridloc.geometry import compose, relative
+from hybridloc.grid import OccupancyGrid, load_map
+from hybridloc.hybrid.measurement import NetworkOutput, heavy_tailed_loglik, is_finite_prediction, prediction_covariance
+from hybridloc.hybrid.params import HybridParams
+from hybridloc.hybrid.proposal import MixtureProposal, injection_fraction
+from hybridloc.hybrid.recovery import SwitchCheck
+from hybridloc.hybrid.status import StatusMachine
+from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer, mahalanobis
+from hybridloc.sensors import LidarSpec, Scan, as_odometry, as_scan
+
+__all__ = ["HybridLocalizer", "HybridEstimate"]
+
+
+@dataclass
+class HybridEstimate(Estimate):
+    """An :class:`~hybridloc.mcl.Estimate` plus what the network said this step.
+
+    Attributes:
+        network_pose: (3,) the network's pose* this step, or None if the network did not run.
+        network_accepted: whether the gate accepted it.
+        u_p, u_q: the network's uncertainties (m², (cos, sin)-variance), NaN if it did not run.
+    """
+
+    network_pose: np.ndarray | None = None
+    network_accepted: bool = False
+    u_p: float = float("nan")
+    u_q: float = float("nan")
+
+
+class HybridLocalizer:
+    """Network + MCL localizer. Build it with :meth:`from_config` or directly.
+
+    Args:
+        grid: the map.
+        predictor: a :class:`hybridloc.net.Predictor` (or anything with ``predict(img, ranges)`` returning a
+            Prediction and a ``mode``), or None for MCL alone (or for outputs given to :meth:`update`).
+        gate: object with ``accept(prediction) -> bool`` (ignored when ``params.gate.enabled`` is False).
+        lidar: the LiDAR description (beam count, range limits, mounting pose).
+        mcl_params, params: model parameters (:class:`~hybridloc.mcl.MCLParams`, :class:`HybridParams`).
+        rng: the one generator of this localizer (seeded by the caller).
+    """
+
+    def __init__(self, grid: OccupancyGrid, predictor=None, gate=None, lidar: LidarSpec | None = None,
+                 mcl_params: MCLParams | None = None, params: HybridParams | None = None,
+                 rng: np.random.Generator | None = None):
+        if rng is None:
+            raise ConfigError("HybridLocalizer needs rng=np.random.default_rng(seed): every draw is seeded")
+        self.grid = grid
+        self.predictor = predictor
+        self.gate = gate
+        self.lidar = lidar or getattr(predictor, "lidar", None) or LidarSpec()
+        self.params = params or HybridParams()
+        self.mcl_params = mcl_params or MCLParams()
+        self.rng = rng
+        self.mcl = MonteCarloLocalizer(grid, self.mcl_params, rng, lidar=self.lidar)
+        self.lost = self.mcl.lost
+        area_m2 = float(grid.free_mask.sum()) * grid.resolution**2
+        self.log_uniform = -math.log(max(area_m2, 1e-9) * 2.0 * math.pi)  # uniform over free space x headings
+        self.proposal = MixtureProposal(self.params.injection, grid, self.log_uniform, rng)
+        self.switch = SwitchCheck(self.params.switch, grid.is_free, rng)
+        self.status_machine = StatusMachine(self.params.status)
+        self.reason: str | None = None
+        self.n_steps = 0
+        self.events: list[dict] = []
+        self._odom: np.ndarray | None = None  # the last valid odometry
+        self._last_est: Estimate | None = None
+        self._last_est_odom: np.ndarray | None = None  # the odometry at _last_est
+        self._moves_left = 0
+        self._fed_network = False  # update() was given network outputs: the network exists, outside
+
+    @property
+    def status(self) -> str:
+        """'uninitialized' | 'tracking' | 'lost' | 'recovering'."""
+        return self.status_machine.status
+
+    @classmethod
+    def from_config(cls, map_path, run_dir=None, config=None, seed: int = 0,
+                    mc_samples: int | None = None) -> HybridLocalizer:
+        """Build from a map YAML (or grid), a trained run folder (or None: MCL only) and a config.
+
+        ``config``: a config file path, a mapping or a :class:`hybridloc.schema.Config` with ``mcl:`` and
+        ``hybrid:`` sections (:mod:`hybridloc.schema`); None reads the shipped ``configs/hybrid/default.yaml``,
+        the same default as ``hybridloc replay`` and ``kidnap``.
+        """
+        from hybridloc.schema import load_config
+
+        grid = map_path if isinstance(map_path, OccupancyGrid) else load_map(map_path)
+        cfg = load_config(config)
+        predictor = gate = lidar = None
+        if run_dir is not None:
+            from hybridloc.net import Gate, Predictor
+
+            kw = {} if mc_samples is None else {"mc_samples": mc_samples}
+            predictor = Predictor.load(run_dir, seed=seed, **kw)
+            gate = Gate.load(run_dir, percentile=cfg.hybrid.gate.percentile)
+            lidar = predictor.lidar
+        return cls(grid, predictor, gate, lidar, cfg.mcl, cfg.hybrid, np.random.default_rng(seed))
+
+    # ------------------------------------------------------------------ public API
+    def initialize(self, pose, cov, reason: str = "init: given pose") -> None:
+        """(Re-)initialize the particles as a Gaussian (mean (3,), cov (3, 3)), clipped to free space."""
+        pose = np.asarray(pose, dtype=np.float64)
+        cov = np.asarray(cov, dtype=np.float64)
+        if pose.shape != (3,) or not np.all(np.isfinite(pose)):
+            raise InputError(f"initialize: pose must be 3 finite numbers, got {pose}")
+        if cov.shape != (3, 3) or not np.all(np.isfinite(cov)):
+            raise InputError(f"initialize: cov must be a finite 3x3 matrix, got shape {cov.shape}")
+        self.mcl.init_gaussian(pose, cov, n=self.params.init.particles)  # also resets the lost detector
+        self.status_machine.reinitialized()
+        self.reason = reason
+        self._moves_left = self.params.move.steps
+        self.switch.reset()
+        self.events.append({"step": self.n_steps, "reason": reason, "pose": pose.tolist()})
+
+    def step(self, img, scan, odom, stamp: float | None = None) -> HybridEstimate:
+        """Process one frame.
+
+        Args:
+            img: (H, W, 3) uint8 RGB image, or None (no camera this frame: the network runs scan-only if
+                its mode allows, else it is skipped; flag ``no_image``).
+            scan: a :class:`Scan` or (B,) ranges for this localizer's LiDAR, or None (predict only; flag
+                ``no_scan``). NaN/inf/out-of-range beams are "no return".
+            odom: (3,) cumulative odometry pose. Non-finite odometry is not applied (flag ``bad_odom``);
+                jumps are flagged by the motion model (``odom_jump``).
+            stamp: time (s), carried into the Estimate.
+
+        Returns:
+            HybridEstimate with pose, covariance, status, reason and per-stage ``timings_ms``.
+        """
+        flags: list[str] = []
+        scan, odom = self._inputs(scan, odom, flags)
+        t0 = time.perf_counter()
+        net = None
+        if self.predictor is not None and self.n_steps % self.params.network_every == 0:
+            net = self._run_network(img, scan, flags)
+        return self._step(scan, odom, net, stamp, flags, {"network_ms": (time.perf_counter() - t0) * 1e3})
+
+    def update(self, scan, odom, network: NetworkOutput | None, stamp: float | None = None) -> HybridEstimate:
+        """:meth:`step` with a precomputed network output (or None: no network output this frame)."""
+        flags: list[str] = []
+        scan, odom = self._inputs(scan, odom, flags)
+        self._fed_network = True
+        return self._step(scan, odom, self._checked(network, flags), stamp, flags, {"network_ms": 0.0})
+
+    # ------------------------------------------------------------------ the step
+    def _step(self, scan, odom, net, stamp, flags, timings) -> HybridEstimate:
+        self.n_steps += 1
+        if not self.status_machine.initialized:
+            if net is None or not net.accepted:
+                if odom is not None:
+                    self.mcl.predict(odom)  # keeps the odometry reference current
+                return self._uninitialized_estimate(net, flags, timings, stamp)
+            self._initialize_from(net.prediction)
+        net_cov = None if net is None else self._network_cov(net.prediction)
+        t1 = time.perf_counter()
+        est = self._filter(scan, odom, net, net_cov, timings)
+        timings["filter_ms"] = (time.perf_counter() - t1) * 1e3
+        t1 = time.perf_counter()
+        est = self._check_lost(est, net, net_cov, scan, flags)
+        self._last_est, self._last_est_odom = est, None if odom is None else odom.copy()
+        timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
+        timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
+        timings.update({f"filter.{k}": v for k, v in (est.timings_ms or {}).items()})
+        return self._report(est, net, flags, timings, stamp)
+
+    def _inputs(self, scan, odom, flags) -> tuple[Scan | None, np.ndarray | None]:
+        """The frame's scan (None: flag ``no_scan``) and odometry (None: flag ``no_odom`` / ``bad_odom``)."""
+        if scan is None:
+            flags.append("no_scan")
+        else:
+            scan = as_scan(scan, self.lidar)
+            if not scan.valid.any():
+                flags.append("no_valid_beams")
+        if odom is None:
+            flags.append("no_odom")
+        else:
+            odom = as_odometry(odom)
+            if odom is None:
+                flags.append("bad_odom")
+            else:
+                self._odom = odom
+        return scan, odom
+
+    def _run_network(self, img, scan: Scan | None, flags) -> NetworkOutput | None:
+        """The predictor's output for this frame and the gate's verdict (None if it cannot run)."""
+        if scan is None:
+            return None
+        mode = getattr(self.predictor, "mode", "fusion")
+        if img is None and mode != "scan":
+            flags.append("no_image")
+            return None
+        ranges = np.where(scan.valid, scan.ranges, np.nan).astype(np.float32)
+        pred = self.predictor.predict(None if mode == "scan" else img, ranges)
+        if not is_finite_prediction(pred):
+            flags.append("bad_network_output")  # a non-finite pose or uncertainty: dropped this step
+            return None
+        use_gate = self.params.gate.enabled and self.gate is not None
+        return NetworkOutput(pred, bool(self.gate.accept(pred)) if use_gate else True)
+
+    def _checked(self, net: NetworkOutput | None, flags) -> NetworkOutput | None:
+        if net is not None and not is_finite_prediction(net.prediction):
+            flags.append("bad_network_output")
+            return None
+        if net is not None and not self.params.gate.enabled and not net.accepted:
+            return NetworkOutput(net.prediction, True)  # the no-gate ablation accepts every output
+        return net
+
+    def _initialize_from(self, pred) -> None:
+        ip = self.params.init
+        cov = prediction_covariance(pred, ip.inflation, ip.pos_std_floor_m, ip.yaw_std_floor_rad)
+        self.initialize(pred.pose, cov, reason=f"init: first accepted network pose (u_p={pred.u_p:.3g} m2)")
+
+    def _network_cov(self, pred) -> np.ndarray:
+        """Σ of the network measurement, the mixture proposal and the disagreement test."""
+        n = self.params.network
+        return prediction_covariance(pred, 1.0, n.pos_std_floor_m, n.yaw_std_floor_rad) * n.cov_inflation
+
+    def _filter(self, scan, odom, net, net_cov, timings) -> Estimate:
+        """Motion update, mixture proposal, scan update, network measurement, resampling; resample-move."""
+        proposal = measurement = None
+        if net is not None:
+            tracking = self.status == "tracking"
+            phi = injection_fraction(self.params.injection, net.accepted, tracking, net.pose, net_cov,
+                                     self._last_est, self.lost.params.disagree_mahalanobis)
+            if phi > 0:
+                proposal = partial(self.proposal.apply, self.mcl, net.pose, net_cov, phi)
+            if net.accepted and self.params.network.enabled:
+                measurement = partial(heavy_tailed_loglik, mean=net.pose, cov=net_cov,
+                                      eps=self.params.network.outlier_eps, log_uniform=self.log_uniform)
+        if scan is None:
+            if odom is not None:
+                self.mcl.predict(odom)
+            return self.mcl.estimate()
+        o = odom if odom is not None else self._odom
+        est = self.mcl.update(o, scan, proposal=proposal, measurement=measurement) if o is not None \
+            else self.mcl.estimate()
+        return self._move(est, odom, timings)
+
+    def _move(self, est: Estimate, odom, timings) -> Estimate:
+        """Resample-move while steps are left; a jump of the estimate restarts the count."""
+        mp = self.params.move
+        if self._jumped(est, odom):
+            self._moves_left = mp.steps
+        if self._moves_left > 0 and mp.iterations > 0:
+            self._moves_left -= 1
+            t2 = time.perf_counter()
+            if self.mcl.move(mp.iterations, mp.pos_std_m, mp.yaw_std_rad):
+                est = self.mcl.estimate()
+            timings["move_ms"] = (time.perf_counter() - t2) * 1e3
+        return est
+
+    def _jumped(self, est: Estimate, odom) -> bool:
+        """True when the estimate lies more than ``move.jump_m`` from the previous one carried by odometry."""
+        if self._last_est is None or self._last_est_odom is None or odom is None:
+            return False
+        carried = compose(self._last_est.pose, relative(self._last_est_odom, odom))
+        return math.hypot(est.pose[0] - carried[0], est.pose[1] - carried[1]) > self.params.move.jump_m
+
+    def _check_lost(self, est: Estimate, net, net_cov, scan, flags) -> Estimate:
+        """Feed the lost detector, run the switch check, update the status."""
+        self.status_machine.count_step()
+        suspect_fit = scan is not None and self.lost.low_fit
+        accepted = net is not None and net.accepted
+        if accepted:
+            self.lost.observe_network(mahalanobis(net.pose, net_cov, est.pose, est.cov))
+        suspect = suspect_fit or self.lost.disagreeing
+        if scan is not None and scan.valid.any() and self._odom is not None:
+            why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
+            lf = self.mcl.field_for(self.lidar.range_max_m)
+            e = lf.endpoints(scan, self.lidar.mount_pose)
+            fits = partial(lf.mean_log_likelihood_endpoints, endpoints_m=e)
+            propose = suspect and accepted
+            s = self.switch.check(fits, est.pose, est.fit, self._odom, net.pose if propose else None, net_cov,
+                                  why, flags)
+            if s is not None:
+                sp, h = self.params.switch, s.hypothesis
+                self.initialize(h.pose, np.diag([sp.pos_std_m**2, sp.pos_std_m**2, sp.yaw_std_rad**2]),
+                                reason=f"reinit: {h.why}; network hypothesis fits the scan better on "
+                                       f"{h.confirmations} frames ({s.fit:.2f} vs {s.estimate_fit:.2f} per beam)")
+                return self.mcl.estimate()
+        self.status_machine.update(suspect, est.cov)
+        return est
+
+    # ------------------------------------------------------------------ output
+    def _report(self, est: Estimate, net, flags, timings, stamp) -> HybridEstimate:
+        pred = None if net is None else net.prediction
+        return HybridEstimate(
+            **{**est.__dict__, "status": self.status, "reason": self.reason,
+               "flags": tuple(sorted(set(est.flags) | set(flags))), "timings_ms": timings, "stamp": stamp},
+            network_pose=None if pred is None else np.asarray(pred.pose, dtype=np.float64),
+            network_accepted=bool(net is not None and net.accepted),
+            u_p=float("nan") if pred is None else float(pred.u_p),
+            u_q=float("nan") if pred is None else float(pred.u_q),
+        )
+
+    def _uninitialized_estimate(self, net, flags, timings, stamp) -> HybridEstimate:
+        x0, y0, x1, y1 = self.grid.bounds
+        pred = None if net is None else net.prediction
+        pose = np.array([(x0 + x1) / 2, (y0 + y1) / 2, 0.0]) if pred is None else np.asarray(pred.pose, float)
+        cov = np.diag([((x1 - x0) / 2) ** 2, ((y1 - y0) / 2) ** 2, math.pi**2])
+        timings["total_ms"] = sum(timings.values())
+        return HybridEstimate(
+            pose=pose, cov=cov, status="uninitialized", n_particles=0, ess=0.0, fit=0.0,
+            reason="waiting for an accepted network pose" if self.predictor is not None or self._fed_network
+            else "no network: call initialize()", flags=tuple(sorted(set(flags))), timings_ms=timings, stamp=stamp,
+            network_pose=None if pred is None else np.asarray(pred.pose, float),
+            network_accepted=bool(net is not None and net.accepted),
+            u_p=float("nan") if pred is None else float(pred.u_p),
+            u_q=float("nan") if pred is None else float(pred.u_q),
+        )

@@ -1,0 +1,164 @@
+"""The mixture proposal: particles drawn from the network's distribution, with the proposal divided out.
+
+A fraction φ of the particles is drawn from the network's Gaussian q instead of the motion model. All
+particles then carry the importance correction of the deterministic mixture
+``log π(x) - log((1 - φ) π(x) + φ q(x))`` (Mixture-MCL, Thrun et al. 2001; als_ros does not divide it
+out), where π is the predicted prior: a Gaussian kernel density of the predicted particles plus a small
+kidnap floor ε_k times a uniform density over free space (the robot may have been moved).
+
+The KDE on SE(2) is a numba kernel (:func:`log_kde_se2`) beside its NumPy reference
+(:func:`log_kde_se2_reference`). Serial below :data:`PARALLEL_MIN_PAIRS` pose-kernel pairs (at 2k x 64
+an OpenMP region costs more than the work), parallel over poses above it (20k particles x 64 kernels:
+the injection step went from 26 to 19 ms on 2 cores in ``hybridloc bench hybrid``). Each pose's value
+is computed by the same operations in the same order either way, so both give bit-identical results.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from hybridloc.geometry import angle_diff, wrap_angle
+from hybridloc.hybrid.measurement import gauss_logpdf
+from hybridloc.hybrid.params import InjectionParams
+from hybridloc.mcl.lost import mahalanobis
+
+__all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection_fraction", "PARALLEL_MIN_PAIRS",
+           "NEAR_NATS"]
+
+PARALLEL_MIN_PAIRS = 400_000
+
+#: The correction is evaluated exactly only where log q is within this many nats of its maximum (and at
+#: the injected particles); beyond, φ q < 1e-2 of the kidnap floor of π and the correction is the constant
+#: log(1 / (1 - φ)).
+NEAR_NATS = 12.0
+
+
+@nb.njit(cache=True, inline="always")
+def _row(x, i, ref, ref_logw, h, norm, terms):
+    k = ref.shape[0]
+    two_pi = 2.0 * math.pi
+    m = -np.inf
+    for j in range(k):
+        dx = (x[i, 0] - ref[j, 0]) / h[0]
+        dy = (x[i, 1] - ref[j, 1]) / h[1]
+        da = x[i, 2] - ref[j, 2]
+        da = (da + math.pi) % two_pi - math.pi
+        da /= h[2]
+        t = ref_logw[j] - 0.5 * (dx * dx + dy * dy + da * da)
+        terms[j] = t
+        if t > m:
+            m = t
+    if m == -np.inf:
+        return -np.inf
+    s = 0.0
+    for j in range(k):
+        s += math.exp(terms[j] - m)
+    return m + math.log(s) + norm
+
+
+@nb.njit(cache=True)
+def _log_kde_serial(x, ref, ref_logw, h):
+    n = x.shape[0]
+    out = np.empty(n)
+    norm = -(math.log(h[0]) + math.log(h[1]) + math.log(h[2])) - 1.5 * math.log(2.0 * math.pi)
+    terms = np.empty(ref.shape[0])
+    for i in range(n):
+        out[i] = _row(x, i, ref, ref_logw, h, norm, terms)
+    return out
+
+
+@nb.njit(cache=True, parallel=True)
+def _log_kde_parallel(x, ref, ref_logw, h):
+    n = x.shape[0]
+    out = np.empty(n)
+    norm = -(math.log(h[0]) + math.log(h[1]) + math.log(h[2])) - 1.5 * math.log(2.0 * math.pi)
+    for i in nb.prange(n):
+        terms = np.empty(ref.shape[0])
+        out[i] = _row(x, i, ref, ref_logw, h, norm, terms)
+    return out
+
+
+def log_kde_se2(x, ref, ref_logw, h, parallel: bool | None = None) -> np.ndarray:
+    """log Σ_k w_k N(x_i; ref_k, diag(h²)) for x (N, 3), ref (K, 3), normalized log-weights (K,), h (3,).
+
+    Returns (N,) float64; -inf where every kernel underflows. ``parallel`` None picks the parallel
+    kernel when N * K >= PARALLEL_MIN_PAIRS.
+    """
+    if parallel is None:
+        parallel = x.shape[0] * ref.shape[0] >= PARALLEL_MIN_PAIRS
+    return (_log_kde_parallel if parallel else _log_kde_serial)(x, ref, ref_logw, h)
+
+
+def log_kde_se2_reference(x, ref, ref_logw, h) -> np.ndarray:
+    """Plain NumPy twin of :func:`log_kde_se2` (N x K memory; for tests)."""
+    d = (x[:, None, :] - ref[None]) / h
+    d[..., 2] = angle_diff(x[:, None, 2], ref[None, :, 2]) / h[2]
+    terms = ref_logw[None] - 0.5 * (d**2).sum(-1)
+    return np.logaddexp.reduce(terms, axis=1) - np.log(h).sum() - 1.5 * math.log(2.0 * math.pi)
+
+
+def injection_fraction(params: InjectionParams, accepted: bool, tracking: bool, net_pose, net_cov, last_est,
+                       disagree_mahalanobis: float) -> float:
+    """φ for this network output: ``fraction`` if the gate accepted it, else ``rejected_fraction``; 0 while
+    tracking when the network pose agrees with the last estimate (Mahalanobis within
+    ``disagree_mahalanobis`` and within ``agree_dist_m``): its particles are already in the cloud."""
+    phi = params.fraction if accepted else params.rejected_fraction
+    if (phi > 0 and not params.when_agreeing and tracking and last_est is not None
+            and mahalanobis(net_pose, net_cov, last_est.pose, last_est.cov) <= disagree_mahalanobis
+            and math.dist(net_pose[:2], last_est.pose[:2]) <= params.agree_dist_m):
+        return 0.0
+    return phi
+
+
+class MixtureProposal:
+    """Replaces φ N particles of an MCL with draws from N(mean, cov) and corrects all weights.
+
+    Args:
+        params: :class:`~hybridloc.hybrid.params.InjectionParams`.
+        grid: the map (a pose inside a wall has zero prior).
+        log_uniform: log of the uniform density over free space and headings (1 / (area · 2π)).
+        rng: the localizer's generator.
+    """
+
+    def __init__(self, params: InjectionParams, grid, log_uniform: float, rng: np.random.Generator):
+        self.params = params
+        self.grid = grid
+        self.log_uniform = log_uniform
+        self.rng = rng
+
+    def log_prior(self, x: np.ndarray, ref: np.ndarray, ref_logw: np.ndarray) -> np.ndarray:
+        """log π(x) for poses (M, 3): the weighted KDE of ``ref`` (K, 3) with the kidnap floor."""
+        p = self.params
+        h = np.array([p.kde_bandwidth_m, p.kde_bandwidth_m, p.kde_bandwidth_rad])
+        w = ref_logw - np.logaddexp.reduce(ref_logw)
+        kde = log_kde_se2(np.ascontiguousarray(x), np.ascontiguousarray(ref), np.ascontiguousarray(w), h)
+        return np.logaddexp(math.log1p(-p.kidnap_prior) + kde, math.log(p.kidnap_prior) + self.log_uniform)
+
+    def apply(self, mcl, mean: np.ndarray, cov: np.ndarray, phi: float) -> None:
+        """Propose into ``mcl`` (a :class:`~hybridloc.mcl.MonteCarloLocalizer`) from N(mean (3,), cov (3, 3))."""
+        n = mcl.n
+        m = max(1, int(round(phi * n)))
+        poses, logw = mcl.poses, mcl.log_weights
+        k = min(n, self.params.kde_subsample)
+        idx = self.rng.choice(n, size=k, replace=False) if n > k else np.arange(n)
+        ref, ref_w = poses[idx].copy(), logw[idx].copy()  # π from a subsample of the predicted particles
+        new = self.rng.multivariate_normal(mean, cov, size=m)
+        new[:, 2] = wrap_angle(new[:, 2])
+        replace_idx = self.rng.choice(n, size=m, replace=False)
+        all_poses = poses.copy()
+        all_poses[replace_idx] = new
+        inside = self.grid.is_free(all_poses[:, :2])
+        lq = gauss_logpdf(all_poses, mean, cov)
+        near = lq > lq.max() - NEAR_NATS
+        near[replace_idx] = True
+        corr = np.full(n, -math.log1p(-phi))
+        lpi = self.log_prior(all_poses[near], ref, ref_w)
+        corr[near] = lpi - np.logaddexp(math.log1p(-phi) + lpi, math.log(phi) + lq[near])
+        new_logw = logw.copy()
+        new_logw[replace_idx] = np.logaddexp.reduce(logw) - math.log(n)  # fresh particles start at the mean weight
+        new_logw = new_logw + corr
+        new_logw[~inside] = -np.inf  # a pose inside a wall has zero prior
+        mcl.propose(all_poses, new_logw)

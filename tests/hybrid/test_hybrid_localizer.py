@@ -1,0 +1,135 @@
+"""HybridLocalizer.step / update without a trained network: tracking, hostile inputs, seeding,
+resample-move, and injection from network outputs given to update()."""
+
+import math
+
+import numpy as np
+import pytest
+from hybridhelp import LIDAR, localizer, path, pred, scans_along
+
+from hybridloc.errors import InputError
+from hybridloc.grid import OccupancyGrid, load_map
+from hybridloc.hybrid import HybridLocalizer, HybridParams, InjectionParams, MoveParams, NetworkOutput
+from hybridloc.mcl import MCLParams, mahalanobis
+
+
+def test_tracking_without_network_and_hostile_inputs(lab_map_path):
+    grid = load_map(lab_map_path)
+    gt = path()
+    scans = scans_along(grid, gt)
+    loc = localizer(grid)
+    e = loc.step(None, scans[0], gt[0])
+    assert e.status == "uninitialized" and np.all(np.isfinite(e.pose)) and "no network" in e.reason
+    loc.initialize(gt[0], np.diag([0.01, 0.01, 0.005]))
+    errs = []
+    for k in range(1, len(gt)):
+        e = loc.step(None, scans[k], gt[k])  # perfect odometry in the map frame
+        errs.append(np.hypot(*(e.pose[:2] - gt[k, :2])))
+        assert np.all(np.isfinite(e.pose)) and np.all(np.isfinite(e.cov))
+    assert np.mean(errs) < 0.08 and e.status == "tracking"
+    # hostile inputs: NaN ranges, no scan, NaN odometry, wrong beam count, wrong odometry shape
+    bad = scans[-1].ranges.copy()
+    bad[:] = np.nan
+    e = loc.step(None, bad, gt[-1])
+    assert "no_valid_beams" in e.flags and np.all(np.isfinite(e.pose))
+    e = loc.step(None, None, gt[-1])
+    assert "no_scan" in e.flags and np.all(np.isfinite(e.pose))
+    e = loc.step(None, scans[-1], np.array([np.nan, 0, 0]))
+    assert "bad_odom" in e.flags and np.all(np.isfinite(e.pose))
+    with pytest.raises(InputError, match="180 beams"):
+        loc.step(None, np.ones(90, np.float32), gt[-1])
+    with pytest.raises(InputError, match="odom"):
+        loc.step(None, scans[-1], np.zeros(2))
+    assert set(e.timings_ms) >= {"network_ms", "filter_ms", "lost_check_ms", "total_ms"}
+    assert e.timings_ms["total_ms"] == pytest.approx(
+        e.timings_ms["network_ms"] + e.timings_ms["filter_ms"] + e.timings_ms["lost_check_ms"])
+
+
+def test_same_seed_same_result(lab_map_path):
+    grid = load_map(lab_map_path)
+    gt = path(20)
+    scans = scans_along(grid, gt)
+    out = []
+    for _ in range(2):
+        loc = localizer(grid)
+        loc.initialize(gt[0], np.diag([0.05, 0.05, 0.01]))
+        out.append(np.array([loc.step(None, s, g).pose for s, g in zip(scans, gt)]))
+    np.testing.assert_array_equal(out[0], out[1])
+
+
+def test_resample_move_after_initialization_and_after_a_jump(lab_map_path):
+    """Initialized 0.3 m off the truth with a cloud too tight to contain it, the localizer with
+    resample-move steps is within 5 cm after 10 frames; with move.steps=0 it is still > 10 cm off.
+    A jump of the estimate (here: a teleport of the cloud) restarts the moves."""
+    grid = load_map(lab_map_path)
+    gt = path(40)
+    scans = scans_along(grid, gt)
+    errs = {}
+    for steps in (0, 40):
+        loc = localizer(grid, move=MoveParams(steps=steps))
+        loc.initialize(gt[0] + np.array([0.3, -0.2, 0.05]), np.diag([0.02**2, 0.02**2, 0.01**2]))
+        for k in range(1, 11):
+            e = loc.step(None, scans[k], gt[k])
+        errs[steps] = float(np.hypot(*(e.pose[:2] - gt[10, :2])))
+        assert ("move_ms" in e.timings_ms) == (steps > 0)
+    assert errs[40] < 0.05 and errs[0] > 0.1, errs  # measured 0.019 vs 0.134 m
+    loc = localizer(grid, move=MoveParams(steps=3))
+    loc.initialize(gt[0], np.diag([0.02**2, 0.02**2, 0.01**2]))
+    for k in range(1, 6):
+        e = loc.step(None, scans[k], gt[k])
+    assert "move_ms" not in e.timings_ms  # the three steps after the initialization are used up
+    loc.mcl.init_gaussian(gt[6] + np.array([1.0, 0.0, 0.0]), np.diag([0.02**2, 0.02**2, 0.01**2]))
+    e = loc.step(None, scans[6], gt[6])
+    assert "move_ms" in e.timings_ms  # the estimate jumped by 1 m: moves again
+
+
+def _corridor_with_alcoves():
+    """A 14 x 2 m corridor at 0.05 m with alcoves every 3 m along its north wall, and one extra alcove
+    at x = 1 m: poses 3 m apart see nearly the same scan, and near the west end the extra alcove
+    makes the true pose fit better than its look-alike."""
+    res = 0.05
+    d = np.full((int(3.0 / res), int(14.0 / res)), 100, np.int16)
+    d[int(0.1 / res):int(2.0 / res), int(0.1 / res):int(13.9 / res)] = 0
+    for x0 in (1.0, 3.5, 6.5, 9.5, 12.5):
+        d[int(2.0 / res):int(2.6 / res), int(x0 / res):int((x0 + 0.6) / res)] = 0
+    return OccupancyGrid(d, res, (0.0, 0.0, 0.0))
+
+
+def test_broad_network_pose_metres_away_is_injected_even_when_mahalanobis_agrees():
+    """The estimate is parked on a look-alike 3 m east of the truth. The network pose lies at the truth
+    with u_p = 2 m2, so its Mahalanobis distance (about 1.5) "agrees" with the estimate. Injecting
+    particles from it anyway (``injection.agree_dist_m`` = 1 m) lets the filter find the truth in most
+    seeds; with the old rule (agreeing = no injection, ``agree_dist_m`` = inf) it mostly stays on
+    look-alikes."""
+    grid = _corridor_with_alcoves()
+    gt = np.array([[2.0 + 0.02 * k, 1.0, 0.0] for k in range(100)])
+    scans = scans_along(grid, gt)
+    outputs = [NetworkOutput(pred(g, u_p=2.0, u_q=0.05), True) for g in gt]
+    found = {}
+    for dist in (1.0, math.inf):
+        found[dist] = 0
+        for seed in range(1, 7):
+            loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=1000),
+                                  HybridParams(injection=InjectionParams(agree_dist_m=dist)),
+                                  np.random.default_rng(seed))
+            loc.initialize(gt[0] + np.array([3.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
+            e0 = loc.mcl.estimate()
+            assert mahalanobis(gt[0], np.diag([0.5, 0.5, 0.05]) * 4.0, e0.pose, e0.cov) < 4.0
+            for k in range(len(gt)):
+                e = loc.update(scans[k], gt[k], outputs[k])
+            found[dist] += int(np.hypot(*(e.pose[:2] - gt[-1, :2])) < 0.1)
+    assert found[1.0] >= 5 and found[math.inf] <= 2, found  # measured 5 of 6 vs 2 of 6
+
+
+def test_update_initializes_from_an_accepted_output_and_flags_bad_ones(lab_map_path):
+    grid = load_map(lab_map_path)
+    gt = path(3)
+    scans = scans_along(grid, gt)
+    loc = localizer(grid)
+    e = loc.update(scans[0], gt[0], NetworkOutput(pred(gt[0]), False))
+    assert e.status == "uninitialized" and e.reason == "waiting for an accepted network pose"
+    e = loc.update(scans[0], gt[0], NetworkOutput(pred([np.nan, 0, 0]), True))
+    assert "bad_network_output" in e.flags and e.status == "uninitialized" and np.all(np.isfinite(e.pose))
+    e = loc.update(scans[1], gt[1], NetworkOutput(pred(gt[1]), True))
+    assert e.reason.startswith("init: first accepted network pose") and e.n_particles == 1000  # 2000 spread, resampled to n_particles
+    assert loc.events[0]["step"] == 3 and e.network_accepted and e.u_p == pytest.approx(0.08)

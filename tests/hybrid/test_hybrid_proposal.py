@@ -1,0 +1,61 @@
+"""The mixture proposal: the KDE kernel against its NumPy reference, the proposal divided out, the policy."""
+
+import math
+
+import numpy as np
+from hybridhelp import LIDAR
+
+from hybridloc.grid import load_map
+from hybridloc.hybrid import InjectionParams, MixtureProposal, injection_fraction
+from hybridloc.hybrid.proposal import log_kde_se2, log_kde_se2_reference
+from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer
+
+
+def test_kde_kernel_matches_numpy_reference(rng):
+    x = np.column_stack([rng.normal(size=(50, 2)), rng.uniform(-np.pi, np.pi, 50)])
+    ref = np.column_stack([rng.normal(size=(30, 2)), rng.uniform(-np.pi, np.pi, 30)])
+    ref[0, 2], x[0, 2] = np.pi - 0.01, -np.pi + 0.01  # across the ±pi seam
+    lw = np.log(rng.dirichlet(np.ones(30)))
+    h = np.array([0.3, 0.3, 0.2])
+    np.testing.assert_allclose(log_kde_se2(x, ref, lw, h), log_kde_se2_reference(x, ref, lw, h), rtol=1e-10)
+    # the parallel kernel (used for large particle sets) gives bit-identical values, far-away poses included
+    far = np.vstack([x, [[1e3, 1e3, 0.0]]])
+    serial = log_kde_se2(far, ref, lw, h, parallel=False)
+    np.testing.assert_array_equal(log_kde_se2(far, ref, lw, h, parallel=True), serial)
+    assert np.isfinite(serial).all() and serial[-1] < -1e6
+    assert log_kde_se2(np.zeros((0, 3)), ref, lw, h).shape == (0,)
+
+
+def test_mixture_proposal_divides_out_the_proposal(lab_map_path):
+    """Injected particles must not drag the weighted cloud toward the network pose by themselves:
+    with no measurement the weighted mean after injection stays at the prior's mean."""
+    grid = load_map(lab_map_path)
+    prior_mean = np.array([2.0, 3.0, 0.0])
+    net_mean = np.array([2.4, 3.0, 0.0])
+    cov = np.diag([0.2**2, 0.2**2, 0.05**2])
+    params = InjectionParams(kidnap_prior=1e-6, kde_bandwidth_m=0.1, kde_bandwidth_rad=0.05)
+    log_u = -math.log(float(grid.free_mask.sum()) * grid.resolution**2 * 2 * math.pi)
+    shifts_corrected, shifts_naive = [], []
+    for seed in range(5):
+        rng = np.random.default_rng(seed)
+        mcl = MonteCarloLocalizer(grid, MCLParams(n_particles=4000), rng, lidar=LIDAR)
+        mcl.init_gaussian(prior_mean, cov)
+        before = mcl.poses.copy()
+        MixtureProposal(params, grid, log_u, rng).apply(mcl, net_mean, cov, 0.5)
+        w = np.exp(mcl.log_weights)
+        shifts_corrected.append(np.sum(w * mcl.poses[:, 0]) / w.sum() - prior_mean[0])
+        shifts_naive.append(mcl.poses[:, 0].mean() - before[:, 0].mean())  # equal weights, as als_ros
+    assert abs(np.mean(shifts_corrected)) < 0.03
+    assert np.mean(shifts_naive) > 0.15
+
+
+def test_injection_policy():
+    p = InjectionParams(fraction=0.05, rejected_fraction=0.02, agree_dist_m=1.0)
+    cov = np.diag([0.5, 0.5, 0.1])
+    est = Estimate(np.array([0.0, 0.0, 0.0]), np.diag([0.01, 0.01, 0.01]), "tracking", 100, 100.0, 0.0)
+    near, far = np.array([0.3, 0.0, 0.0]), np.array([1.5, 0.0, 0.0])  # Mahalanobis 0.42 and 2.1: both agree
+    assert injection_fraction(p, True, True, near, cov, est, 4.0) == 0.0  # particles already there
+    assert injection_fraction(p, True, True, far, cov, est, 4.0) == 0.05  # agrees, but 1.5 m away
+    assert injection_fraction(p, False, False, near, cov, est, 4.0) == 0.02  # not tracking: rejected fraction
+    assert injection_fraction(p, True, True, near, cov, None, 4.0) == 0.05  # no estimate yet
+    assert injection_fraction(p, True, True, np.array([4.0, 0, 0]), cov, est, 4.0) == 0.05  # disagrees
