@@ -1,10 +1,12 @@
-"""SE(2) geometry on poses ``(x, y, theta)`` — the one place that composes and inverts poses.
+"""SE(2) geometry on poses ``(x, y, theta)`` — the one place that composes, inverts and interpolates poses,
+and converts between yaw and quaternions.
 
 Conventions (DESIGN.md section 3): metres and radians, float64, theta wrapped to (-pi, pi].
-Every function accepts a single pose of shape ``(3,)`` or a stack of shape ``(N, 3)`` and
+Every pose function accepts a single pose of shape ``(3,)`` or a stack of shape ``(N, 3)`` and
 broadcasts like NumPy (a ``(3,)`` pose against an ``(N, 3)`` stack is fine).
 
 ``compose(a, b)`` is a ⊕ b: the pose b, expressed in the frame a, moved into a's parent frame.
+Quaternions are ``(x, y, z, w)`` (the ROS ``geometry_msgs/Quaternion`` order).
 """
 
 from __future__ import annotations
@@ -22,6 +24,10 @@ __all__ = [
     "transform_points",
     "circular_mean",
     "as_poses",
+    "pose_lerp",
+    "poses_at",
+    "yaw_from_quaternion",
+    "quaternion_from_yaw",
 ]
 
 _TWO_PI = 2.0 * np.pi
@@ -107,3 +113,64 @@ def circular_mean(theta, weights=None, axis=None):
     scale = np.sum(np.abs(w), axis=axis)
     out = np.where(np.hypot(s, c) <= 1e-12 * np.maximum(scale, 1e-300), np.nan, out)
     return wrap_angle(out)
+
+
+def pose_lerp(a, b, frac):
+    """Poses a fraction ``frac`` of the way from ``a`` to ``b``: x, y linear, theta along the shorter arc.
+
+    Args:
+        a, b: (N, 3) poses; frac: (N,) fractions (0 gives ``a``, 1 gives ``b`` up to rounding).
+
+    Returns:
+        (N, 3) poses, theta wrapped to (-pi, pi].
+    """
+    a = as_poses(a, "a").reshape(-1, 3)
+    b = as_poses(b, "b").reshape(-1, 3)
+    f = np.asarray(frac, dtype=np.float64).reshape(-1)
+    xy = a[:, :2] + f[:, None] * (b[:, :2] - a[:, :2])
+    th = wrap_angle(a[:, 2] + f * angle_diff(b[:, 2], a[:, 2]))
+    return np.column_stack([xy, th])
+
+
+def poses_at(stamps, poses, query) -> np.ndarray:
+    """Trajectory poses (K, 3) at stamps ``query`` (K,): linear interpolation (:func:`pose_lerp`).
+
+    Args:
+        stamps: (M,) trajectory stamps (s), sorted ascending; poses: (M, 3) the poses at them.
+        query: (K,) stamps (s). Queries before the first / after the last stamp get the first / last
+            pose; a query equal to a stamp gets that pose exactly.
+
+    Raises:
+        InputError if stamps and poses do not match, are empty, or the stamps are not sorted.
+    """
+    t = np.asarray(stamps, dtype=np.float64).reshape(-1)
+    p = as_poses(poses).reshape(-1, 3)
+    q = np.asarray(query, dtype=np.float64).reshape(-1)
+    if t.shape[0] != p.shape[0] or t.shape[0] == 0:
+        raise InputError(f"poses_at: need matching non-empty stamps and poses, got {t.shape[0]} and {p.shape[0]}")
+    if np.any(np.diff(t) < 0):
+        raise InputError("poses_at: trajectory stamps must be sorted ascending")
+    if t.shape[0] == 1:
+        return np.repeat(p, q.shape[0], axis=0)
+    hi = np.clip(np.searchsorted(t, q, side="right"), 1, t.shape[0] - 1)
+    lo = hi - 1
+    span = t[hi] - t[lo]
+    frac = np.clip(np.where(span > 0, (q - t[lo]) / np.where(span > 0, span, 1.0), 0.0), 0.0, 1.0)
+    return pose_lerp(p[lo], p[hi], frac)
+
+
+def yaw_from_quaternion(x, y, z, w):
+    """Yaw (rad, wrapped to (-pi, pi]) of quaternion(s) (x, y, z, w): the rotation about z.
+
+    Each argument is a number or an array (they broadcast). Scale-invariant: a non-unit quaternion
+    gives the yaw of its normalized self. Roll and pitch are ignored (the yaw of the z-y-x Euler angles).
+    """
+    x, y, z, w = (np.asarray(v, dtype=np.float64) for v in (x, y, z, w))
+    return wrap_angle(np.arctan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z))
+
+
+def quaternion_from_yaw(yaw) -> np.ndarray:
+    """Unit quaternions (..., 4) ``(x, y, z, w) = (0, 0, sin(yaw/2), cos(yaw/2))``: rotations by ``yaw`` about z."""
+    h = 0.5 * np.asarray(yaw, dtype=np.float64)
+    z = np.zeros_like(h)
+    return np.stack([z, z, np.sin(h), np.cos(h)], axis=-1)

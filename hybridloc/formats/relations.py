@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from hybridloc.errors import InputError, LogFormatError
+from hybridloc.geometry import as_poses, pose_lerp, relative
 
 __all__ = [
     "Relations", "RelationError", "read_relations", "write_relations", "lookup_poses", "relation_error",
@@ -111,8 +112,6 @@ def lookup_poses(stamps, poses, query, tolerance_s: float = 0.005, mode: str = "
     Returns:
         ``(out (K, 3), ok (K,) bool)``; rows where ``ok`` is false are NaN.
     """
-    from hybridloc.geometry import angle_diff, as_poses, wrap_angle
-
     t = np.asarray(stamps, dtype=np.float64).reshape(-1)
     p = as_poses(poses).reshape(-1, 3)
     q = np.asarray(query, dtype=np.float64).reshape(-1)
@@ -142,9 +141,7 @@ def lookup_poses(stamps, poses, query, tolerance_s: float = 0.005, mode: str = "
     span = t[hi] - t[lo]
     a = np.where(span > 0, (q - t[lo]) / np.where(span > 0, span, 1.0), 0.0)
     a = np.clip(a, 0.0, 1.0)
-    xy = p[lo, :2] + a[:, None] * (p[hi, :2] - p[lo, :2])
-    th = wrap_angle(p[lo, 2] + a * angle_diff(p[hi, 2], p[lo, 2]))
-    res = np.column_stack([xy, th])
+    res = pose_lerp(p[lo], p[hi], a)
     out[ok] = res[ok]
     return out, ok
 
@@ -183,8 +180,6 @@ class RelationError:
 
 def relation_errors(delta_est, delta_gt) -> tuple[np.ndarray, np.ndarray]:
     """Per-relation errors ε = ⊖δ* ⊕ δ: ``(trans (K,) m, rot (K,) rad ≥ 0)`` for (K, 3) relative poses."""
-    from hybridloc.geometry import relative
-
     e = relative(np.asarray(delta_gt, np.float64).reshape(-1, 3), np.asarray(delta_est, np.float64).reshape(-1, 3))
     return np.hypot(e[:, 0], e[:, 1]), np.abs(e[:, 2])
 
@@ -196,8 +191,6 @@ def relation_error(stamps, poses, relations: Relations, tolerance_s: float = 0.0
     Relations whose t1 or t2 cannot be looked up (see :func:`lookup_poses`) are skipped; if none
     is left the means are NaN and ``n == 0`` (the caller decides whether that is an error).
     """
-    from hybridloc.geometry import relative
-
     a, oka = lookup_poses(stamps, poses, relations.t1, tolerance_s, mode)
     b, okb = lookup_poses(stamps, poses, relations.t2, tolerance_s, mode)
     used = oka & okb

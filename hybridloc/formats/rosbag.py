@@ -26,9 +26,10 @@ from pathlib import Path
 import numpy as np
 
 from hybridloc.errors import HybridlocError, LogFormatError
+from hybridloc.geometry import quaternion_from_yaw, yaw_from_quaternion
 from hybridloc.sensors import LidarSpec
 
-__all__ = ["BagData", "read_bag", "write_bag", "yaw_from_quaternion", "quaternion_from_yaw"]
+__all__ = ["BagData", "read_bag", "write_bag"]
 
 log = logging.getLogger(__name__)
 
@@ -37,24 +38,6 @@ ODOM_T = "nav_msgs/msg/Odometry"
 IMAGE_T = "sensor_msgs/msg/Image"
 CIMAGE_T = "sensor_msgs/msg/CompressedImage"
 TF_T = "tf2_msgs/msg/TFMessage"
-
-
-def yaw_from_quaternion(x, y, z, w):
-    """Yaw (rad, wrapped to (-pi, pi]) of quaternion(s) (x, y, z, w) — rotation about z.
-
-    Scale-invariant (a non-unit quaternion gives the yaw of its normalized self).
-    """
-    from hybridloc.geometry import wrap_angle
-
-    x, y, z, w = (np.asarray(v, dtype=np.float64) for v in (x, y, z, w))
-    return wrap_angle(np.arctan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z))
-
-
-def quaternion_from_yaw(yaw) -> np.ndarray:
-    """(..., 4) quaternions (x, y, z, w) for rotations by ``yaw`` (rad) about z."""
-    h = 0.5 * np.asarray(yaw, dtype=np.float64)
-    z = np.zeros_like(h)
-    return np.stack([z, z, np.sin(h), np.cos(h)], axis=-1)
 
 
 @dataclass

@@ -13,15 +13,13 @@ from pathlib import Path
 import numpy as np
 
 from hybridloc.errors import InputError, LogFormatError
+from hybridloc.geometry import as_poses, quaternion_from_yaw, yaw_from_quaternion
 
 __all__ = ["read_tum", "write_tum", "format_tum"]
 
 
 def format_tum(stamps, poses) -> str:
     """Text of a TUM file for stamps (N,) s and planar poses (N, 3)."""
-    from hybridloc.formats.rosbag import quaternion_from_yaw
-    from hybridloc.geometry import as_poses
-
     t = np.asarray(stamps, dtype=np.float64).reshape(-1)
     p = as_poses(poses).reshape(-1, 3)
     if t.shape[0] != p.shape[0]:
@@ -47,8 +45,6 @@ def read_tum(path) -> tuple[np.ndarray, np.ndarray]:
     Raises LogFormatError naming ``path:line`` for a line without exactly 8 numbers, a
     non-finite value or a zero quaternion.
     """
-    from hybridloc.formats.rosbag import yaw_from_quaternion
-
     path = Path(path)
     if not path.is_file():
         raise LogFormatError(f"{path}: TUM trajectory not found")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from hybridloc.errors import LogFormatError
-from hybridloc.formats.rosbag import BagData, quaternion_from_yaw, read_bag, write_bag, yaw_from_quaternion
+from hybridloc.formats.rosbag import BagData, read_bag, write_bag
 from hybridloc.formats.sequence import read_sequence
 from hybridloc.realdata import import_log
 from hybridloc.sensors import LidarSpec
@@ -32,14 +32,6 @@ def test_reads_the_real_intel_sample(intel_sample):
     np.testing.assert_allclose(poses, b.odom_poses)
     np.testing.assert_allclose(ts, b.odom_stamps)
     assert ("base_link", "laser") in b.tf_static and b.lidar.mount_pose == (0.0, 0.0, 0.0)
-
-
-def test_quaternion_yaw_round_trip():
-    yaw = np.array([-math.pi + 1e-9, -1.0, 0.0, 0.5, math.pi])
-    q = quaternion_from_yaw(yaw)
-    np.testing.assert_allclose(yaw_from_quaternion(*q.T), yaw, atol=1e-9)
-    # not normalized: same yaw
-    assert yaw_from_quaternion(0, 0, 2 * math.sin(0.25), 2 * math.cos(0.25)) == pytest.approx(0.5)
 
 
 def _synthetic(rng, n=12, with_images=True):
