@@ -31,11 +31,11 @@ def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beam
     from tqdm import tqdm
 
     from hybridloc.config import load_params
+    from hybridloc.datasets import build_intel
     from hybridloc.formats.relations import read_relations, relation_error
     from hybridloc.geometry import relative
     from hybridloc.grid import load_map
     from hybridloc.mcl import MCLParams, MonteCarloLocalizer
-    from hybridloc.realdata import build_intel
     from hybridloc.sensors import Scan
 
     rl = build_intel(bag, corrected)

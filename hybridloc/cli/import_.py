@@ -1,4 +1,8 @@
-"""``hybridloc import``: a CARMEN log or ROS bag -> hybridloc sequence (thin over ``realdata.import_log``)."""
+"""``hybridloc import``: a CARMEN log or ROS bag -> hybridloc sequence.
+
+Thin over :func:`hybridloc.formats.convert.import_log`; a bag with ``--corrected-log`` goes through
+the dataset builder :func:`hybridloc.datasets.import_intel` instead (dense ground truth).
+"""
 
 from __future__ import annotations
 
@@ -28,16 +32,22 @@ def register(sub) -> None:
 def cmd_import(args) -> int:
     import math
 
-    from hybridloc.realdata import import_log
+    from hybridloc.formats.convert import existing_log, import_log, is_bag
 
-    seq = import_log(
-        args.log, args.out, corrected_log=args.corrected_log, keyframes_only=args.keyframes_only, map_yaml=args.map,
-        laser_kind=args.laser, corrected=args.corrected, strict=not args.no_strict, scan_topic=args.scan_topic,
-        odom_topic=args.odom_topic, image_topic=args.image_topic,
-        camera_hfov_rad=None if args.camera_hfov_deg is None else math.radians(args.camera_hfov_deg),
-        angle_increment_rad=None if args.angle_increment_deg is None else math.radians(args.angle_increment_deg),
-        progress=True,
-    )
+    angle_increment_rad = None if args.angle_increment_deg is None else math.radians(args.angle_increment_deg)
+    if args.corrected_log is not None and is_bag(existing_log(args.log)):
+        from hybridloc.datasets import import_intel
+
+        seq = import_intel(args.log, args.corrected_log, args.out, keyframes_only=args.keyframes_only,
+                           map_yaml=args.map, angle_increment_rad=angle_increment_rad, progress=True)
+    else:
+        seq = import_log(
+            args.log, args.out, map_yaml=args.map, laser_kind=args.laser, corrected=args.corrected,
+            strict=not args.no_strict, scan_topic=args.scan_topic, odom_topic=args.odom_topic,
+            image_topic=args.image_topic,
+            camera_hfov_rad=None if args.camera_hfov_deg is None else math.radians(args.camera_hfov_deg),
+            angle_increment_rad=angle_increment_rad, progress=True,
+        )
     print(f"{seq.path}: {len(seq)} frames, {seq.lidar.num_beams} beams, "
           f"gt: {'yes' if seq.gt is not None else 'no'}, images: {'yes' if seq.images is not None else 'no'}, "
           f"{float(seq.times[-1] - seq.times[0]):.1f} s")

@@ -101,17 +101,3 @@ def test_unmatched_relations_are_skipped():
     assert res.n == 0 and res.n_total == 3 and math.isnan(res.trans_mean_m)
     res = relation_error(t[:2], gt[:2], rel)
     assert res.n == 1 and res.used.tolist() == [True, False, False]
-
-
-def test_real_sample_dense_ground_truth_scores_centimetres(intel_sample):
-    """Dense ground truth on the real sample: all 52 relations found, error of a few cm (not 0, not metres)."""
-    from hybridloc.realdata import build_intel
-
-    rl = build_intel(intel_sample / "intel_sample.bag", intel_sample / "intel_sample.gfs.log")
-    rel = read_relations(intel_sample / "intel_sample.relations")
-    dense = relation_error(rl.stamps, rl.gt, rel, tolerance_s=0.001)
-    raw = relation_error(rl.stamps, rl.odom, rel, tolerance_s=0.001)
-    assert dense.n == 52
-    assert 0.005 < dense.trans_mean_m < 0.06
-    # over these first two minutes raw odometry has not drifted much in position yet, but in heading
-    assert dense.rot_mean_deg < raw.rot_mean_deg

@@ -1,4 +1,4 @@
-"""ROS bag reader/writer: the real Intel sample, ROS 1 and ROS 2 round trips into sequences, corrupt bags."""
+"""ROS bag reader/writer: the real Intel sample, ROS 1 and ROS 2 round trips, corrupt bags."""
 
 import math
 
@@ -6,10 +6,7 @@ import numpy as np
 import pytest
 
 from hybridloc.errors import LogFormatError
-from hybridloc.formats.rosbag import BagData, read_bag, write_bag
-from hybridloc.formats.sequence import read_sequence
-from hybridloc.realdata import import_log
-from hybridloc.sensors import LidarSpec
+from hybridloc.formats.rosbag import read_bag, write_bag
 
 
 def test_reads_the_real_intel_sample(intel_sample):
@@ -34,25 +31,9 @@ def test_reads_the_real_intel_sample(intel_sample):
     assert ("base_link", "laser") in b.tf_static and b.lidar.mount_pose == (0.0, 0.0, 0.0)
 
 
-def _synthetic(rng, n=12, with_images=True):
-    lidar = LidarSpec(num_beams=16, angle_min_rad=-1.0, angle_increment_rad=0.125, range_min_m=0.05,
-                      range_max_m=10.0, mount_pose=(0.2, 0.0, 0.1), rate_hz=10.0)
-    t = 1000.0 + 0.1 * np.arange(n)
-    ranges = rng.uniform(0.5, 9.0, (n, 16)).astype(np.float32)
-    ranges[0, 3] = np.inf
-    ranges[1, 4] = np.nan
-    odom_t = t.copy()  # odometry at the scan stamps
-    theta = np.linspace(-3.0, 3.1, n)
-    odom = np.column_stack([np.linspace(0, 2, n), np.linspace(1, -1, n), theta])
-    imgs = rng.integers(0, 256, (n, 6, 8, 3), dtype=np.uint8) if with_images else None
-    return BagData(lidar=lidar, scan_frame="laser", scan_stamps=t, ranges=ranges, odom_frame="odom",
-                   odom_child_frame="base_link", odom_stamps=odom_t, odom_poses=odom,
-                   image_stamps=t.copy() if with_images else np.zeros(0), images=imgs)
-
-
 @pytest.mark.parametrize("ros_version", [1, 2])
-def test_bag_written_with_rosbags_reads_back_into_the_same_sequence(tmp_path, rng, ros_version):
-    data = _synthetic(rng)
+def test_bag_written_with_rosbags_reads_back(tmp_path, rng, bag_data, ros_version):
+    data = bag_data(rng)
     bag = write_bag(tmp_path / ("b.bag" if ros_version == 1 else "b2"), data, ros_version=ros_version)
     back = read_bag(bag)
     np.testing.assert_allclose(back.scan_stamps, data.scan_stamps, atol=1e-9)
@@ -62,32 +43,14 @@ def test_bag_written_with_rosbags_reads_back_into_the_same_sequence(tmp_path, rn
     assert back.lidar.num_beams == 16
     assert back.lidar.angle_increment_rad == pytest.approx(0.125)
     assert back.lidar.mount_pose == pytest.approx((0.2, 0.0, 0.1))
-    seq = import_log(bag, tmp_path / "seq")
-    again = read_sequence(tmp_path / "seq")
-    assert len(seq) == len(again) == 12
-    np.testing.assert_allclose(again.times, data.scan_stamps, atol=1e-9)
-    np.testing.assert_array_equal(np.asarray(again.ranges), data.ranges)
-    np.testing.assert_allclose(again.odom, data.odom_poses, atol=1e-9)
-    np.testing.assert_array_equal(np.asarray(again.images), data.images)
-    assert again.gt is None and again.camera.width_px == 8 and again.camera.height_px == 6
-    assert again.lidar.angle_min_rad == pytest.approx(-1.0) and again.lidar.range_max_m == pytest.approx(10.0)
-    f = again[1]
-    assert np.isnan(f.scan.ranges[4]) and not f.scan.valid[4]
 
 
-def test_compressed_images_and_odometry_interpolation(tmp_path, rng):
-    data = _synthetic(rng, n=6)
-    # odometry at half the rate and shifted: the sequence interpolates at the scan stamps
-    data.odom_stamps = data.scan_stamps[::2] + 0.05
-    data.odom_poses = np.column_stack([np.arange(3.0), np.zeros(3), np.zeros(3)])
+def test_compressed_images_read_back_within_jpeg_error(tmp_path, rng, bag_data):
+    data = bag_data(rng, n=6)
     data.images = np.full((6, 16, 16, 3), 128, np.uint8)
-    bag = write_bag(tmp_path / "c.bag", data, compressed_images=True)
-    back = read_bag(bag)
+    back = read_bag(write_bag(tmp_path / "c.bag", data, compressed_images=True))
     assert back.topics["/camera/image_raw/compressed"] == "sensor_msgs/msg/CompressedImage"
-    assert np.abs(back.images.astype(int) - 128).max() <= 2  # JPEG
-    seq = import_log(bag, tmp_path / "s")
-    # scans at 1000.0, 1000.1, ...; odom x = 0, 1, 2 at 1000.05, 1000.25, 1000.45 -> x(1000.1) = 0.25
-    np.testing.assert_allclose(seq.odom[:, 0], [0.0, 0.25, 0.75, 1.25, 1.75, 2.0], atol=1e-6)
+    assert back.images.shape == (6, 16, 16, 3) and np.abs(back.images.astype(int) - 128).max() <= 2  # JPEG
 
 
 def test_corrupt_and_truncated_bags(intel_sample, tmp_path, rng):
@@ -104,11 +67,11 @@ def test_corrupt_and_truncated_bags(intel_sample, tmp_path, rng):
         read_bag(cut)
 
 
-def test_undecodable_message_names_topic_and_index(tmp_path, rng):
+def test_undecodable_message_names_topic_and_index(tmp_path, rng, bag_data):
     from rosbags.highlevel import AnyReader
     from rosbags.rosbag1 import Writer
 
-    data = _synthetic(rng, n=3, with_images=False)
+    data = bag_data(rng, n=3, with_images=False)
     good = write_bag(tmp_path / "g.bag", data)
     bad = tmp_path / "bad.bag"
     with AnyReader([good]) as r, Writer(bad) as w:
@@ -133,8 +96,8 @@ def test_topic_selection_errors(intel_sample):
         read_bag(intel_sample / "intel_sample.bag", scan_topic="/odom")
 
 
-def test_write_refuses_existing_path(tmp_path, rng):
+def test_write_refuses_existing_path(tmp_path, rng, bag_data):
     p = tmp_path / "x.bag"
     p.write_text("")
     with pytest.raises(LogFormatError, match="exists"):
-        write_bag(p, _synthetic(rng, 2))
+        write_bag(p, bag_data(rng, 2))

@@ -19,9 +19,9 @@ def main(src: Path) -> None:
     from rosbags.highlevel import AnyReader
     from rosbags.rosbag1 import Writer
 
+    from hybridloc.datasets import match_scans
     from hybridloc.formats.carmen import read_carmen
     from hybridloc.formats.rosbag import read_bag
-    from hybridloc.realdata import match_scans
 
     lines = (src / "intel.gfs.log").read_text().splitlines(keepends=True)
     out, n = [], 0
