@@ -1,8 +1,10 @@
-"""``hybridloc map info|show``: inspect and render map_server maps."""
+"""``hybridloc map info|show|build``: inspect and render map_server maps (``build``: :mod:`.map_build`)."""
 
 from __future__ import annotations
 
 import json
+
+from hybridloc.cli import map_build
 
 
 def register(sub) -> None:
@@ -17,12 +19,7 @@ def register(sub) -> None:
     s.add_argument("--out", required=True, help="output PNG")
     s.add_argument("--distance", action="store_true", help="overlay the distance-to-obstacle field")
     s.set_defaults(func=cmd_show)
-    try:  # `map build` lives with the log tools (issue 7)
-        from hybridloc.cli import map_build
-
-        map_build.register(msub)
-    except ImportError:
-        pass
+    map_build.register_build(msub)
 
 
 def cmd_info(args) -> int:

@@ -1,21 +1,14 @@
 """``hybridloc map build``: occupancy map from a sequence's ground-truth poses (log-odds ray casting).
 
-``register(map_subparsers)`` is called by :mod:`hybridloc.cli.map` with the ``map`` command's
-sub-subparsers; this module is not a top-level command (see :func:`register`).
+Not a top-level command: :mod:`hybridloc.cli.map` adds it to the ``map`` command through
+:func:`register_build` (this module has no ``register``, so ``hybridloc.cli.main`` skips it).
 """
 
 from __future__ import annotations
 
 
-def register(msub) -> None:
-    """Add ``build`` to the ``map`` command's sub-subparsers.
-
-    ``hybridloc.cli.main`` also calls every CLI module's ``register`` with the top-level
-    subparsers; that call is recognised (its ``dest`` is ``command``) and ignored, so ``build`` is
-    never a top-level command.
-    """
-    if getattr(msub, "dest", None) != "map_command":
-        return
+def register_build(msub) -> None:
+    """Add ``build`` to the ``map`` command's sub-subparsers ``msub``."""
     b = msub.add_parser("build", help="build a map_server map from a sequence by log-odds ray casting from gt poses")
     b.add_argument("--sequence", required=True, help="hybridloc sequence with ground truth")
     b.add_argument("--resolution", type=float, default=0.05, help="cell size in metres (default 0.05)")
