@@ -36,13 +36,14 @@ def bench(config: str, t: int = 32, repeat: int = 5, naive_repeat: int | None = 
 
     from hybridloc.net.data import PoseNormalizer, image_tensor, resize_images, scan_tensor
     from hybridloc.net.mc_dropout import draw_masks, sample_cached, sample_naive
-    from hybridloc.net.params import load_net_params
     from hybridloc.net.predictor import Predictor
     from hybridloc.net.train import build_model
     from hybridloc.sensors import CameraSpec, LidarSpec
 
     path = Path(config) if config.endswith((".yaml", ".yml")) else CONFIGS / f"{config}.yaml"
-    params = load_net_params(path)
+    from hybridloc.schema import load_config
+
+    params = load_config(path).require("net")
     model = build_model(params, seed=0).eval()
     lidar, cam = LidarSpec(), CameraSpec()
     g = np.random.default_rng(0)

@@ -31,17 +31,18 @@ def cmd_train(args) -> int:
 
     from hybridloc.config import read_yaml
     from hybridloc.errors import ConfigError
-    from hybridloc.net.params import load_net_params
     from hybridloc.net.train import train
+    from hybridloc.schema import load_config
 
     cfg = read_yaml(args.config)
+    net = cfg.setdefault("net", {}) if isinstance(cfg.get("net", {}), dict) else cfg["net"]
     for item in args.set:
         key, sep, val = item.partition("=")
         section, dot, field = key.strip().partition(".")
         if not sep or not dot or section not in ("model", "train"):
             raise ConfigError(f"--set {item!r}: expected model.FIELD=VALUE or train.FIELD=VALUE")
-        cfg.setdefault(section, {})[field] = yaml.safe_load(val)
-    params = load_net_params(cfg) if args.set else load_net_params(args.config)
+        net.setdefault(section, {})[field] = yaml.safe_load(val)
+    params = load_config(cfg if args.set else args.config).require("net")
     tr = {}
     if args.epochs is not None:
         tr["epochs"] = args.epochs

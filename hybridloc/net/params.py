@@ -157,7 +157,8 @@ class NetParams:
 
 
 def load_net_params(source=None, **overrides) -> NetParams:
-    """Load a :class:`NetParams` from a YAML path or mapping (ConfigError naming the field)."""
+    """A :class:`NetParams` from a flat mapping or YAML of its fields (a run's ``config.yaml``); config files
+    with a ``net:`` section are read with :func:`hybridloc.schema.load_config`. ConfigError names the field."""
     return load_params(NetParams, source, **overrides)
 
 

@@ -12,7 +12,7 @@ def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
 
     data = room_dataset(20)
     cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump(params_to_dict(tiny_params("fusion", epochs=2))))
+    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("fusion", epochs=2))}))
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"]) == 0
     rep = tmp_path / "rep"
@@ -36,7 +36,7 @@ def test_train_set_override_and_bad_override(room_dataset, tmp_path, tiny_params
 
     data = room_dataset(8)
     cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump(params_to_dict(tiny_params("scan", epochs=1))))
+    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=1))}))
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet",
                  "--set", "train.rotate_share=0.5", "--set", "model.dropout_p=0.4"]) == 0
@@ -72,7 +72,7 @@ def test_train_under_torchrun_two_processes(room_dataset, tmp_path, tiny_params)
         torchrun = shutil.which("torchrun")
     data = room_dataset(16)
     cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump(params_to_dict(tiny_params("fusion", epochs=2))))
+    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("fusion", epochs=2))}))
     run = tmp_path / "run"
     r = subprocess.run([str(torchrun), "--nproc_per_node", "2", "--master_port", "29531", "-m", "hybridloc", "train",
                         "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"],

@@ -5,7 +5,8 @@ import torch
 
 from hybridloc.errors import ConfigError
 from hybridloc.net.model import FusionLocNet, resnet34_trunk
-from hybridloc.net.params import ModelParams, load_net_params
+from hybridloc.net.params import ModelParams
+from hybridloc.schema import load_config
 
 
 def test_resnet34_trunk_has_the_reference_parameter_count():
@@ -17,13 +18,13 @@ def test_resnet34_trunk_has_the_reference_parameter_count():
 
 def test_faithful_and_small_configs_build_and_run():
     for name in ("small", "faithful"):
-        p = load_net_params(f"configs/net/{name}.yaml")
+        p = load_config(f"configs/net/{name}.yaml").net
         mp = dataclasses.replace(p.model, image_width_px=64, image_height_px=48)  # keep the test quick
         m = FusionLocNet(mp).eval()
         with torch.no_grad():
             o = m(torch.zeros(2, 3, 48, 64), torch.zeros(2, 2, 1150))
         assert o.p.shape == (2, 2) and o.q.shape == (2, 2) and o.s_p.shape == (2,) and o.s_q.shape == (2,)
-    small = load_net_params("configs/net/small.yaml")
+    small = load_config("configs/net/small.yaml").net
     n = sum(t.numel() for t in FusionLocNet(small.model).parameters())
     assert n * 4 < 5e6  # the demo checkpoint stays under ~5 MB
 
