@@ -131,5 +131,6 @@ def test_update_initializes_from_an_accepted_output_and_flags_bad_ones(lab_map_p
     e = loc.update(scans[0], gt[0], NetworkOutput(pred([np.nan, 0, 0]), True))
     assert "bad_network_output" in e.flags and e.status == "uninitialized" and np.all(np.isfinite(e.pose))
     e = loc.update(scans[1], gt[1], NetworkOutput(pred(gt[1]), True))
-    assert e.reason.startswith("init: first accepted network pose") and e.n_particles == 1000  # 2000 spread, resampled to n_particles
+    # 2000 particles spread, resampled to n_particles
+    assert e.reason.startswith("init: first accepted network pose") and e.n_particles == 1000
     assert loc.events[0]["step"] == 3 and e.network_accepted and e.u_p == pytest.approx(0.08)
