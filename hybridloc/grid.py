@@ -249,30 +249,29 @@ class OccupancyGrid:
         leaves the map returns ``max_range_m``; a ray that starts in an occupied cell returns 0;
         a ray that starts off the map travels until it enters the map and goes on from there.
         """
-        from hybridloc import _raycast
+        from hybridloc import raycast
 
         o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 2)
         a = np.ascontiguousarray(angles, dtype=np.float64).reshape(-1)
         if o.shape[0] != a.shape[0]:
             raise InputError(f"raycast: {o.shape[0]} origins but {a.shape[0]} angles")
         g = (o - np.asarray(self.origin[:2])) / self.resolution
-        fn = _raycast.cast_rays if a.shape[0] >= _raycast.PARALLEL_MIN_RAYS else _raycast.cast_rays_serial
-        return fn(g, a, float(max_range_m) / self.resolution, self._occ_u8()) * self.resolution
+        return raycast.cast_rays(g, a, float(max_range_m) / self.resolution, self.occupied_u8) * self.resolution
 
     def raycast_poses(self, poses, beam_angles, max_range_m: float) -> np.ndarray:
         """Cast a fan of beams (B,) (rad, sensor frame) from each pose (N, 3): ranges (N, B) in m."""
-        from hybridloc import _raycast
+        from hybridloc import raycast
         from hybridloc.geometry import as_poses
 
         p = np.ascontiguousarray(as_poses(poses).reshape(-1, 3))
         b = np.ascontiguousarray(beam_angles, dtype=np.float64).reshape(-1)
         g = (p[:, :2] - np.asarray(self.origin[:2])) / self.resolution
-        fast = p.shape[0] * b.shape[0] >= _raycast.PARALLEL_MIN_RAYS
-        fn = _raycast.cast_fans if fast else _raycast.cast_fans_serial
-        return fn(np.ascontiguousarray(g), p[:, 2].copy(), b, float(max_range_m) / self.resolution,
-                  self._occ_u8()) * self.resolution
+        return raycast.cast_fans(np.ascontiguousarray(g), p[:, 2].copy(), b, float(max_range_m) / self.resolution,
+                                 self.occupied_u8) * self.resolution
 
-    def _occ_u8(self) -> np.ndarray:
+    @property
+    def occupied_u8(self) -> np.ndarray:
+        """(H, W) uint8, C-contiguous: 1 where occupied (the ray casters' raster); cached."""
         if getattr(self, "_occ_cache", None) is None or self._occ_cache.shape != self.data.shape:
             self._occ_cache = np.ascontiguousarray(self.occupied_mask, dtype=np.uint8)
         return self._occ_cache

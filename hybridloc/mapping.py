@@ -8,8 +8,9 @@ to that range and treated as free space only (gmapping's ``maxUrange``). The gri
 thresholded like map_server reads it: p > occupied_thresh occupied, p < free_thresh free, cells
 never observed unknown.
 
-The ray traversal is an exact grid walk (Amanatides & Woo) in a numba kernel; the cell of the end
-point is not cleared.
+The rays walk the grid with the one shared walk (:mod:`hybridloc.raycast`, Amanatides & Woo) in the
+numba kernel :func:`integrate_rays`, beside its NumPy reference; the cell of the end point is not
+cleared.
 """
 
 from __future__ import annotations
@@ -21,8 +22,10 @@ import numba as nb
 import numpy as np
 
 from hybridloc.errors import ConfigError, InputError
+from hybridloc.raycast import walk_reference, walk_start, walk_step
 
-__all__ = ["MapBuildParams", "build_map", "integrate_scans", "logodds_to_grid"]
+__all__ = ["MapBuildParams", "build_map", "integrate_scans", "integrate_rays", "integrate_rays_reference",
+           "logodds_to_grid"]
 
 
 @dataclass(frozen=True)
@@ -65,41 +68,53 @@ class MapBuildParams:
 
 
 @nb.njit(cache=True)
-def _integrate(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max):
-    """Rays in cell units: start (ox, oy), angle, length rng (cells), hit flag -> update grids in place."""
+def integrate_rays(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max):
+    """Log-odds update of rays (R,) in cell units, in place (Probabilistic Robotics table 9.2).
+
+    Each ray from (ox, oy) along ``ang`` (rad) with length ``rng`` (cells) walks the grid
+    (:func:`hybridloc.raycast.walk_step`): every cell it passes before its end cell gets ``-l_free``
+    (clamped at l_min); where ``hit`` (R,) is set, the end cell gets ``+l_occ`` (clamped at l_max) and
+    one more count in ``hits``. logodds (H, W) float32, hits (H, W) int32; cells off the grid are skipped.
+    """
     H, W = logodds.shape
     for k in range(ox.shape[0]):
         x, y = ox[k], oy[k]
         dx, dy = math.cos(ang[k]), math.sin(ang[k])
         t_end = rng[k]
-        ix, iy = int(math.floor(x)), int(math.floor(y))
         ex, ey = int(math.floor(x + dx * t_end)), int(math.floor(y + dy * t_end))
-        step_x = 1 if dx > 0 else -1
-        step_y = 1 if dy > 0 else -1
-        tdx = abs(1.0 / dx) if abs(dx) > 1e-12 else 1e300
-        tdy = abs(1.0 / dy) if abs(dy) > 1e-12 else 1e300
-        tx = ((ix + 1 - x) / dx if dx > 0 else (ix - x) / dx) if abs(dx) > 1e-12 else 1e300
-        ty = ((iy + 1 - y) / dy if dy > 0 else (iy - y) / dy) if abs(dy) > 1e-12 else 1e300
-        n_max = abs(ex - ix) + abs(ey - iy) + 2
-        for _ in range(n_max):
-            if ix == ex and iy == ey:
+        w = walk_start(x, y, dx, dy, 0.0)
+        for _ in range(abs(ex - w.ix) + abs(ey - w.iy) + 2):
+            if w.ix == ex and w.iy == ey:
                 break
-            if 0 <= ix < W and 0 <= iy < H:
-                v = logodds[iy, ix] - l_free
-                logodds[iy, ix] = v if v > l_min else l_min
-            if tx < ty:
-                if tx > t_end:
-                    break
-                tx += tdx
-                ix += step_x
-            else:
-                if ty > t_end:
-                    break
-                ty += tdy
-                iy += step_y
+            if 0 <= w.ix < W and 0 <= w.iy < H:
+                v = logodds[w.iy, w.ix] - l_free
+                logodds[w.iy, w.ix] = v if v > l_min else l_min
+            w, t, _ = walk_step(w)
+            if t > t_end:
+                break
         if hit[k] and 0 <= ex < W and 0 <= ey < H:
             v = logodds[ey, ex] + l_occ
             logodds[ey, ex] = v if v < l_max else l_max
+            hits[ey, ex] += 1
+
+
+def integrate_rays_reference(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max) -> None:
+    """NumPy reference of :func:`integrate_rays` (same arguments, same in-place result)."""
+    H, W = logodds.shape
+    for k in range(len(ox)):
+        x, y, t_end = float(ox[k]), float(oy[k]), float(rng[k])
+        dx, dy = math.cos(ang[k]), math.sin(ang[k])
+        ex, ey = math.floor(x + dx * t_end), math.floor(y + dy * t_end)
+        _, ix, iy, _ = walk_reference(x, y, dx, dy, 0.0, t_end)
+        n = min(ix.size, abs(ex - ix[0]) + abs(ey - iy[0]) + 2)
+        ix, iy = ix[:n], iy[:n]
+        at_end = (ix == ex) & (iy == ey)
+        if at_end.any():
+            ix, iy = ix[:np.argmax(at_end)], iy[:np.argmax(at_end)]
+        on = (ix >= 0) & (ix < W) & (iy >= 0) & (iy < H)
+        logodds[iy[on], ix[on]] = np.maximum(logodds[iy[on], ix[on]].astype(np.float64) - l_free, l_min)
+        if hit[k] and 0 <= ex < W and 0 <= ey < H:
+            logodds[ey, ex] = min(float(logodds[ey, ex]) + l_occ, l_max)
             hits[ey, ex] += 1
 
 
@@ -138,9 +153,9 @@ def integrate_scans(logodds, hits, origin_xy, resolution_m, poses, ranges, lidar
         ox = np.broadcast_to(sp[:, 0:1], rr.shape)[use]
         oy = np.broadcast_to(sp[:, 1:2], rr.shape)[use]
         g = (np.stack([ox, oy], -1) - np.asarray(origin_xy)) / resolution_m
-        _integrate(np.ascontiguousarray(g[:, 0]), np.ascontiguousarray(g[:, 1]), np.ascontiguousarray(ang[use]),
-                   np.ascontiguousarray(length[use] / resolution_m), np.ascontiguousarray(hit[use]),
-                   logodds, hits, params.l_occ, params.l_free, params.l_min, params.l_max)
+        integrate_rays(np.ascontiguousarray(g[:, 0]), np.ascontiguousarray(g[:, 1]), np.ascontiguousarray(ang[use]),
+                       np.ascontiguousarray(length[use] / resolution_m), np.ascontiguousarray(hit[use]),
+                       logodds, hits, params.l_occ, params.l_free, params.l_min, params.l_max)
 
 
 def logodds_to_grid(logodds, hits, origin_xy, params: MapBuildParams, source: str | None = None):

@@ -208,17 +208,3 @@ def test_cli_map_show_writes_png(tmp_path, lab_map_path):
     out = tmp_path / "m.png"
     assert cli_main(["map", "show", str(lab_map_path), "--out", str(out)]) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-
-
-def test_serial_and_parallel_ray_kernels_agree(rng, lab_map_path):
-    from hybridloc import _raycast
-
-    g = load_map(lab_map_path)
-    poses = g.sample_free_poses(40, rng)
-    beams = np.linspace(-np.pi, np.pi, 30, endpoint=False)
-    cells = (poses[:, :2] - np.asarray(g.origin[:2])) / g.resolution
-    args = (np.ascontiguousarray(cells), poses[:, 2].copy(), beams, 240.0, g._occ_u8())
-    np.testing.assert_array_equal(_raycast.cast_fans(*args), _raycast.cast_fans_serial(*args))
-    a = rng.uniform(-np.pi, np.pi, 40)
-    np.testing.assert_array_equal(_raycast.cast_rays(np.ascontiguousarray(cells), a, 240.0, g._occ_u8()),
-                                  _raycast.cast_rays_serial(np.ascontiguousarray(cells), a, 240.0, g._occ_u8()))

@@ -6,7 +6,14 @@ import numpy as np
 import pytest
 
 from hybridloc.errors import ConfigError, InputError
-from hybridloc.mapping import MapBuildParams, build_map, integrate_scans, logodds_to_grid
+from hybridloc.mapping import (
+    MapBuildParams,
+    build_map,
+    integrate_rays,
+    integrate_rays_reference,
+    integrate_scans,
+    logodds_to_grid,
+)
 from hybridloc.sensors import LidarSpec
 
 
@@ -102,3 +109,22 @@ def test_bad_input():
         build_map(np.array([[np.nan, 0, 0]]), np.ones((1, 1)), _one_beam_lidar())
     with pytest.raises(InputError, match=r"ranges must be \(1, 1\)"):
         build_map(np.zeros((1, 3)), np.ones((1, 2)), _one_beam_lidar())
+
+
+def test_integrate_kernel_equals_reference(rng):
+    """Seeded random rays in cell units (starts on and off a 30 x 20 grid, axis-aligned, +-pi, zero length)."""
+    n = 1500
+    ox, oy = rng.uniform(-10, 40, n), rng.uniform(-10, 30, n)
+    ox[:100], oy[:100] = np.round(ox[:100]), np.round(oy[:100])  # cell corners
+    ang = rng.uniform(-np.pi, np.pi, n)
+    ang[100:300] = rng.choice([0.0, np.pi / 2, np.pi, -np.pi, -np.pi / 2, np.pi / 4], 200)
+    length = rng.uniform(0, 50, n)
+    length[300:350] = 0.0
+    hit = rng.random(n) < 0.7
+    args = (2.0, 0.05, -1.0, 3.0)  # l_occ, l_free, l_min, l_max: both clamps are reached
+    lo, hits = np.zeros((20, 30), np.float32), np.zeros((20, 30), np.int32)
+    lo_ref, hits_ref = lo.copy(), hits.copy()
+    integrate_rays(ox, oy, ang, length, hit, lo, hits, *args)
+    integrate_rays_reference(ox, oy, ang, length, hit, lo_ref, hits_ref, *args)
+    assert lo.tobytes() == lo_ref.tobytes() and np.array_equal(hits, hits_ref)
+    assert (lo == -1.0).any() and (lo == 3.0).any() and hits.sum() > 100

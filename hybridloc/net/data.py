@@ -187,7 +187,7 @@ def map_scan_batch(grid, n: int, lidar: LidarSpec, rng: np.random.Generator, cle
     real logs.
     """
     from hybridloc.geometry import compose
-    from hybridloc.sim._kernels import people_ranges
+    from hybridloc.sim.lidar import people_ranges
 
     poses = grid.sample_free_poses(int(n), rng, clearance_m=clearance_m)
     sensor = compose(poses, np.asarray(lidar.mount_pose, dtype=np.float64))

@@ -1,4 +1,4 @@
-"""Simulated RGB camera: column ray casting into the textured world (see ``_kernels.render``).
+"""Simulated RGB camera: column ray casting into the textured world (:func:`hybridloc.sim.render.render`).
 
 Per sequence a :class:`Lighting` (colour gain, ambient level, light direction, haze) is drawn
 from the sequence's generator; per frame pixel noise is added (near-Gaussian: a sum of four uniforms
@@ -8,15 +8,17 @@ The same pose, people and lighting with ``rng=None`` (no noise) give bit-identic
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 
 from hybridloc.errors import ConfigError
 from hybridloc.geometry import compose
 from hybridloc.sensors import CameraSpec
 
-__all__ = ["Lighting", "CameraNoiseParams", "Renderer", "random_lighting"]
+__all__ = ["Lighting", "CameraNoiseParams", "Renderer", "random_lighting", "finish_image", "finish_image_reference"]
 
 
 @dataclass(frozen=True)
@@ -100,7 +102,7 @@ class Renderer:
                 :meth:`hybridloc.sim.people.Crowd.at`.
             noise, rng: pixel noise; none without an rng.
         """
-        from hybridloc.sim._kernels import finish_image, render
+        from hybridloc.sim.render import render
 
         g = self.world.grid
         cam = compose(np.asarray(pose, dtype=np.float64), np.asarray(self.spec.mount_pose))
@@ -124,3 +126,54 @@ class Renderer:
         out = np.empty(self.spec.shape, np.uint8)
         finish_image(img, np.uint64(seed), sigma, out)
         return out
+
+
+@nb.njit(cache=True, inline="always")
+def _splitmix64(x):
+    x = (x + np.uint64(0x9E3779B97F4A7C15)) & np.uint64(0xFFFFFFFFFFFFFFFF)
+    z = x
+    z = ((z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)) & np.uint64(0xFFFFFFFFFFFFFFFF)
+    z = ((z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)) & np.uint64(0xFFFFFFFFFFFFFFFF)
+    return z ^ (z >> np.uint64(31))
+
+
+@nb.njit(cache=True)
+def finish_image(img, seed, sigma, out):
+    """out (H, W, 3) uint8 = clip(255 img + noise + 0.5) with zero-mean pixel noise of std ``sigma``.
+
+    The noise is the sum of four 16-bit uniforms per value (Irwin-Hall, close to Gaussian, bounded at
+    ±3.46 sigma) from a counter-based generator (splitmix64 of seed and value index): no global random
+    state, the same seed gives the same image.
+    """
+    H, W, C = img.shape
+    n = H * W * C
+    flat = img.reshape(n)
+    o = out.reshape(n)
+    s = np.uint64(seed)
+    m16 = np.uint64(0xFFFF)
+    scale = sigma * math.sqrt(3.0) / 65536.0  # sum of 4 U(0, 65536): mean 131072, var 4 * 65536² / 12
+    for i in range(n):
+        z = 0.0
+        if sigma > 0:
+            r = _splitmix64(s ^ np.uint64(i))
+            t = float(r & m16) + float((r >> np.uint64(16)) & m16) + float((r >> np.uint64(32)) & m16) \
+                + float(r >> np.uint64(48))
+            z = (t - 131070.0) * scale
+        v = flat[i] * 255.0 + z + 0.5
+        o[i] = 0 if v < 0 else (255 if v >= 255 else np.uint8(v))
+
+
+def finish_image_reference(img, seed, sigma) -> np.ndarray:
+    """NumPy reference of :func:`finish_image`: the uint8 image (H, W, 3)."""
+    m16 = np.uint64(0xFFFF)
+    x = np.uint64(seed) ^ np.arange(img.size, dtype=np.uint64)
+    x = x + np.uint64(0x9E3779B97F4A7C15)  # uint64 arithmetic wraps like the kernel's masked sums
+    z = (x ^ (x >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    r = z ^ (z >> np.uint64(31))
+    t = ((r & m16).astype(np.float64) + ((r >> np.uint64(16)) & m16).astype(np.float64)
+         + ((r >> np.uint64(32)) & m16).astype(np.float64) + (r >> np.uint64(48)).astype(np.float64))
+    noise = (t - 131070.0) * (sigma * math.sqrt(3.0) / 65536.0) if sigma > 0 else np.zeros(img.size)
+    v = img.reshape(-1).astype(np.float64) * 255.0 + noise + 0.5
+    out = np.where(v < 0, 0, np.where(v >= 255, 255, np.clip(v, 0, 255).astype(np.uint8)))
+    return out.astype(np.uint8).reshape(img.shape)

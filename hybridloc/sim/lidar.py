@@ -2,9 +2,9 @@
 
 Per beam (Probabilistic Robotics 6.3 error mix, RPLiDAR A1M8-like magnitudes):
 
-* the true range r* comes from the grid's numba DDA (the kernel of :meth:`OccupancyGrid.raycast_poses`,
-  called single-threaded for one pose) from the
-  sensor pose (robot pose ⊕ ``LidarSpec.mount_pose``), shortened where a person (a circle) is nearer;
+* the true range r* comes from :meth:`OccupancyGrid.raycast_poses` (the grid walk of
+  :mod:`hybridloc.raycast`; its serial kernel for one pose) from the sensor pose (robot pose ⊕
+  ``LidarSpec.mount_pose``), shortened where a person (a circle) is nearer (:func:`people_ranges`);
 * Gaussian range noise with std ``sigma_m + sigma_rel * r*`` (σ_hit);
 * a dropped return (NaN) with probability ``p_dropout + p_dropout_far * r*/range_max``;
 * a spurious maximum-range reading (exactly ``range_max``, i.e. "no return") with ``p_max``;
@@ -14,15 +14,17 @@ Per beam (Probabilistic Robotics 6.3 error mix, RPLiDAR A1M8-like magnitudes):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 
 from hybridloc.errors import ConfigError
 from hybridloc.geometry import compose
 from hybridloc.sensors import LidarSpec
 
-__all__ = ["LidarNoiseParams", "simulate_scan", "true_ranges"]
+__all__ = ["LidarNoiseParams", "simulate_scan", "true_ranges", "people_ranges", "people_ranges_reference"]
 
 
 @dataclass(frozen=True)
@@ -58,16 +60,59 @@ class LidarNoiseParams:
             raise ConfigError("lidar_noise: p_dropout + p_dropout_far + p_max + p_rand must not exceed 1")
 
 
+@nb.njit(cache=True)
+def people_ranges(sx, sy, sth, beams, p_xy, p_r, ranges):
+    """Shorten ranges (B,) in place where beams from the sensor pose hit circles p_xy (P, 2), p_r (P,).
+
+    A circle containing the sensor is ignored.
+    """
+    P = p_xy.shape[0]
+    B = beams.shape[0]
+    for p in range(P):
+        ocx = sx - p_xy[p, 0]
+        ocy = sy - p_xy[p, 1]
+        cc = ocx * ocx + ocy * ocy - p_r[p] * p_r[p]
+        if cc <= 0.0:
+            continue
+        dist = math.sqrt(ocx * ocx + ocy * ocy)
+        for j in range(B):
+            a = sth + beams[j]
+            dx = math.cos(a)
+            dy = math.sin(a)
+            bb = ocx * dx + ocy * dy
+            if bb >= 0.0:
+                continue
+            disc = bb * bb - cc
+            if disc <= 0.0:
+                continue
+            t0 = -bb - math.sqrt(disc)
+            if t0 < ranges[j] and t0 <= dist:
+                ranges[j] = t0
+
+
+def people_ranges_reference(sx, sy, sth, beams, p_xy, p_r, ranges) -> None:
+    """NumPy reference of :func:`people_ranges` (same arguments, same in-place result)."""
+    angles = sth + np.asarray(beams, dtype=np.float64)
+    dx = np.array([math.cos(a) for a in angles])  # math.cos, as the kernel (np.cos may differ by an ulp)
+    dy = np.array([math.sin(a) for a in angles])
+    for (px, py), r in zip(np.asarray(p_xy, dtype=np.float64), np.asarray(p_r, dtype=np.float64)):
+        ocx, ocy = sx - px, sy - py
+        cc = ocx * ocx + ocy * ocy - r * r
+        if cc <= 0.0:
+            continue
+        bb = ocx * dx + ocy * dy
+        disc = bb * bb - cc
+        with np.errstate(invalid="ignore"):
+            t0 = -bb - np.sqrt(disc)
+        nearer = (bb < 0.0) & (disc > 0.0) & (t0 < ranges) & (t0 <= math.sqrt(ocx * ocx + ocy * ocy))
+        ranges[nearer] = t0[nearer]
+
+
 def true_ranges(grid, pose, spec: LidarSpec, people_xy=None, people_r=None) -> np.ndarray:
     """Noise-free ranges (B,) float64 from robot pose (3,): walls, obstacles and people; +inf = nothing in range."""
-    from hybridloc.sim._kernels import cast_fan, people_ranges
-
     sensor = compose(np.asarray(pose, dtype=np.float64), np.asarray(spec.mount_pose))
     beams = spec.angles
-    # the grid's DDA (same as grid.raycast_poses), single-threaded for one pose
-    res = grid.resolution
-    r = cast_fan((sensor[0] - grid.origin[0]) / res, (sensor[1] - grid.origin[1]) / res, float(sensor[2]), beams,
-                 float(spec.range_max_m) / res, grid._occ_u8()) * res
+    r = grid.raycast_poses(sensor, beams, float(spec.range_max_m))[0]  # one pose: the serial kernel
     if people_xy is not None and len(people_xy):
         people_ranges(float(sensor[0]), float(sensor[1]), float(sensor[2]), beams,
                       np.ascontiguousarray(people_xy, dtype=np.float64),

@@ -8,7 +8,14 @@ import pytest
 from hybridloc.errors import ConfigError
 from hybridloc.grid import OccupancyGrid
 from hybridloc.sensors import CameraSpec
-from hybridloc.sim.camera import CameraNoiseParams, Lighting, Renderer, random_lighting
+from hybridloc.sim.camera import (
+    CameraNoiseParams,
+    Lighting,
+    Renderer,
+    finish_image,
+    finish_image_reference,
+    random_lighting,
+)
 from hybridloc.sim.worlds import Appearance, Element, World, load_world
 
 FLAT = Lighting(gain=(1.0, 1.0, 1.0), ambient=1.0, light_dir_rad=0.0, fog_m=1e12, fog_color=(0.0, 0.0, 0.0))
@@ -97,3 +104,14 @@ def test_person_is_seen():
 def test_camera_below_ceiling():
     with pytest.raises(ConfigError, match="height_m"):
         Renderer(_room_world(), CameraSpec(height_m=3.0))
+
+
+@pytest.mark.parametrize("sigma", [0.0, 3.0, 40.0])
+def test_pixel_noise_kernel_equals_reference(sigma):
+    rng = np.random.default_rng(5)
+    img = rng.uniform(-0.1, 1.1, (24, 32, 3)).astype(np.float32)  # includes values clipped at 0 and 255
+    out = np.empty(img.shape, np.uint8)
+    for seed in (0, 1, 2**63 - 2):
+        finish_image(img, np.uint64(seed), sigma, out)
+        np.testing.assert_array_equal(out, finish_image_reference(img, seed, sigma))
+    assert (out == 0).any() and (out == 255).any()

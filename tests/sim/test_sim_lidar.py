@@ -8,7 +8,7 @@ import pytest
 from hybridloc.errors import ConfigError
 from hybridloc.grid import OccupancyGrid
 from hybridloc.sensors import LidarSpec
-from hybridloc.sim.lidar import LidarNoiseParams, simulate_scan, true_ranges
+from hybridloc.sim.lidar import LidarNoiseParams, people_ranges, people_ranges_reference, simulate_scan, true_ranges
 from hybridloc.sim.worlds import load_world
 
 NO_ERRORS = LidarNoiseParams(sigma_m=0.0, sigma_rel=0.0, p_dropout=0.0, p_dropout_far=0.0, p_max=0.0, p_rand=0.0)
@@ -98,14 +98,45 @@ def test_bad_noise_params(field, value):
         LidarNoiseParams(**{field: value})
 
 
-def test_single_pose_kernel_equals_grid_raycast_poses():
+def test_true_ranges_equal_the_numpy_references():
+    """Walls through the grid walk's reference, people through the circle kernel's reference."""
     from hybridloc.geometry import compose
+    from hybridloc.raycast import cast_fans_reference
 
     g = load_world("office").grid
     spec = LidarSpec(mount_pose=(0.12, -0.03, 0.2))
-    poses = g.sample_free_poses(40, np.random.default_rng(9), clearance_m=0.3)
+    rng = np.random.default_rng(9)
+    poses = g.sample_free_poses(15, rng, clearance_m=0.3)
     poses[0, 2] = np.pi
+    res = g.resolution
     for p in poses:
-        ref = g.raycast_poses(compose(p, np.array(spec.mount_pose))[None], spec.angles, spec.range_max_m)[0]
+        s = compose(p, np.array(spec.mount_pose))
+        cells = ((s[:2] - np.asarray(g.origin[:2])) / res)[None]
+        ref = cast_fans_reference(cells, s[2:], spec.angles, spec.range_max_m / res, g.occupied_u8)[0] * res
         ref[ref >= spec.range_max_m] = np.inf
         np.testing.assert_array_equal(true_ranges(g, p, spec), ref)
+        people_xy, people_r = s[:2] + rng.uniform(-3, 3, (4, 2)), rng.uniform(0.15, 0.3, 4)
+        got = true_ranges(g, p, spec, people_xy, people_r)
+        ref = true_ranges(g, p, spec)
+        people_ranges_reference(float(s[0]), float(s[1]), float(s[2]), spec.angles, people_xy, people_r, ref)
+        ref[ref >= spec.range_max_m] = np.inf
+        assert got.tobytes() == ref.tobytes()
+
+
+def test_people_kernel_equals_reference():
+    rng = np.random.default_rng(3)
+    beams = np.linspace(-np.pi, np.pi, 720, endpoint=False)
+    shortened = 0
+    for _ in range(50):
+        xy, r = rng.uniform(-4, 4, (6, 2)), rng.uniform(0.1, 0.5, 6)
+        xy[0] = (0.05, 0.0)  # a circle around the sensor: ignored
+        sth = float(rng.choice([np.pi, -np.pi, rng.uniform(-np.pi, np.pi)]))
+        got = np.where(rng.random(720) < 0.5, np.inf, rng.uniform(0, 8, 720))
+        ref, before = got.copy(), got.copy()
+        people_ranges(0.0, 0.0, sth, beams, xy, r, got)
+        people_ranges_reference(0.0, 0.0, sth, beams, xy, r, ref)
+        assert got.tobytes() == ref.tobytes()
+        shortened += int(np.sum(got < before))
+    assert shortened > 500
+    people_ranges(0.0, 0.0, 0.0, beams, np.zeros((0, 2)), np.zeros(0), got)  # no people: no change
+    assert got.tobytes() == ref.tobytes()
