@@ -18,36 +18,24 @@ where ``(ox, oy)`` is the map YAML's ``origin`` (the pose of the lower-left corn
 A non-zero origin yaw is refused with a :class:`MapError` (map_server's own consumers such as
 AMCL ignore it, so honouring it here would silently disagree with them).
 
-Reading follows ROS 1 map_server's ``image_loader``: the pixel value is the mean of the colour
-channels (alpha ignored), ``negate: 1`` inverts it, ``occ = (255 - v) / 255``; trinary: occupied
-if ``occ > occupied_thresh``, free if ``occ < free_thresh``, else unknown; scale: in between
-becomes ``1 + 98 * (occ - free) / (occupied - free)``; raw: the value is the pixel itself
-(0..100, anything else unknown).
+Map files (YAML + PGM/PNG) are read and written as map_server does; the pixel <-> cell-value
+rules are in :mod:`hybridloc.map_io`. Ray casting runs on the grid walk of :mod:`hybridloc.raycast`.
 """
 
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 
+from hybridloc import map_io
 from hybridloc.errors import InputError, MapError
 
 __all__ = ["OccupancyGrid", "load_map", "FREE", "OCCUPIED", "UNKNOWN"]
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
-_MODES = ("trinary", "scale", "raw")
-
-
-def _cv2():
-    import cv2  # local: keeps `import hybridloc.grid` light
-
-    return cv2
-
 
 @dataclass
 class OccupancyGrid:
@@ -100,8 +88,8 @@ class OccupancyGrid:
                 "(map_server consumers such as AMCL ignore the yaw) - rotate the image instead"
             )
         self.origin = (o[0], o[1], 0.0)
-        if self.mode not in _MODES:
-            raise MapError(f"{where}field 'mode' must be one of {_MODES}, got {self.mode!r}")
+        if self.mode not in map_io.MODES:
+            raise MapError(f"{where}field 'mode' must be one of {map_io.MODES}, got {self.mode!r}")
         for name in ("occupied_thresh", "free_thresh"):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not 0.0 <= float(v) <= 1.0:
@@ -303,26 +291,8 @@ class OccupancyGrid:
 
     def to_image(self) -> np.ndarray:
         """(H, W) uint8 image (first row = top of the map) that map_server reads back to ``data``."""
-        lut = _value_lut(self.mode, self.negate, self.occupied_thresh, self.free_thresh)
-        values = np.unique(self.data)
-        pix_for = {}
-        for v in values.tolist():
-            hits = np.nonzero(lut == v)[0]
-            if hits.size == 0:
-                raise MapError(
-                    f"{self.source or 'map'}: cell value {v} cannot be written in mode {self.mode!r} "
-                    f"with thresholds ({self.free_thresh}, {self.occupied_thresh})"
-                )
-            # prefer map_saver's conventional pixels: 254 free, 0 occupied, 205 unknown
-            pref = {0: 254, 100: 0, -1: 205}.get(v)
-            if self.negate and pref is not None:
-                pref = 255 - pref
-            pix_for[v] = pref if pref is not None and lut[pref] == v else int(hits[len(hits) // 2])
-        table = np.zeros(values.max() - values.min() + 1, dtype=np.uint8)
-        for v, p in pix_for.items():
-            table[v - values.min()] = p
-        img = table[self.data - values.min()]
-        return np.ascontiguousarray(img[::-1])
+        return map_io.cells_to_image(self.data, self.mode, self.negate, self.occupied_thresh, self.free_thresh,
+                                     self.source or "map")
 
     def save(self, yaml_path, image_name: str | None = None) -> Path:
         """Write ``<yaml_path>`` and its image atomically (temporary file + rename).
@@ -330,18 +300,9 @@ class OccupancyGrid:
         The image format follows the image name's suffix (``.pgm`` default, ``.png``). Reading the
         result back gives identical cells and YAML fields.
         """
-        from hybridloc.io_utils import atomic_write_bytes
-
         yaml_path = Path(yaml_path)
         name = image_name or self.image or (yaml_path.stem + ".pgm")
-        img = self.to_image()
-        ext = Path(name).suffix.lower() or ".pgm"
-        ok, buf = _cv2().imencode(ext, img)
-        if not ok:
-            raise MapError(f"{yaml_path}: cannot encode image as {ext}")
-        atomic_write_bytes(yaml_path.parent / name, buf.tobytes())
         meta = {
-            "image": name,
             "mode": self.mode,
             "resolution": float(self.resolution),
             "origin": [float(v) for v in self.origin],
@@ -349,73 +310,23 @@ class OccupancyGrid:
             "occupied_thresh": float(self.occupied_thresh),
             "free_thresh": float(self.free_thresh),
         }
-        atomic_write_bytes(yaml_path, yaml.safe_dump(meta, sort_keys=False).encode())
-        return yaml_path
-
-
-def _value_lut(mode: str, negate: int, occ_th: float, free_th: float) -> np.ndarray:
-    """(256,) int16: the cell value map_server gives each 8-bit pixel value."""
-    v = np.arange(256, dtype=np.float64)
-    if negate:
-        v = 255.0 - v
-    if mode == "raw":
-        out = np.where(v <= 100, v, -1)
-        return out.astype(np.int16)
-    occ = (255.0 - v) / 255.0
-    out = np.full(256, -1.0)
-    out[occ > occ_th] = 100
-    out[occ < free_th] = 0
-    if mode == "scale":
-        mid = (occ <= occ_th) & (occ >= free_th)
-        out[mid] = 1 + 98 * (occ[mid] - free_th) / (occ_th - free_th)
-    return np.rint(out).astype(np.int16)
+        return map_io.write_map(yaml_path, name, self.to_image(), meta)
 
 
 def load_map(yaml_path) -> OccupancyGrid:
-    """Read a ROS map_server map (YAML + image). See the module docstring for the semantics."""
+    """Read a ROS map_server map (YAML + image); the rules are in :mod:`hybridloc.map_io`.
+
+    Raises MapError naming the file and field.
+    """
     yaml_path = Path(yaml_path)
-    if not yaml_path.is_file():
-        raise MapError(f"{yaml_path}: map YAML file not found")
-    try:
-        meta = yaml.safe_load(yaml_path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as e:
-        first = str(e).splitlines()[0] if str(e) else type(e).__name__
-        raise MapError(f"{yaml_path}: malformed YAML ({first})") from None
-    if not isinstance(meta, dict):
-        raise MapError(f"{yaml_path}: expected a YAML mapping with 'image', 'resolution', 'origin'")
-    for key in ("image", "resolution", "origin"):
-        if key not in meta:
-            raise MapError(f"{yaml_path}: missing field '{key}'")
-    if not isinstance(meta["image"], str) or not meta["image"]:
-        raise MapError(f"{yaml_path}: field 'image' must be a file name, got {meta['image']!r}")
-    mode = meta.get("mode", "trinary")
-    if mode not in _MODES:
-        raise MapError(f"{yaml_path}: field 'mode' must be one of {_MODES}, got {mode!r}")
-    occ_th = meta.get("occupied_thresh", 0.65)
-    free_th = meta.get("free_thresh", 0.196)
-    negate = meta.get("negate", 0)
+    meta = map_io.read_map_yaml(yaml_path)
     src = str(yaml_path)
     # validate the scalar fields before touching the image, so the message names the field
-    probe = OccupancyGrid(np.zeros((1, 1)), meta["resolution"], meta["origin"], negate, occ_th, free_th,
-                          mode, source=src)
-    img_path = Path(meta["image"])
-    if not img_path.is_absolute():
-        img_path = yaml_path.parent / img_path
-    if not img_path.is_file():
-        raise MapError(f"{yaml_path}: field 'image' names {img_path}, which does not exist")
-    cv2 = _cv2()
-    raw = cv2.imread(os.fspath(img_path), cv2.IMREAD_UNCHANGED)
-    if raw is None:
-        raise MapError(f"{img_path}: not a readable greyscale image (field 'image' of {yaml_path})")
-    if raw.dtype != np.uint8:
-        raise MapError(f"{img_path}: expected an 8-bit image, got {raw.dtype}")
-    if raw.ndim == 3:
-        ch = raw.shape[2]
-        raw = raw[..., : (3 if ch >= 3 else 1)].astype(np.float64).mean(axis=2)
-        raw = np.rint(raw).astype(np.uint8)
-    lut = _value_lut(mode, probe.negate, probe.occupied_thresh, probe.free_thresh)
-    data = lut[raw[::-1]]
+    probe = OccupancyGrid(np.zeros((1, 1)), meta["resolution"], meta["origin"], meta["negate"],
+                          meta["occupied_thresh"], meta["free_thresh"], meta["mode"], source=src)
+    raw = map_io.read_map_image(yaml_path, meta["image"])
+    data = map_io.image_to_cells(raw, probe.mode, probe.negate, probe.occupied_thresh, probe.free_thresh)
     return OccupancyGrid(
-        data, probe.resolution, probe.origin, probe.negate, probe.occupied_thresh, probe.free_thresh, mode,
+        data, probe.resolution, probe.origin, probe.negate, probe.occupied_thresh, probe.free_thresh, probe.mode,
         image=meta["image"], source=src,
     )
