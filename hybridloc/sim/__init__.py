@@ -17,7 +17,8 @@ from hybridloc.sim.odometry import OdometryParams, simulate_odometry
 from hybridloc.sim.people import Crowd, PeopleParams
 from hybridloc.sim.recorder import PRESETS, SimParams, preset_plan, simulate_dataset, simulate_sequence
 from hybridloc.sim.trajectories import PATTERNS, Planner, TrajectoryParams, generate_trajectory
-from hybridloc.sim.worlds import BUILTIN_WORLDS, Appearance, Element, World, generate_world, load_world, save_world
+from hybridloc.sim.world import Appearance, Element, World
+from hybridloc.sim.worlds import BUILTIN_WORLDS, generate_world, load_world, save_world
 
 __all__ = [
     "BUILTIN_WORLDS", "PATTERNS", "PRESETS", "Appearance", "CameraNoiseParams", "Crowd", "Element",

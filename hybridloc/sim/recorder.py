@@ -38,7 +38,8 @@ from hybridloc.sim.lidar import LidarNoiseParams, simulate_scan
 from hybridloc.sim.odometry import OdometryParams, simulate_odometry
 from hybridloc.sim.people import Crowd, PeopleParams
 from hybridloc.sim.trajectories import PATTERNS, Planner, TrajectoryParams, generate_trajectory
-from hybridloc.sim.worlds import World, load_world, save_world
+from hybridloc.sim.world import World
+from hybridloc.sim.worlds import load_world, save_world
 
 __all__ = ["SimParams", "PRESETS", "preset_plan", "simulate_sequence", "simulate_dataset", "SequencePlan"]
 

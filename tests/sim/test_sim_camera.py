@@ -16,7 +16,8 @@ from hybridloc.sim.camera import (
     finish_image_reference,
     random_lighting,
 )
-from hybridloc.sim.worlds import Appearance, Element, World, load_world
+from hybridloc.sim.world import Appearance, Element, World
+from hybridloc.sim.worlds import load_world
 
 FLAT = Lighting(gain=(1.0, 1.0, 1.0), ambient=1.0, light_dir_rad=0.0, fog_m=1e12, fog_color=(0.0, 0.0, 0.0))
 

@@ -9,7 +9,8 @@ import pytest
 
 from hybridloc.errors import ConfigError, MapError
 from hybridloc.sim.trajectories import Planner
-from hybridloc.sim.worlds import BUILTIN_WORLDS, Appearance, generate_world, load_world, maps_dir, save_world
+from hybridloc.sim.world import Appearance
+from hybridloc.sim.worlds import BUILTIN_WORLDS, generate_world, load_world, maps_dir, save_world
 
 MAPS = maps_dir()
 
