@@ -40,7 +40,7 @@ def scan_ambiguity(world, n_probes: int, rng: np.random.Generator, lidar: LidarS
                    clearance_m: float = 0.4, shift_step_m: float = 0.05, noise_quantile: float = 0.95,
                    headings=(0.0, np.pi / 2, np.pi, -np.pi / 2)) -> dict:
     """Measure scan ambiguity in ``world`` (see module docstring). Returns a dict of figures."""
-    from hybridloc.sim.trajectories import Planner
+    from hybridloc.sim.planner import Planner
 
     lidar = lidar or LidarSpec()
     noise = noise or LidarNoiseParams(p_dropout=0.0, p_dropout_far=0.0, p_max=0.0, p_rand=0.0)

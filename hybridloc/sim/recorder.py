@@ -37,7 +37,8 @@ from hybridloc.sim.camera import CameraNoiseParams, Renderer, random_lighting
 from hybridloc.sim.lidar import LidarNoiseParams, simulate_scan
 from hybridloc.sim.odometry import OdometryParams, simulate_odometry
 from hybridloc.sim.people import Crowd, PeopleParams
-from hybridloc.sim.trajectories import PATTERNS, Planner, TrajectoryParams, generate_trajectory
+from hybridloc.sim.planner import Planner
+from hybridloc.sim.trajectories import PATTERNS, TrajectoryParams, generate_trajectory
 from hybridloc.sim.world import World
 from hybridloc.sim.worlds import load_world, save_world
 

@@ -7,7 +7,8 @@ import pytest
 
 from hybridloc.errors import ConfigError
 from hybridloc.geometry import angle_diff
-from hybridloc.sim.trajectories import PATTERNS, Planner, TrajectoryParams, generate_trajectory
+from hybridloc.sim.planner import Planner
+from hybridloc.sim.trajectories import PATTERNS, TrajectoryParams, generate_trajectory
 from hybridloc.sim.worlds import load_world
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hybridloc.errors import ConfigError, MapError
-from hybridloc.sim.trajectories import Planner
+from hybridloc.sim.planner import Planner
 from hybridloc.sim.world import Appearance
 from hybridloc.sim.worlds import BUILTIN_WORLDS, generate_world, load_world, maps_dir, save_world
 

@@ -7,7 +7,7 @@ import pytest
 
 from hybridloc.errors import ConfigError
 from hybridloc.sim.people import Crowd, PeopleParams
-from hybridloc.sim.trajectories import Planner
+from hybridloc.sim.planner import Planner
 from hybridloc.sim.worlds import load_world
 
 
