@@ -83,8 +83,11 @@ def walk_step(w):
 
 @nb.njit(cache=True)
 def walk_cells(x, y, dx, dy, t0, t_max):
-    """The start cell and every crossing with t <= t_max: t (K,), ix (K,), iy (K,), side (K,) (-1 at the start)."""
-    n = int(t_max * (abs(dx) + abs(dy))) + 4
+    """The start cell and every crossing with t <= t_max: t (K,), ix (K,), iy (K,), side (K,) (-1 at the start).
+
+    (x, y) is reached at distance t0; t_max must be finite (it sizes the output).
+    """
+    n = int(max(t_max - t0, 0.0) * (abs(dx) + abs(dy))) + 4
     t = np.empty(n)
     ix = np.empty(n, np.int64)
     iy = np.empty(n, np.int64)

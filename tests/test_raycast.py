@@ -51,6 +51,11 @@ def test_walk_zero_length_is_the_start_cell():
     np.testing.assert_array_equal(np.column_stack([t, ix, iy, side]), [[0.0, -5, 7, -1]])
 
 
+def test_walk_shorter_than_its_start_distance_is_the_start_cell():
+    t, ix, iy, _ = assert_walks_equal(0.5, 0.5, 1.0, 0.0, 3.0, -10.0)
+    np.testing.assert_array_equal(np.column_stack([t, ix, iy]), [[3.0, 0, 0]])
+
+
 def test_walk_on_a_cell_boundary_going_down():
     t, ix, _, _ = assert_walks_equal(2.0, 0.5, -1.0, 0.0, 0.0, 2.0)
     np.testing.assert_array_equal(t, [0.0, 0.0, 1.0, 2.0])  # x = 2 is cell 2; the walk leaves it at t = 0
