@@ -36,8 +36,10 @@ BUILTIN_WORLDS = ("restaurant", "office", "hotel")
 
 
 def maps_dir() -> Path:
-    """The repository's ``maps/`` folder (where the built-in worlds are committed)."""
-    return Path(__file__).resolve().parents[2] / "maps"
+    """The shipped ``maps/`` folder (where the built-in worlds are committed; :mod:`hybridloc.resources`)."""
+    from hybridloc.resources import resource_path
+
+    return resource_path("maps")
 
 
 _GENERATORS = {"restaurant": restaurant, "office": office, "hotel": hotel}
