@@ -1,8 +1,9 @@
-"""Replay a stream through a method, score it, and write the results (the core of ``hybridloc replay``).
+"""Replay a stream through a method and score it (the core of ``hybridloc replay`` and ``hybridloc kidnap``).
 
 :func:`run_stream` feeds a :class:`~hybridloc.eval.streams.ReplayStream` to a method and records
 what it answered; :func:`score_run` turns that into the metrics of DESIGN.md 4.4. Both are plain
-functions a notebook can call; :func:`replay` ties them together with files and figures.
+functions a notebook can call; :func:`hybridloc.apps.replay.replay` ties them together with files
+and figures.
 """
 
 from __future__ import annotations
@@ -14,9 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridloc.eval.trajectory import error_stats, first_correct_time, good_mask, pose_errors, recovery_events
+from hybridloc.eval.trajectory import first_correct_time, good_mask, recovery_events
+from hybridloc.stats import error_stats, pose_errors
 
-__all__ = ["RunResult", "run_stream", "score_run", "false_reinits"]
+__all__ = ["RunResult", "run_stream", "score_run", "false_reinits", "wrong_reinits"]
 
 
 @dataclass

@@ -1,7 +1,7 @@
-"""Trajectory metrics (pure functions, no plotting, no file formats).
+"""Recovery metrics of a trajectory (pure functions, no plotting, no file formats).
 
-Errors follow DESIGN.md section 4.4: position error is the Euclidean distance (m) between estimate
-and ground truth; orientation error is |atan2(sin Δθ, cos Δθ)| in degrees.
+The per-step errors they take come from :func:`hybridloc.stats.pose_errors` (DESIGN.md section 4.4:
+position error in m, orientation error |atan2(sin Δθ, cos Δθ)| in degrees).
 
 Recovery after a kidnap (section 4.4 and issue 6): a kidnap at step k is *recovered* at the first
 step r >= k at which the error falls below ``pos_tol_m`` and ``yaw_tol_deg`` and stays there for
@@ -14,40 +14,12 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from hybridloc.geometry import angle_diff
-
 __all__ = [
-    "pose_errors",
-    "error_stats",
     "RecoveryEvent",
     "recovery_events",
     "first_correct_time",
     "good_mask",
 ]
-
-
-def pose_errors(est, gt) -> tuple[np.ndarray, np.ndarray]:
-    """Per-step errors between estimates (N, 3) and ground truth (N, 3).
-
-    Returns:
-        position error (N,) in metres and orientation error (N,) in degrees.
-    """
-    est = np.asarray(est, dtype=np.float64).reshape(-1, 3)
-    gt = np.asarray(gt, dtype=np.float64).reshape(-1, 3)
-    pos = np.hypot(est[:, 0] - gt[:, 0], est[:, 1] - gt[:, 1])
-    yaw = np.abs(np.rad2deg(angle_diff(est[:, 2], gt[:, 2])))
-    return pos, np.asarray(yaw).reshape(-1)
-
-
-def error_stats(err: np.ndarray) -> dict:
-    """min / median / max / mean / rmse / count of a 1-D error array (NaN-free); empty -> NaN stats."""
-    e = np.asarray(err, dtype=np.float64)
-    e = e[np.isfinite(e)]
-    if e.size == 0:
-        return {"count": 0, "min": float("nan"), "median": float("nan"), "max": float("nan"),
-                "mean": float("nan"), "rmse": float("nan")}
-    return {"count": int(e.size), "min": float(e.min()), "median": float(np.median(e)), "max": float(e.max()),
-            "mean": float(e.mean()), "rmse": float(np.sqrt(np.mean(e**2)))}
 
 
 def good_mask(pos_err, yaw_err_deg, pos_tol_m: float = 0.5, yaw_tol_deg: float = 10.0) -> np.ndarray:

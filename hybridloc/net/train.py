@@ -102,7 +102,7 @@ def evaluate_loss(model: FusionLocNet, arr: FrameArrays, norm: PoseNormalizer, b
         dth = torch.atan2(o.q[:, 1], o.q[:, 0]) - torch.atan2(q[:, 1], q[:, 0])
         oe += float(torch.rad2deg(torch.atan2(torch.sin(dth), torch.cos(dth)).abs()).sum())
     model.train(was)
-    from hybridloc.eval.metrics import aurc
+    from hybridloc.stats import aurc
 
     a = aurc(np.concatenate(sps), np.concatenate(errs))["aurc"]
     return {"val_loss": tot / n, "val_pos_err_m": pe / n, "val_ori_err_deg": oe / n, "val_aurc_m": a}

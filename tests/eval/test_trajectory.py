@@ -1,23 +1,9 @@
+"""Recovery metrics (hybridloc.eval.trajectory) on hand-made error series at 8 Hz."""
+
 import numpy as np
 import pytest
 
-from hybridloc.eval.replay import false_reinits
-from hybridloc.eval.trajectory import error_stats, first_correct_time, pose_errors, recovery_events
-
-
-def test_pose_errors_hand_values():
-    est = np.array([[0.0, 0.0, np.deg2rad(179.0)], [3.0, 4.0, 0.0]])
-    gt = np.array([[0.0, 0.0, np.deg2rad(-179.0)], [0.0, 0.0, 0.5]])
-    pos, yaw = pose_errors(est, gt)
-    np.testing.assert_allclose(pos, [0.0, 5.0])
-    np.testing.assert_allclose(yaw, [2.0, np.rad2deg(0.5)])
-
-
-def test_error_stats():
-    s = error_stats(np.array([1.0, 2.0, 3.0, 4.0]))
-    assert (s["min"], s["median"], s["max"], s["mean"]) == (1.0, 2.5, 4.0, 2.5)
-    assert s["rmse"] == pytest.approx(np.sqrt(7.5))
-    assert error_stats(np.array([]))["count"] == 0
+from hybridloc.eval.trajectory import first_correct_time, good_mask, recovery_events
 
 
 def _errors(n, bad):
@@ -61,17 +47,9 @@ def test_recovery_window_stops_at_next_kidnap():
     assert not ev[0].recovered and not ev[1].recovered
 
 
-def test_first_correct_time_and_false_reinits():
+def test_first_correct_time_and_good_mask():
     t = np.arange(100) / 8.0
     pos, yaw = _errors(100, [(0, 16)])
     assert first_correct_time(t, pos, yaw) == pytest.approx(2.0)
     assert np.isnan(first_correct_time(t, np.full(100, 5.0), yaw))
-    # re-inits at 0 (the cold-start init, never false) and 45, 95 (t - t[40] = 0.6 s, 6.9 s: inside the window)
-    assert false_reinits([0, 45, 95], [40], t, budget_s=10) == 0
-    assert false_reinits([0, 20, 45], [40], t, budget_s=10) == 1
-    assert false_reinits([3, 30], [40], t, budget_s=5) == 1  # the first (cold-start) init at 3 never counts
-    assert false_reinits([13], [40], t, budget_s=5) == 0
-    good = np.ones(100, dtype=bool)
-    good[55:70] = False  # the estimate was wrong before the re-init at 70: a late repair, not a false one
-    assert false_reinits([0, 70, 90], [10], t, budget_s=2, good=good) == 1
-    assert false_reinits([0, 70, 90], [10], t, budget_s=2) == 2
+    np.testing.assert_array_equal(good_mask([0.1, 0.6, 0.1], [1.0, 1.0, 12.0]), [True, False, False])

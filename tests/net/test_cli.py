@@ -21,9 +21,9 @@ def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
     m = json.loads((rep / "metrics.json").read_text())
     assert m["n_frames"] == 20
     t = m["table2"]["val_fit"]["position"]
-    assert set(t) == {"100", "90", "80", "70"} and t["100"]["n"] == 20
-    assert t["100"]["mean"] >= 0 and t["70"]["n"] <= 20
-    assert m["table2"]["test_percentile"]["position"]["70"]["n"] == 14  # u <= 70th percentile of 20 values
+    assert set(t) == {"100", "90", "80", "70"} and t["100"]["count"] == 20
+    assert t["100"]["mean"] >= 0 and t["70"]["count"] <= 20 and t["100"]["rmse"] >= t["100"]["mean"]
+    assert m["table2"]["test_percentile"]["position"]["70"]["count"] == 14  # u <= 70th percentile of 20 values
     for f in ("report.md", "fig6_uncertainty_vs_error.png", "risk_coverage.png", "fig5_trajectory_00_te0.png"):
         assert (rep / f).is_file(), f
     assert "Table 2" in (rep / "report.md").read_text()

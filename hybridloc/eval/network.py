@@ -1,6 +1,7 @@
-"""Evaluate a trained run on a dataset split (seed paper section 4.2): the function behind
-``hybridloc evaluate``. :func:`evaluate_run` returns an :class:`EvalResult` with the per-frame arrays and
-the ``metrics`` dict (keys in docs/metrics.md); :func:`report_markdown` renders it."""
+"""Evaluate a trained run on a dataset split (seed paper section 4.2): the experiment behind
+``hybridloc evaluate`` (:func:`hybridloc.apps.evaluate.evaluate` writes its files).
+:func:`evaluate_run` returns an :class:`EvalResult` with the per-frame arrays and the ``metrics`` dict
+(keys in docs/metrics.md); :func:`report_markdown` renders it. Imports torch (through hybridloc.net)."""
 
 from __future__ import annotations
 
@@ -11,11 +12,12 @@ from pathlib import Path
 
 import numpy as np
 
+from hybridloc import stats
 from hybridloc.eval import metrics as M
 from hybridloc.net.data import FrameArrays, load_split
 from hybridloc.net.predictor import Predictor
 
-__all__ = ["EvalResult", "evaluate_run", "evaluate_arrays", "report_markdown", "to_jsonable"]
+__all__ = ["EvalResult", "evaluate_run", "evaluate_arrays", "report_markdown", "table2_markdown"]
 
 
 @dataclass
@@ -52,8 +54,8 @@ def evaluate_arrays(predictor: Predictor, arr: FrameArrays, val_th=None, progres
     a = predictor.predict_arrays(arr.images, arr.ranges, progress=progress, resized=True)
     dt = time.perf_counter() - t0
     gt = arr.poses
-    pe = M.position_errors(a["pose"], gt)
-    oe = M.orientation_errors_deg(a["pose"], gt)
+    pe = stats.position_errors(a["pose"], gt)
+    oe = stats.orientation_errors_deg(a["pose"], gt)
     up, uq = a["u_p"], a["u_q"]
     tabs = M.table2_protocols(pe, oe, up, uq, *(val_th or (None, None)))
     met = dict(info or {})
@@ -61,13 +63,13 @@ def evaluate_arrays(predictor: Predictor, arr: FrameArrays, val_th=None, progres
                 "sequences": list(arr.names), "table2": tabs})
     sp = {}
     for k in ("u_p", "u_p_epistemic", "u_p_aleatoric"):
-        sp[f"{k}_vs_position_error"] = M.spearman(a[k], pe)
+        sp[f"{k}_vs_position_error"] = stats.spearman(a[k], pe)
     for k in ("u_q", "u_q_epistemic", "u_q_aleatoric"):
-        sp[f"{k}_vs_orientation_error"] = M.spearman(a[k], oe)
+        sp[f"{k}_vs_orientation_error"] = stats.spearman(a[k], oe)
     met["spearman"] = sp
-    met["aurc"] = {"position_m": M.aurc(up, pe), "orientation_deg": M.aurc(uq, oe)}
-    met["calibration"] = {"position": M.calibration(pe, up, dims=2),
-                          "orientation": M.calibration(np.radians(oe), uq, dims=1)}
+    met["aurc"] = {"position_m": stats.aurc(up, pe), "orientation_deg": stats.aurc(uq, oe)}
+    met["calibration"] = {"position": stats.calibration(pe, up, dims=2),
+                          "orientation": stats.calibration(np.radians(oe), uq, dims=1)}
     gate = {}
     for proto, t in tabs.items():
         g = {}
@@ -107,22 +109,6 @@ def evaluate_run(run_dir, data, split: str = "test", mc_samples: int = 32, seed:
                            info={"run": str(run_dir), "dataset": str(data), "split": split})
 
 
-def to_jsonable(obj):
-    """Dict keys → str, NumPy scalars → Python, non-finite floats → None (strict JSON)."""
-    if isinstance(obj, dict):
-        return {str(k): to_jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [to_jsonable(v) for v in obj]
-    if isinstance(obj, (np.floating, float)):
-        f = float(obj)
-        return f if np.isfinite(f) else None
-    if isinstance(obj, np.integer):
-        return int(obj)
-    if isinstance(obj, np.bool_):
-        return bool(obj)
-    return obj
-
-
 def _fmt(v, nd=3):
     return "–" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{nd}f}"
 
@@ -136,14 +122,15 @@ def table2_markdown(t: dict) -> str:
             vals = " | ".join(_fmt(t[key][p][stat], nd) for p in ps)
             name = f"**{stat.capitalize()}**" if stat == "mean" else stat.capitalize()
             lines.append(f"| {label if stat == 'min' else ''} | {name} | {vals} |")
-        lines.append("| | kept | " + " | ".join(f"{t[key][p]['n']} ({100 * t[key][p]['kept_share']:.0f}%)"
+        lines.append("| | kept | " + " | ".join(f"{t[key][p]['count']} ({100 * t[key][p]['kept_share']:.0f}%)"
                                                  for p in ps) + " |")
     lines.append("| Joint gate | pos. mean (m) | " + " | ".join(
-        f"{_fmt(t['joint_position'][p]['mean'])} ({t['joint_position'][p]['n']})" for p in ps) + " |")
+        f"{_fmt(t['joint_position'][p]['mean'])} ({t['joint_position'][p]['count']})" for p in ps) + " |")
     return "\n".join(lines)
 
 
 def report_markdown(res: EvalResult, figures: list[str] | None = None) -> str:
+    """The report.md of an evaluation: Table 2 for each protocol, uncertainty quality, targets, figures."""
     m = res.metrics
     out = [f"# Network evaluation: {m.get('run', '')}", "",
            f"dataset `{m.get('dataset', '')}`, split `{m.get('split', '')}`, {m['n_frames']} frames, "
