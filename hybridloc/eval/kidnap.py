@@ -2,9 +2,10 @@
 
 A *trial* is one :func:`~hybridloc.eval.streams.kidnap_stream` over the test split with
 ``kidnaps_per_trial`` teleports. Every method runs on the same stream with the same cached
-network predictions, so the comparison is paired. Trials run in a process pool (``workers``) or on
-Ray (``backend='ray'``); trial ``i`` uses seed ``seed + i`` whatever the backend, so the results
-are the same.
+network predictions, so the comparison is paired. Trials run through
+:func:`hybridloc.eval.backends.run_tasks` (serially, in a process pool of ``workers`` or on Ray with
+``backend='ray'``), each worker built by :class:`TrialRunner`; trial ``i`` uses seed ``seed + i``
+whatever the backend, so the results are the same.
 
 Per method (issue 6): recovery rate within the budget, time to recover (median, p90), error after
 recovery, false re-initializations per 1,000 steady steps, tracking error before the first kidnap,
@@ -16,29 +17,49 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hybridloc.errors import ConfigError
+from hybridloc.eval.backends import run_tasks
 from hybridloc.eval.methods import METHODS, make_method
 from hybridloc.eval.replay import run_stream, score_run
 from hybridloc.eval.streams import kidnap_stream
 
-__all__ = ["KidnapConfig", "run_trial", "run_experiment", "summarize", "summary_markdown"]
+if TYPE_CHECKING:
+    from hybridloc.hybrid import HybridParams
+    from hybridloc.mcl import MCLParams
+
+__all__ = ["KidnapConfig", "TrialRunner", "run_trial", "run_experiment", "summarize", "tracking_vs_mcl",
+           "summary_markdown", "config_dict"]
+
+
+def _mcl_defaults():
+    from hybridloc.mcl import MCLParams
+
+    return MCLParams()
+
+
+def _hybrid_defaults():
+    from hybridloc.hybrid import HybridParams
+
+    return HybridParams()
 
 
 @dataclass
 class KidnapConfig:
-    """Settings of the kidnapping experiment.
+    """Settings of the kidnapping experiment (its defaults are the ``hybridloc kidnap`` defaults).
 
     Attributes:
         methods: which of METHODS to run.
         trials: number of trials; kidnaps_per_trial teleports each.
         segment_s: time between kidnaps (s); must exceed budget_s + hold_s.
-        budget_s: recovery budget (s); hold_s: how long the error must stay below tolerance.
-        min_jump_m: each teleport moves the robot at least this far.
+        budget_s: recovery budget (s); hold_s: how long the error must stay below tolerance (s).
+        min_jump_m: each teleport moves the robot at least this far (m).
         seed: trial i uses seed + i.
         cold_start: also run each method from a cold start to time the first correct estimate.
+        mcl, hybrid: the parsed parameters every method of every trial is built with (picklable).
     """
 
     methods: tuple = METHODS
@@ -50,8 +71,8 @@ class KidnapConfig:
     min_jump_m: float = 3.0
     seed: int = 0
     cold_start: bool = True
-    mcl_config: dict = field(default_factory=dict)
-    hybrid_config: dict = field(default_factory=dict)
+    mcl: MCLParams = field(default_factory=_mcl_defaults)  # imported when needed: keeps `hybridloc --help` fast
+    hybrid: HybridParams = field(default_factory=_hybrid_defaults)
 
     def __post_init__(self):
         bad = [m for m in self.methods if m not in METHODS]
@@ -64,18 +85,9 @@ class KidnapConfig:
             raise ConfigError("trials must be >= 1 and kidnaps_per_trial >= 0")
 
 
-def _params(cfg: KidnapConfig):
-    from hybridloc.config import load_params
-    from hybridloc.hybrid import HybridParams
-    from hybridloc.mcl import MCLParams
-
-    return (load_params(MCLParams, dict(cfg.mcl_config), where="mcl"),
-            load_params(HybridParams, dict(cfg.hybrid_config), where="hybrid"))
-
-
 def run_trial(trial: int, cfg: KidnapConfig, grid, sequences, cache, lidar) -> dict:
     """One trial: build the stream from seed + trial, run every method on it, score each."""
-    mcl_params, hybrid_params = _params(cfg)
+    mcl_params, hybrid_params = cfg.mcl, cfg.hybrid
     seed = cfg.seed + trial
     stream = kidnap_stream(sequences, cfg.kidnaps_per_trial, np.random.default_rng(seed), cfg.segment_s,
                            cfg.min_jump_m)
@@ -97,44 +109,34 @@ def run_trial(trial: int, cfg: KidnapConfig, grid, sequences, cache, lidar) -> d
     return out
 
 
-_WORKER: dict = {}
+class TrialRunner:
+    """The worker of one process: reads the map and the sequences from their paths once, then runs trials.
 
+    ``TrialRunner(cfg, map_path, seq_paths, cache, lidar)(trial)`` is :func:`run_trial` on them.
+    """
 
-def _init_worker(cfg, map_path, seq_paths, cache, lidar):
-    from hybridloc.formats import read_sequence
-    from hybridloc.grid import load_map
+    def __init__(self, cfg: KidnapConfig, map_path: str, seq_paths: list[str], cache, lidar):
+        from hybridloc.formats import read_sequence
+        from hybridloc.grid import load_map
 
-    _WORKER.update(cfg=cfg, grid=load_map(map_path), seqs=[read_sequence(p) for p in seq_paths], cache=cache,
-                   lidar=lidar)
+        self.cfg, self.cache, self.lidar = cfg, cache, lidar
+        self.grid = load_map(map_path)
+        self.sequences = [read_sequence(p) for p in seq_paths]
 
-
-def _worker_trial(trial: int) -> dict:
-    w = _WORKER
-    return run_trial(trial, w["cfg"], w["grid"], w["seqs"], w["cache"], w["lidar"])
+    def __call__(self, trial: int) -> dict:
+        return run_trial(trial, self.cfg, self.grid, self.sequences, self.cache, self.lidar)
 
 
 def run_experiment(cfg: KidnapConfig, map_path, sequences, cache, lidar, workers: int = 2, backend: str = "process",
                    progress: bool = True) -> list[dict]:
-    """Run ``cfg.trials`` trials; returns one dict per trial (ordered by trial index)."""
-    from tqdm import tqdm
+    """Run ``cfg.trials`` trials; returns one dict per trial (ordered by trial index).
 
-    seq_paths = [str(s.path) for s in sequences]
-    trials = list(range(cfg.trials))
-    if backend == "ray":
-        from hybridloc.eval.ray_backend import run_trials_ray
-
-        return run_trials_ray(cfg, str(map_path), seq_paths, cache, lidar, trials, progress)
-    if backend != "process":
-        raise ConfigError(f"unknown backend {backend!r}: use 'process' or 'ray'")
-    if workers <= 1:
-        _init_worker(cfg, str(map_path), seq_paths, cache, lidar)
-        return [_worker_trial(i) for i in tqdm(trials, desc="trials", disable=not progress)]
-    import multiprocessing as mp
-
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(workers, initializer=_init_worker, initargs=(cfg, str(map_path), seq_paths, cache, lidar)) as pool:
-        results = list(tqdm(pool.imap(_worker_trial, trials), total=len(trials), desc="trials", disable=not progress))
-    return sorted(results, key=lambda r: r["trial"])
+    ``backend``: 'process' (serial when ``workers <= 1``, else a spawn pool) or 'ray'; see
+    :func:`hybridloc.eval.backends.run_tasks`. The workers re-read the map and sequences from their paths.
+    """
+    args = (cfg, str(map_path), [str(s.path) for s in sequences], cache, lidar)
+    return run_tasks(range(cfg.trials), TrialRunner, args, backend=backend, workers=workers, progress=progress,
+                     desc="trials")
 
 
 def _pct(v, q):
@@ -176,11 +178,11 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
         }
     if "mcl" in cfg.methods:
         for name in cfg.methods:
-            summary[name].update(_tracking_vs_mcl(results, name))
+            summary[name].update(tracking_vs_mcl(results, name))
     return summary
 
 
-def _tracking_vs_mcl(results: list[dict], name: str) -> dict:
+def tracking_vs_mcl(results: list[dict], name: str) -> dict:
     """Tracking error against ``mcl`` on the same trials: the mean over the trials where both methods
     converged in the first segment (``mcl`` is given its start; a method that starts cold and never
     converges there has no tracking steps, and averaging it over other trials would compare different
@@ -207,6 +209,7 @@ def _ratio(s: dict) -> str:
 
 
 def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping recovery") -> str:
+    """The summary of :func:`summarize` as a Markdown table (what ``summary.md`` holds)."""
     lines = [f"# {title}", "",
              f"{cfg.trials} trials x {cfg.kidnaps_per_trial} kidnaps, budget {cfg.budget_s:g} s, recovered = "
              f"error < 0.5 m and 10 deg held {cfg.hold_s:g} s; seed {cfg.seed}.", "",
@@ -226,6 +229,7 @@ def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping 
 
 
 def config_dict(cfg: KidnapConfig) -> dict:
+    """The settings as plain data for results.json (``mcl`` and ``hybrid``: every parameter, nested)."""
     d = asdict(cfg)
     d["methods"] = list(cfg.methods)
     return d

@@ -1,0 +1,46 @@
+"""run_tasks: the same results, in task order, serially, on a spawn pool and on Ray; the worker is built once
+per process."""
+
+import functools
+import operator
+import os
+
+import pytest
+
+from hybridloc.errors import ConfigError
+from hybridloc.eval.backends import run_tasks
+
+
+class Scaled:
+    """A worker factory: remembers the process that built it."""
+
+    def __init__(self, factor: int):
+        self.factor, self.pid = factor, os.getpid()
+
+    def __call__(self, task: int):
+        return task * self.factor, self.pid
+
+
+def test_serial_runs_in_this_process_in_task_order():
+    out = run_tasks([3, 1, 2], Scaled, (10,), workers=1, progress=False)
+    assert [v for v, _ in out] == [30, 10, 20] and {p for _, p in out} == {os.getpid()}
+
+
+def test_spawn_pool_builds_one_worker_per_process():
+    out = run_tasks(range(6), Scaled, (2,), workers=2, progress=False)
+    assert [v for v, _ in out] == [0, 2, 4, 6, 8, 10]
+    pids = {p for _, p in out}
+    assert os.getpid() not in pids and 1 <= len(pids) <= 2
+
+
+def test_ray_gives_the_same_results_in_task_order():
+    pytest.importorskip("ray")
+    # Ray workers import the factory by name: this test module is not on their path, functools is
+    out = run_tasks([5, 4, 3], functools.partial, (operator.mul, 3), backend="ray", progress=False)
+    assert out == [15, 12, 9]
+    assert run_tasks([5, 4, 3], functools.partial, (operator.mul, 3), workers=1, progress=False) == out
+
+
+def test_unknown_backend_is_a_config_error():
+    with pytest.raises(ConfigError, match="unknown backend"):
+        run_tasks([1], Scaled, (1,), backend="threads")
