@@ -64,7 +64,7 @@ def add_arguments(ap) -> None:
 def run(a) -> int:
     from pathlib import Path
 
-    from hybridloc.demo import demo_sequence, shipped_model
+    from hybridloc.apps.demo import demo_sequence, shipped_model
 
     model = a.model or shipped_model()
     seq = a.sequence or demo_sequence(Path("reports/demo/data"))

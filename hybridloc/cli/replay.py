@@ -26,10 +26,11 @@ def cmd_replay(args) -> int:
     from pathlib import Path
 
     if args.sequence == "demo":
-        from hybridloc.demo import run_demo
+        from hybridloc.apps.demo import run_demo
 
-        return run_demo(out=args.out, seed=args.seed, progress=not args.quiet)
-    from hybridloc.eval.replay_job import replay
+        print(run_demo(out=args.out, seed=args.seed, progress=not args.quiet).text)
+        return 0
+    from hybridloc.apps.replay import replay
 
     out = Path(args.out or f"reports/replay-{Path(args.sequence).name}")
     res = replay(args.sequence, out, method=args.method, map_path=args.map, model=args.model, config=args.config,

@@ -8,10 +8,8 @@ and figures.
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -155,15 +153,3 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
         "stage_ms_median": {k: float(np.median(v)) for k, v in run.timings.items()},
     }
 
-
-def write_json(path, obj) -> None:
-    from hybridloc.io_utils import atomic_write_text
-
-    def default(o):
-        if isinstance(o, (np.floating, np.integer)):
-            return o.item()
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        raise TypeError(type(o).__name__)
-
-    atomic_write_text(Path(path), json.dumps(obj, indent=2, default=default, allow_nan=True))

@@ -13,7 +13,7 @@ from hybridloc.net.predictor import Predictor  # noqa: E402
 
 @pytest.fixture(scope="module")
 def shipped_run():
-    from hybridloc.demo import shipped_model
+    from hybridloc.apps.demo import shipped_model
 
     return shipped_model()
 

@@ -68,7 +68,7 @@ WRITERS = {
             k += 1
     """,
     "report": """
-        from hybridloc.eval.replay import write_json
+        from hybridloc.apps.files import write_json
         k = 0
         while True:
             write_json(out, {"version": k % 2, "errors": np.full(200_000, float(k % 2))})

@@ -6,8 +6,8 @@ import json
 import numpy as np
 import pytest
 
-from hybridloc.demo import demo_sequence, shipped_model
-from hybridloc.eval.replay_job import replay
+from hybridloc.apps.demo import demo_sequence, shipped_model
+from hybridloc.apps.replay import replay
 from hybridloc.formats import read_sequence
 
 

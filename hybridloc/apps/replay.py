@@ -4,7 +4,7 @@ Writes to ``out``:
 
 * ``estimate.tum``, ``groundtruth.tum`` — TUM trajectories (``t x y z qx qy qz qw``), readable by evo;
   the estimate holds the steps after the first initialization (an uninitialized localizer has no pose);
-* ``metrics.json`` — see :func:`hybridloc.eval.replay.score_run` (keys documented in docs/metrics.md);
+* ``metrics.json`` — see :func:`hybridloc.eval.replay.score_run` (keys documented in docs/replay_and_kidnap.md);
 * ``trajectory.png`` (map, ground truth, estimate, accepted / rejected network poses, kidnaps),
   ``errors.png`` (error and status over time), and ``particles.gif`` with ``animate=True``.
 """
@@ -23,7 +23,8 @@ __all__ = ["replay", "ReplayReport"]
 
 @dataclass
 class ReplayReport:
-    """What replay() returns: the metrics dict, the run, the stream and the output folder."""
+    """What replay() returns: the metrics dict, the run (:class:`~hybridloc.eval.replay.RunResult`), the
+    stream (:class:`~hybridloc.eval.streams.ReplayStream`) and the output folder."""
 
     metrics: dict
     run: object
@@ -31,6 +32,7 @@ class ReplayReport:
     out: Path
 
     def summary_text(self) -> str:
+        """The lines ``hybridloc replay`` prints: errors, kidnaps recovered, re-initializations, step time."""
         m = self.metrics
         pe, oe = m["position_error_m"], m["orientation_error_deg"]
         lines = [f"method {m['method']}: {m['steps']} steps ({m['uninitialized_steps']} before the first "
@@ -67,8 +69,9 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
            seed: int = 0, mc_samples: int = 32, animate: bool = False, progress: bool = True,
            figures: bool = True) -> ReplayReport:
     """Replay ``sequence`` (path or SequenceReader) through ``method`` and write the report to ``out``."""
+    from hybridloc.apps.files import write_json
     from hybridloc.eval.methods import NEEDS_NETWORK, PredictionCache, make_method
-    from hybridloc.eval.replay import run_stream, score_run, write_json
+    from hybridloc.eval.replay import run_stream, score_run
     from hybridloc.eval.streams import kidnap_stream, plain_stream
     from hybridloc.formats import read_sequence
     from hybridloc.formats.tum import write_tum
@@ -144,9 +147,10 @@ def _figures(out: Path, grid, stream, run, net_poses, snaps) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from hybridloc.apps.files import save_png
     from hybridloc.eval.plots import plot_error_status, plot_particles, plot_replay_trajectory
-    from hybridloc.eval.trajectory import pose_errors
     from hybridloc.io_utils import atomic_path
+    from hybridloc.stats import pose_errors
 
     w, h = grid.size_m
     shown = run.est.copy()
@@ -154,14 +158,12 @@ def _figures(out: Path, grid, stream, run, net_poses, snaps) -> None:
     fig, ax = plt.subplots(figsize=(9, max(4, 9 * h / max(w, 1e-9))))
     plot_replay_trajectory(ax, grid, stream.gt, shown, net_poses, run.accepted, stream.kidnap_steps,
                            title=f"{run.method}: estimate vs ground truth")
-    with atomic_path(out / "trajectory.png", ".png") as tmp:
-        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
+    save_png(fig, out / "trajectory.png")
     plt.close(fig)
     pos, yaw = pose_errors(run.est, stream.gt)
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(10, 5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
     plot_error_status(a1, a2, stream.t, pos, yaw, run.status, stream.kidnap_steps, budget_s=10.0)
-    with atomic_path(out / "errors.png", ".png") as tmp:
-        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
+    save_png(fig, out / "errors.png")
     plt.close(fig)
     if snaps:
         from matplotlib.animation import FuncAnimation, PillowWriter

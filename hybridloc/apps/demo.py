@@ -4,25 +4,28 @@ Needs no data and no training. It uses the shipped restaurant map (``maps/restau
 shipped ``small`` network (``models/restaurant_small``, produced by the ``hybridloc train`` command
 recorded in its ``README.md``), simulates a one-minute demo sequence in the restaurant (a trajectory
 the network never saw), replays it with the hybrid method while teleporting the robot three times,
-prints a short summary and the report folder with its figures.
+and returns a :class:`DemoReport` whose ``text`` is the short summary ``hybridloc replay --sequence demo``
+prints (with the report folder and its figures).
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from hybridloc.errors import ConfigError
 
-__all__ = ["run_demo", "shipped_model", "DEMO_FRAMES"]
+__all__ = ["run_demo", "DemoReport", "demo_sequence", "shipped_model", "DEMO_FRAMES"]
 
 DEMO_FRAMES = 480  # 60 s at the LiDAR's 8 Hz
-_REPO = Path(__file__).resolve().parent.parent
+_PACKAGE = Path(__file__).resolve().parents[1]  # hybridloc/
+_REPO = _PACKAGE.parent
 
 
 def shipped_model() -> Path:
     """Folder of the shipped demo network (a run folder: config.yaml, best.pt, gate.json)."""
-    for cand in (_REPO / "models" / "restaurant_small", Path(__file__).resolve().parent / "data" / "restaurant_small"):
+    for cand in (_REPO / "models" / "restaurant_small", _PACKAGE / "data" / "restaurant_small"):
         if (cand / "best.pt").is_file():
             return cand
     raise ConfigError("the shipped demo model models/restaurant_small/best.pt is missing; reinstall from a clone "
@@ -52,17 +55,33 @@ def demo_sequence(out_dir: Path, seed: int = 0, frames: int = DEMO_FRAMES, progr
     return path
 
 
-def run_demo(out=None, seed: int = 0, kidnaps: int = 3, progress: bool = True) -> int:
-    """Simulate, replay with the hybrid method and kidnaps, print the summary; returns 0."""
-    from hybridloc.eval.replay_job import replay
+@dataclass
+class DemoReport:
+    """What :func:`run_demo` returns: the replay report (:class:`hybridloc.apps.replay.ReplayReport`),
+    the wall time (s), the number of kidnaps, and ``text``, the lines ``hybridloc replay --sequence demo`` prints."""
+
+    replay: object
+    seconds: float
+    kidnaps: int
+
+    @property
+    def text(self) -> str:
+        out = self.replay.out
+        return "\n".join([
+            "hybridloc demo: restaurant, shipped small network, hybrid method, "
+            f"{self.kidnaps} kidnaps ({self.seconds:.0f} s)",
+            self.replay.summary_text(),
+            f"report: {out.resolve()}  (trajectory.png, errors.png, metrics.json, estimate.tum, groundtruth.tum)"])
+
+
+def run_demo(out=None, seed: int = 0, kidnaps: int = 3, progress: bool = True) -> DemoReport:
+    """Simulate the demo sequence (once, into ``out``/data), replay it with the hybrid method and
+    ``kidnaps`` kidnaps, and write the replay report to ``out`` (default reports/demo)."""
+    from hybridloc.apps.replay import replay
 
     t0 = time.perf_counter()
     out = Path(out or "reports/demo")
     model = shipped_model()
     seq = demo_sequence(out / "data", seed=seed, progress=progress)
     res = replay(seq, out, method="hybrid", model=model, kidnaps=kidnaps, seed=seed, progress=progress)
-    print("hybridloc demo: restaurant, shipped small network, hybrid method, "
-          f"{kidnaps} kidnaps ({time.perf_counter() - t0:.0f} s)")
-    print(res.summary_text())
-    print(f"report: {out.resolve()}  (trajectory.png, errors.png, metrics.json, estimate.tum, groundtruth.tum)")
-    return 0
+    return DemoReport(res, time.perf_counter() - t0, kidnaps)
