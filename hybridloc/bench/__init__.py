@@ -1,4 +1,8 @@
-"""Benchmarks callable from ``hybridloc bench <target>`` and from ``benchmarks/*.py``.
+"""Every benchmark of the project, run as ``hybridloc bench <target>`` (the one benchmarks home).
+
+Targets: ``grid``, ``mcl`` (with the C++ reference kernel ``lf_ref.cpp`` vendored beside it),
+``mcl_accuracy``, ``intel_mcl``, ``sim``, ``net``, ``hybrid``, ``soak``; :mod:`~hybridloc.bench.room`
+is the reliability room the soak drives through (also used by the reliability tests).
 
 Each target is a module ``hybridloc/bench/<target>.py`` that defines
 
@@ -6,7 +10,7 @@ Each target is a module ``hybridloc/bench/<target>.py`` that defines
 * ``add_arguments(parser)``: its options on an argparse parser;
 * ``run(args) -> int``: runs the benchmark, prints its figures, returns an exit code.
 
-:func:`targets` discovers them, so adding ``grid``, ``sim``, ``net`` or ``hybrid`` is adding a module.
+:func:`targets` discovers them (modules without ``run`` are helpers), so adding a target is adding a module.
 """
 
 from __future__ import annotations

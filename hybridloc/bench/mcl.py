@@ -1,7 +1,9 @@
 """MCL benchmark: scan-update throughput, NumPy reference vs numba, resamplers vs filterpy, the C++
-reference kernel (../shared/bench/lf_ref.cpp) in the same run, and full filter updates.
+reference kernel (``lf_ref.cpp`` beside this module, built with g++ in a temporary folder) in the same
+run, and full filter updates.
 
-Run: ``hybridloc bench mcl`` (or ``python benchmarks/bench_mcl.py``); ``--quick`` for a short run.
+Run: ``hybridloc bench mcl``; ``--quick`` for a short run. Accuracy on simulated data: ``hybridloc bench
+mcl_accuracy`` (:mod:`hybridloc.bench.mcl_accuracy`).
 
 Goals (issue 5, 2-core machine): the scan update at 5k particles × 180 beams at least half as fast
 as the C++ reference measured in the same run; a full update (motion, scan, resampling) with 100k
@@ -22,7 +24,7 @@ import numpy as np
 
 HELP = "Monte Carlo localization: scan update, resampling, C++ reference, full update"
 
-CPP_REF = Path(__file__).resolve().parents[2].parent / "shared" / "bench" / "lf_ref.cpp"
+CPP_REF = Path(__file__).resolve().with_name("lf_ref.cpp")  # vendored from ../shared/bench/lf_ref.cpp
 
 
 def add_arguments(p) -> None:
@@ -143,7 +145,7 @@ def run(args) -> int:
               f"({n * b / ms_nb / 1e3:6.1f} M/s)   speed-up {ms_np / ms_nb:5.1f}x")
 
     # ---------------------------------------------------------------- C++ reference, same run
-    print("\nC++ reference kernel (../shared/bench/lf_ref.cpp, g++ -O3 -march=native -fopenmp), same input kind;")
+    print("\nC++ reference kernel (hybridloc/bench/lf_ref.cpp, g++ -O3 -march=native -fopenmp), same input kind;")
     print("  numba 2 threads (prange) and 1 thread, each timed right after the C++ run")
     for n, b in [(5000, 180), (100000, 60)]:
         ref = cpp_reference(args.cpp, n, b)
@@ -210,75 +212,3 @@ def run(args) -> int:
               + (f"  [goal < 50 ms: {'met' if core < 50 else 'NOT met'}]" if n == 100000 else ""))
     print(f"numba threading layer used: {numba.threading_layer()}")
     return 0
-
-
-# ====================================================================== accuracy on simulated data
-def tracking_accuracy(sequences, params=None, seed: int = 0, init_sigma=(0.02, 0.02, 0.01)) -> dict:
-    """Track every sequence from its true start pose with raw odometry and scans.
-
-    Returns {'mean_pos_m', 'rmse_pos_m', 'max_pos_m', 'mean_head_deg', 'frames', 'per_sequence'}
-    over all frames (errors of the estimate returned by ``update`` at every frame).
-    """
-    from hybridloc.geometry import angle_diff
-    from hybridloc.grid import load_map
-    from hybridloc.mcl import MCLParams, MonteCarloLocalizer
-    from hybridloc.sensors import Scan
-
-    params = params or MCLParams()
-    grids, ep, eh, per = {}, [], [], []
-    for k, s in enumerate(sequences):
-        grid = grids.setdefault(str(s.map_path), load_map(s.map_path))
-        loc = MonteCarloLocalizer(grid, params, np.random.default_rng(seed + k), s.lidar)
-        loc.init_gaussian(s.gt[0], np.diag(np.square(init_sigma)))
-        p, h = [], []
-        for i in range(len(s)):
-            e = loc.update(s.odom[i], Scan.from_spec(s.ranges[i], s.lidar, stamp=float(s.times[i])))
-            p.append(float(np.hypot(*(e.pose[:2] - s.gt[i, :2]))))
-            h.append(abs(float(angle_diff(e.pose[2], s.gt[i, 2]))))
-        per.append({"name": s.name, "frames": len(s), "mean_pos_m": float(np.mean(p)),
-                    "mean_head_deg": math.degrees(float(np.mean(h)))})
-        ep += p
-        eh += h
-    ep, eh = np.asarray(ep), np.asarray(eh)
-    return {"mean_pos_m": float(ep.mean()), "rmse_pos_m": float(np.sqrt(np.mean(ep**2))),
-            "max_pos_m": float(ep.max()), "mean_head_deg": math.degrees(float(eh.mean())), "frames": int(ep.size),
-            "per_sequence": per}
-
-
-def global_localization_trials(sequences, params=None, trials: int = 50, tol_m: float = 0.25,
-                               tol_rad: float = 0.25, progress: bool = True) -> dict:
-    """Seeded global-localization trials from a uniform start (trial k: sequence k mod S, seed k).
-
-    A trial converges when the estimate is within (tol_m, tol_rad) of the truth from some frame to
-    the end of the sequence (the ROS amcl global-localization test tolerance is 0.25 m / 0.25 rad);
-    its time to converge is that frame's time since the start. Returns the rate, times and the
-    per-trial records.
-    """
-    from tqdm import tqdm
-
-    from hybridloc.geometry import angle_diff
-    from hybridloc.grid import load_map
-    from hybridloc.mcl import MCLParams, MonteCarloLocalizer
-    from hybridloc.sensors import Scan
-
-    params = params or MCLParams()
-    grids, rec = {}, []
-    for k in tqdm(range(trials), desc="global localization", disable=not progress, leave=False):
-        s = sequences[k % len(sequences)]
-        grid = grids.setdefault(str(s.map_path), load_map(s.map_path))
-        loc = MonteCarloLocalizer(grid, params, np.random.default_rng(k), s.lidar)
-        loc.init_uniform()
-        since, t0 = None, time.perf_counter()
-        for i in range(len(s)):
-            e = loc.update(s.odom[i], Scan.from_spec(s.ranges[i], s.lidar, stamp=float(s.times[i])))
-            ok = (np.hypot(*(e.pose[:2] - s.gt[i, :2])) < tol_m and abs(angle_diff(e.pose[2], s.gt[i, 2])) < tol_rad)
-            since = (since if since is not None else i) if ok else None
-        rec.append({"trial": k, "sequence": s.name, "converged": since is not None,
-                    "time_to_converge_s": None if since is None else float(s.times[since] - s.times[0]),
-                    "frames_to_converge": since, "wall_s": time.perf_counter() - t0})
-    times = [r["time_to_converge_s"] for r in rec if r["converged"]]
-    return {"trials": trials, "converged": len(times), "rate": len(times) / trials,
-            "median_time_s": float(np.median(times)) if times else None,
-            "mean_time_s": float(np.mean(times)) if times else None,
-            "max_time_s": float(np.max(times)) if times else None,
-            "mean_wall_s": float(np.mean([r["wall_s"] for r in rec])), "records": rec}

@@ -1,7 +1,7 @@
 """Network benchmark: prediction latency for one frame with T MC-dropout samples (default 32),
 cached encoders (encoders once, dropout + heads T times, batched) versus the naive T full passes.
 
-Run: ``hybridloc bench net`` (or ``python benchmarks/bench_net.py``) [--configs small faithful] [--T 32]
+Run: ``hybridloc bench net`` [--configs small faithful] [--T 32]
 [--repeat 5] [--threads 2]. A config is a name in configs/net/ or a YAML path.
 Random weights (latency does not depend on training); 1150-beam scan, 320 x 240 camera image.
 Prints, per configuration: parameters, median / min latency (ms) of the cached Predictor.predict

@@ -1,7 +1,7 @@
 """Simulator benchmark: frames per second at 320 × 240 + 1150 beams, per stage and end to end, and the
 hotel / restaurant / office scan-ambiguity figures.
 
-Run: ``hybridloc bench sim`` (or ``python benchmarks/bench_sim.py``); ``--quick`` for a short run.
+Run: ``hybridloc bench sim``; ``--quick`` for a short run.
 
 Goal (issue 3): the ``paper`` preset of one world (13k-19k frames) in under 15 minutes on the
 2-core machine, i.e. at least ~22 frames/s end to end including writing.

@@ -1,13 +1,13 @@
 """Acceptance experiments of issue 5 on the simulator's small presets (slow: pytest -m slow).
 
-Same code as benchmarks/mcl_accuracy.py (hybridloc.bench.mcl); the datasets are simulated here.
+Same code as `hybridloc bench mcl_accuracy` (hybridloc.bench.mcl_accuracy); the datasets are simulated here.
 """
 
 from pathlib import Path
 
 import pytest
 
-from hybridloc.bench.mcl import global_localization_trials, tracking_accuracy
+from hybridloc.bench.mcl_accuracy import global_localization_trials, tracking_accuracy
 from hybridloc.config import load_params
 from hybridloc.mcl import MCLParams
 

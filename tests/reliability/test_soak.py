@@ -1,44 +1,47 @@
-"""Soak tests: benchmarks/soak.py's loop, shorter. The full 100,000-step run is the script itself."""
+"""Soak tests: ``hybridloc bench soak``'s loop (hybridloc.bench.soak), shorter. The full 100,000-step run is
+the benchmark itself.
 
-import importlib.util
-from pathlib import Path
+The bounds are what a working localizer meets with a wide margin and a stuck one cannot: at 8 Hz the short
+run's longest non-tracking stretch is about 40 steps (5 s: the cold start, or 'lost' after a kidnap until a
+network hypothesis is checked), its longest 'tracking more than 1 m off' stretch about 50 steps (a kidnap
+before it is detected); a localizer that never re-initializes after a kidnap stays lost, or tracks the wrong
+place, for the hundreds of steps left in the run.
+"""
 
 import pytest
 
-SOAK = Path(__file__).resolve().parents[2] / "benchmarks" / "soak.py"
+from hybridloc.bench.soak import run_soak, soak_failures
+
+SHORT_BOUND_STEPS = 120  # 15 s at 8 Hz
 
 
-def _soak():
-    spec = importlib.util.spec_from_file_location("soak", SOAK)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-def _check(r, max_stuck):
+def _check(r, max_stuck, max_wrong):
     assert r["nans_seen"] == 0, r["violations"]
-    assert not r["violations"], r["violations"]
-    stuck = max((v for s, v in r["longest_status_run"].items() if s != "tracking"), default=0)
-    assert stuck <= max_stuck, r["longest_status_run"]
-    assert r["final_status"] in ("tracking", "recovering", "lost")
+    assert soak_failures(r, max_rss_growth_mb=float("inf"), max_stuck_steps=max_stuck,
+                         max_wrong_tracking_steps=max_wrong) == [], r["longest_status_run"]
+    assert r["kidnaps"] >= 1 and r["kidnaps_recovered"] >= 1, r
 
 
 def test_short_soak(tiny_runs):
-    """600 steps with every fault (kidnap forced often) on the session's tiny network: no NaN, no violation."""
+    """600 steps with every fault (kidnap forced often) on the session's tiny network: no NaN, no violation,
+    never stuck for long, a kidnap recovered."""
     rates = {"kidnap": 1 / 500, "black": 1 / 100, "stuck": 1 / 150, "nan_burst": 1 / 150, "odom_nan": 1 / 100,
              "odom_spike": 1 / 300, "odom_reset": 1 / 700, "time_back": 1 / 200, "zero_scan": 1 / 300,
              "huge_scan": 1 / 300}
-    r = _soak().run_soak(600, seed=1, run_dir=tiny_runs["fusion"], warmup=300, progress=False, rates=rates)
-    _check(r, max_stuck=600)
+    r = run_soak(600, seed=1, run_dir=tiny_runs["fusion"], warmup=300, progress=False, rates=rates)
+    _check(r, max_stuck=SHORT_BOUND_STEPS, max_wrong=SHORT_BOUND_STEPS)
+    assert r["final_status"] == "tracking", r["longest_status_run"]
     assert all(r["faults"][k] > 0 for k in ("black", "stuck", "nan_burst", "odom_nan", "drop_image")), r["faults"]
     assert {"no_image", "no_valid_beams", "bad_odom"} <= set(r["flags_seen"]), r["flags_seen"]
 
 
 @pytest.mark.slow
 def test_soak_20000_steps_slow():
-    """20,000 steps (about 2-3 min): RSS flat after warm-up, kidnaps recovered, never stuck."""
-    r = _soak().run_soak(20_000, seed=3, warmup=3000, progress=False, rates={"kidnap": 1 / 1500})
-    _check(r, max_stuck=3000)
+    """20,000 steps (about 2-3 min): RSS flat after warm-up, kidnaps recovered, never stuck (the 100,000-step
+    run of docs/reliability.md: longest 'lost' run 332 steps, longest wrong 'tracking' run 146)."""
+    r = run_soak(20_000, seed=3, warmup=3000, progress=False, rates={"kidnap": 1 / 1500})
+    _check(r, max_stuck=800, max_wrong=800)
+    assert r["final_status"] in ("tracking", "recovering", "lost")
     assert r["rss_growth_after_warmup_mb"] < 30, r
     assert r["kidnaps"] >= 5
     assert r["kidnaps_recovered"] >= 0.6 * r["kidnaps"], r

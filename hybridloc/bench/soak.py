@@ -1,6 +1,6 @@
 """Soak test: step a HybridLocalizer through a long simulated run with kidnaps and sensor faults.
 
-The robot drives laps of the reliability room (tests/reliability/relworld.py: 8 m x 6 m, three boxes,
+The robot drives laps of the reliability room (:mod:`hybridloc.bench.room`: 8 m x 6 m, three boxes,
 64-beam LiDAR ray-cast in the grid, a 32 x 24 camera) with a tiny fusion network trained at start-up
 (8 epochs on 512 frames, ~5-10 s; validation error ~0.8 m, ~5 deg). Faults, drawn from one seeded generator:
 
@@ -15,8 +15,8 @@ a known status, finite particles inside the map bounds, normalized log-weights. 
 /proc/self/status) at the start (after a warm-up) and at the end, NaNs and invariant violations seen,
 the longest run of each status, recovery after kidnaps and the step time.
 
-    .venv/bin/python benchmarks/soak.py --steps 100000            # the full soak (~10-15 min on 2 cores)
-    .venv/bin/python benchmarks/soak.py --steps 5000 --json out.json
+    .venv/bin/hybridloc bench soak --steps 100000            # the full soak (~10-15 min on 2 cores)
+    .venv/bin/hybridloc bench soak --steps 5000 --json out.json
 
 Exit code 1 if any invariant was violated, RSS grew by more than --max-rss-growth-mb after the warm-up,
 the status stayed non-tracking longer than --max-stuck-steps, or the localizer reported 'tracking' more
@@ -25,21 +25,20 @@ than 1 m off the ground truth for longer than --max-wrong-tracking-steps in a ro
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "reliability"))
+from hybridloc.bench import room
+from hybridloc.geometry import compose, relative, wrap_angle
 
-import relworld  # noqa: E402
+HELP = "soak: a long hybrid run in the reliability room with kidnaps and sensor faults (RSS, invariants)"
 
-from hybridloc.geometry import compose, relative, wrap_angle  # noqa: E402
+__all__ = ["run_soak", "soak_failures", "violations", "FaultSchedule", "rss_mb"]
 
 
 def rss_mb() -> float:
@@ -125,17 +124,17 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
     if run_dir is None:
         tmp = tempfile.TemporaryDirectory(prefix="soak-run-")
         run_dir = Path(tmp.name) / "run"
-        relworld.train_tiny(run_dir, "fusion", epochs=8, n=512, seed=seed)
-    grid = relworld.make_grid()
+        room.train_tiny(run_dir, "fusion", epochs=8, n=512, seed=seed)
+    grid = room.make_grid()
     pred = Predictor.load(run_dir, mc_samples=mc_samples, seed=seed)
     gate = Gate.load(run_dir, 90)
-    loc = HybridLocalizer(grid, pred, gate, relworld.LIDAR, MCLParams(n_particles=particles),
+    loc = HybridLocalizer(grid, pred, gate, room.LIDAR, MCLParams(n_particles=particles),
                           HybridParams(init_particles=particles, switch_candidates=60, network_every=network_every),
                           np.random.default_rng(seed))
     rng = np.random.default_rng(seed + 1)
-    lap = relworld.loop_trajectory(4000)  # one lap is ~2,600 steps at 0.4 m/s, 8 Hz
-    lap_ranges = relworld.ranges_at(grid, lap)  # ray cast once in bulk; per-step noise is added below
-    lap_images = relworld.images_at(lap)
+    lap = room.loop_trajectory(4000)  # one lap is ~2,600 steps at 0.4 m/s, 8 Hz
+    lap_ranges = room.ranges_at(grid, lap)  # ray cast once in bulk; per-step noise is added below
+    lap_images = room.images_at(lap)
     faults = FaultSchedule(np.random.default_rng(seed + 2), rates)
     setup_s = time.monotonic() - t_setup
 
@@ -275,8 +274,7 @@ def run_soak(steps: int, seed: int = 0, run_dir=None, particles: int = 200, netw
     }
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_arguments(ap) -> None:
     ap.add_argument("--steps", type=int, default=100_000)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--particles", type=int, default=200)
@@ -289,7 +287,25 @@ def main(argv=None) -> int:
     ap.add_argument("--max-wrong-tracking-steps", type=int, default=2000,
                     help="longest allowed run of 'tracking' more than 1 m off the ground truth (steps)")
     ap.add_argument("--json", default=None, help="also write the figures to this JSON file")
-    a = ap.parse_args(argv)
+
+
+def soak_failures(r: dict, max_rss_growth_mb: float, max_stuck_steps: int, max_wrong_tracking_steps: int) -> list[str]:
+    """What broke the outcome rule in soak figures ``r`` (empty: PASS): invariant violations, RSS growth
+    after the warm-up, the longest run of a non-tracking status, the longest run of 'tracking' > 1 m off."""
+    stuck = max((v for s, v in r["longest_status_run"].items() if s != "tracking"), default=0)
+    out = []
+    if r["violations"]:
+        out.append(f"violations {r['violations']}")
+    if r["rss_growth_after_warmup_mb"] > max_rss_growth_mb:
+        out.append(f"RSS growth {r['rss_growth_after_warmup_mb']} MB")
+    if stuck > max_stuck_steps:
+        out.append(f"longest non-tracking run {stuck} steps")
+    if r["tracking_wrong_longest_run"] > max_wrong_tracking_steps:
+        out.append(f"longest wrong 'tracking' run {r['tracking_wrong_longest_run']} steps")
+    return out
+
+
+def run(a) -> int:
     r = run_soak(a.steps, a.seed, a.run, a.particles, a.network_every, a.mc_samples)
     print(f"soak: {r['steps']} steps in {r['loop_s']:.0f} s (setup {r['setup_s']:.0f} s), step median "
           f"{r['step_ms_median']:.2f} ms, p99 {r['step_ms_p99']:.2f} ms, max {r['step_ms_max']:.1f} ms")
@@ -310,14 +326,6 @@ def main(argv=None) -> int:
         from hybridloc.io_utils import atomic_write_text
 
         atomic_write_text(a.json, json.dumps(r, indent=2) + "\n")
-    stuck = max((v for s, v in r["longest_status_run"].items() if s != "tracking"), default=0)
-    ok = (not r["violations"] and r["rss_growth_after_warmup_mb"] <= a.max_rss_growth_mb
-          and stuck <= a.max_stuck_steps and r["tracking_wrong_longest_run"] <= a.max_wrong_tracking_steps)
-    print("soak: PASS" if ok else f"soak: FAIL (violations {r['violations']}, RSS growth "
-          f"{r['rss_growth_after_warmup_mb']} MB, longest non-tracking run {stuck} steps, longest wrong "
-          f"'tracking' run {r['tracking_wrong_longest_run']} steps)")
-    return 0 if ok else 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+    bad = soak_failures(r, a.max_rss_growth_mb, a.max_stuck_steps, a.max_wrong_tracking_steps)
+    print("soak: PASS" if not bad else f"soak: FAIL ({'; '.join(bad)})")
+    return 0 if not bad else 1

@@ -2,7 +2,7 @@
 
 Run (from the repository root; about 30-40 s on 2 cores)::
 
-    nice -n 10 .venv/bin/python benchmarks/intel_mcl.py [--particles 2000] [--seed 0] [--out /tmp/intel_mcl.tum]
+    nice -n 10 .venv/bin/hybridloc bench intel_mcl [--particles 2000] [--seed 0] [--out /tmp/intel_mcl.tum]
 
 Starts from the first dense ground-truth pose (known start, no recovery), feeds every raw scan and
 its raw odometry to :class:`hybridloc.mcl.MonteCarloLocalizer` on ``maps/intel.yaml``, and prints
@@ -15,17 +15,19 @@ its raw odometry to :class:`hybridloc.mcl.MonteCarloLocalizer` on ``maps/intel.y
 
 from __future__ import annotations
 
-import argparse
 import time
 from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
+HELP = "MCL tracking of the whole raw Intel Research Lab log: relation error, status, speed"
+REPO = Path(__file__).resolve().parents[2]
 DATA = REPO.parent / "shared" / "data" / "intel"  # ../shared beside the repository
 
+__all__ = ["track_intel"]
 
-def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beams: int, sigma_hit: float,
+
+def track_intel(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beams: int, sigma_hit: float,
         alpha: float, beam_weight: float = 0.3, update_min: float = 0.0, limit: int | None = None,
         out: str | None = None, config: str | None = None) -> dict:
     from tqdm import tqdm
@@ -84,8 +86,7 @@ def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beam
             "particles": particles}
 
 
-def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(ap) -> None:
     ap.add_argument("--bag", default=str(DATA / "intel.sort.bag"))
     ap.add_argument("--corrected-log", default=str(DATA / "intel.gfs.log"))
     ap.add_argument("--relations", default=str(DATA / "intel.relations"))
@@ -102,8 +103,10 @@ def main(argv=None) -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=int, help="only the first N scans")
     ap.add_argument("--out", help="write the MCL trajectory as TUM here")
-    a = ap.parse_args(argv)
-    r = run(a.bag, a.corrected_log, a.relations, a.map, a.particles, a.seed, a.max_beams, a.sigma_hit, a.alpha,
+
+
+def run(a) -> int:
+    r = track_intel(a.bag, a.corrected_log, a.relations, a.map, a.particles, a.seed, a.max_beams, a.sigma_hit, a.alpha,
             a.beam_weight, a.update_min, a.limit, a.out, a.config)
     print(f"Intel MCL: {r['n']} scans, {r['particles']} particles, max_beams {a.max_beams}, sigma_hit "
           f"{a.sigma_hit} m, alpha {a.alpha}, beam_weight {a.beam_weight}, update_min {a.update_min}, "
@@ -122,7 +125,4 @@ def main(argv=None) -> None:
           and r["status"].get("lost", 0) == 0)
     print(f"  goal (<= 0.05 m and 1 deg mean, status never 'lost'): {'met' if ok else 'NOT met'}; "
           f"position error vs dense gt ever > 0.5 m: {'yes' if (e > 0.5).any() else 'no'}")
-
-
-if __name__ == "__main__":
-    main()
+    return 0

@@ -1,6 +1,7 @@
-"""The bench command discovers hybridloc/bench/*.py targets; the C++ reference output is parsed."""
+"""The bench command discovers hybridloc/bench/*.py targets; the vendored C++ reference builds and is parsed."""
 
 import shutil
+from pathlib import Path
 
 import pytest
 
@@ -8,13 +9,18 @@ from hybridloc.bench import mcl, targets
 from hybridloc.cli.main import build_parser
 
 
-def test_bench_mcl_is_a_discovered_target():
-    assert "mcl" in targets()
+def test_every_benchmark_is_a_discovered_target():
+    assert set(targets()) == {"grid", "hybrid", "intel_mcl", "mcl", "mcl_accuracy", "net", "sim", "soak"}
     args = build_parser().parse_args(["bench", "mcl", "--quick", "--particles", "1000", "--beams", "60"])
     assert args.func is mcl.run and args.quick and args.particles == [1000] and args.beams == [60]
 
 
-@pytest.mark.skipif(shutil.which("g++") is None or not mcl.CPP_REF.is_file(), reason="no g++ or lf_ref.cpp")
+def test_the_cpp_reference_is_vendored_beside_the_benchmark():
+    assert mcl.CPP_REF.is_file() and mcl.CPP_REF.parent == Path(mcl.__file__).parent
+    assert "int main" in mcl.CPP_REF.read_text()
+
+
+@pytest.mark.skipif(shutil.which("g++") is None, reason="no g++")
 def test_cpp_reference_builds_and_reports():
     ref = mcl.cpp_reference(str(mcl.CPP_REF), 2000, 60)
     assert ref is not None and ref["ms"] > 0 and ref["mevals"] > 0
