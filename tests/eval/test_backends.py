@@ -1,5 +1,5 @@
-"""run_tasks: the same results, in task order, serially, on a spawn pool and on Ray; the worker is built once
-per process."""
+"""run_tasks: the same results, in task order, serially and on a spawn pool; the worker is built once per
+process. The Ray backend runs in tests/eval/test_kidnap.py (one Ray start for the suite)."""
 
 import functools
 import operator
@@ -33,12 +33,9 @@ def test_spawn_pool_builds_one_worker_per_process():
     assert os.getpid() not in pids and 1 <= len(pids) <= 2
 
 
-def test_ray_gives_the_same_results_in_task_order():
-    pytest.importorskip("ray")
-    # Ray workers import the factory by name: this test module is not on their path, functools is
-    out = run_tasks([5, 4, 3], functools.partial, (operator.mul, 3), backend="ray", progress=False)
-    assert out == [15, 12, 9]
-    assert run_tasks([5, 4, 3], functools.partial, (operator.mul, 3), workers=1, progress=False) == out
+def test_a_factory_from_the_standard_library_works_too():
+    # what a Ray worker needs: a factory importable by name (Ray itself: tests/eval/test_kidnap.py, one start)
+    assert run_tasks([5, 4, 3], functools.partial, (operator.mul, 3), workers=1, progress=False) == [15, 12, 9]
 
 
 def test_unknown_backend_is_a_config_error():

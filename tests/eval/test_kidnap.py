@@ -62,6 +62,7 @@ def test_serial_process_pool_and_ray_give_identical_results(lab):
     assert not _diff(_strip_timing(serial), _strip_timing(pool))
     pytest.importorskip("ray")
     ray = run_experiment(cfg, map_path, seqs, None, LAB_LIDAR, backend="ray", progress=False)
+    assert [r["trial"] for r in ray] == [0, 1]
     diffs = _diff(_strip_timing(pool), _strip_timing(ray))
     assert not diffs, diffs[:10]
     s = summarize(pool, cfg)
