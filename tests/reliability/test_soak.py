@@ -37,10 +37,11 @@ def test_short_soak(tiny_runs):
 
 @pytest.mark.slow
 def test_soak_20000_steps_slow():
-    """20,000 steps (about 2-3 min): RSS flat after warm-up, kidnaps recovered, never stuck (the 100,000-step
-    run of docs/reliability.md: longest 'lost' run 332 steps, longest wrong 'tracking' run 146)."""
+    """20,000 steps (about 40 s): RSS flat after warm-up, kidnaps recovered, never stuck (measured: longest
+    'lost' run 32 steps, longest wrong 'tracking' run 75, 14 of 14 kidnaps recovered; the 100,000-step run of
+    docs/reliability.md: 332 and 146)."""
     r = run_soak(20_000, seed=3, warmup=3000, progress=False, rates={"kidnap": 1 / 1500})
-    _check(r, max_stuck=800, max_wrong=800)
+    _check(r, max_stuck=400, max_wrong=400)
     assert r["final_status"] in ("tracking", "recovering", "lost")
     assert r["rss_growth_after_warmup_mb"] < 30, r
     assert r["kidnaps"] >= 5
