@@ -1,6 +1,6 @@
 """Plot functions: each takes a matplotlib ``Axes`` and data and computes nothing of its own.
 
-Only the CLI and notebooks import this module.
+Only the jobs (hybridloc.apps) and notebooks import this module.
 """
 
 from __future__ import annotations

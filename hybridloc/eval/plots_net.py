@@ -1,5 +1,6 @@
 """Plots of the network evaluation (seed paper Fig. 5 and Fig. 6). Each function takes a matplotlib
-``Axes`` and data and computes nothing; only the CLI and notebooks import this module."""
+``Axes`` and data and computes nothing; only the jobs (hybridloc.apps) and notebooks
+import this module."""
 
 from __future__ import annotations
 

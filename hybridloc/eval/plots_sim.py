@@ -1,7 +1,7 @@
 """Plots of simulated datasets: trajectories over the map (like the paper's Fig. 4) and sample frames.
 
 Each function takes matplotlib Axes and data and computes nothing of its own (the CLI prepares
-the data). Only the CLI and notebooks import this module.
+the data). Only the jobs (hybridloc.apps) and notebooks import this module.
 """
 
 from __future__ import annotations
