@@ -52,7 +52,7 @@ def test_unknown_or_bad_keys_name_file_and_key(tmp_path, text, match):
 
 @pytest.fixture(scope="module")
 def short_sequence(tmp_path_factory):
-    from hybridloc.demo import demo_sequence
+    from hybridloc.apps.demo import demo_sequence
 
     return demo_sequence(tmp_path_factory.mktemp("seq"), seed=5, frames=40, progress=False)
 

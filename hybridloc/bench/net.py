@@ -1,7 +1,7 @@
 """Network benchmark: prediction latency for one frame with T MC-dropout samples (default 32),
 cached encoders (encoders once, dropout + heads T times, batched) versus the naive T full passes.
 
-Run: ``hybridloc bench net`` (or ``python benchmarks/bench_net.py``) [--configs small faithful] [--T 32]
+Run: ``hybridloc bench net`` [--configs small faithful] [--T 32]
 [--repeat 5] [--threads 2]. A config is a name in configs/net/ or a YAML path.
 Random weights (latency does not depend on training); 1150-beam scan, 320 x 240 camera image.
 Prints, per configuration: parameters, median / min latency (ms) of the cached Predictor.predict
@@ -17,8 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
+from hybridloc.resources import resource_path
+
 HELP = "network: one-frame latency with T MC-dropout samples, cached encoders vs naive T passes"
-CONFIGS = Path(__file__).resolve().parents[2] / "configs" / "net"
 
 
 def _time(fn, repeat):
@@ -40,7 +41,7 @@ def bench(config: str, t: int = 32, repeat: int = 5, naive_repeat: int | None = 
     from hybridloc.net.train import build_model
     from hybridloc.sensors import CameraSpec, LidarSpec
 
-    path = Path(config) if config.endswith((".yaml", ".yml")) else CONFIGS / f"{config}.yaml"
+    path = Path(config) if config.endswith((".yaml", ".yml")) else resource_path("configs", f"net/{config}.yaml")
     from hybridloc.schema import load_config
 
     params = load_config(path).require("net")

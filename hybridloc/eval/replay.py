@@ -1,22 +1,22 @@
-"""Replay a stream through a method, score it, and write the results (the core of ``hybridloc replay``).
+"""Replay a stream through a method and score it (the core of ``hybridloc replay`` and ``hybridloc kidnap``).
 
 :func:`run_stream` feeds a :class:`~hybridloc.eval.streams.ReplayStream` to a method and records
 what it answered; :func:`score_run` turns that into the metrics of DESIGN.md 4.4. Both are plain
-functions a notebook can call; :func:`replay` ties them together with files and figures.
+functions a notebook can call; :func:`hybridloc.apps.replay.replay` ties them together with files
+and figures.
 """
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from hybridloc.eval.trajectory import error_stats, first_correct_time, good_mask, pose_errors, recovery_events
+from hybridloc.eval.trajectory import first_correct_time, good_mask, recovery_events
+from hybridloc.stats import error_stats, pose_errors
 
-__all__ = ["RunResult", "run_stream", "score_run", "false_reinits"]
+__all__ = ["RunResult", "run_stream", "score_run", "false_reinits", "wrong_reinits"]
 
 
 @dataclass
@@ -153,15 +153,3 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
         "stage_ms_median": {k: float(np.median(v)) for k, v in run.timings.items()},
     }
 
-
-def write_json(path, obj) -> None:
-    from hybridloc.io_utils import atomic_write_text
-
-    def default(o):
-        if isinstance(o, (np.floating, np.integer)):
-            return o.item()
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        raise TypeError(type(o).__name__)
-
-    atomic_write_text(Path(path), json.dumps(obj, indent=2, default=default, allow_nan=True))

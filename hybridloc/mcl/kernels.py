@@ -14,7 +14,7 @@ One sin/cos per particle; the sensor mounting pose is folded into (bx, by) once 
 the same order, so the two agree to round-off of the float32 sum (tested in
 tests/mcl/test_kernels.py). The shape of the numba loop (prange over particles, an inner loop of
 gathers with one float compare for the bounds, no floor for in-map points since they are >= 0) is
-what ``hybridloc bench mcl`` measures against ``../shared/bench/lf_ref.cpp``.
+what ``hybridloc bench mcl`` measures against ``hybridloc/bench/lf_ref.cpp``.
 """
 
 from __future__ import annotations

@@ -38,14 +38,16 @@ class LostParams:
     Attributes:
         fit_threshold: the scan fit (mean per-beam log-likelihood at the estimate) below which a filter
             step counts as low.
-        fit_after: that many consecutive low filter steps make the estimate suspect (status 'lost').
+        fit_after: that many consecutive low filter steps make the estimate suspect (status 'lost'); the
+            MCL-alone tracking config (configs/mcl/default.yaml) uses 3 with -2.5, so one cluttered real scan
+            does not make a good track read 'lost'.
         disagree_mahalanobis: an accepted network pose farther than this (Mahalanobis, 3 dof) from the
             estimate disagrees with it (hybrid only).
         disagree_after: that many consecutive disagreeing accepted network poses make the estimate suspect.
     """
 
-    fit_threshold: float = -2.5
-    fit_after: int = 3
+    fit_threshold: float = -2.0
+    fit_after: int = 1
     disagree_mahalanobis: float = 4.0
     disagree_after: int = 3
 

@@ -72,7 +72,7 @@ def _apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2):
     """PR table 5.6 lines 5-10 per particle with the standard normals z (3, N); theta wrapped.
 
     Serial on purpose: about 3 ms for 100k particles here, while a 2-thread OpenMP region measured
-    5x slower whenever the two cores are shared with other processes (benchmarks/bench_mcl.py).
+    5x slower whenever the two cores are shared with other processes (``hybridloc bench mcl``).
     """
     n = poses.shape[0]
     out = np.empty_like(poses)

@@ -2,7 +2,7 @@
 
 Run (from the repository root; about 30-40 s on 2 cores)::
 
-    nice -n 10 .venv/bin/python benchmarks/intel_mcl.py [--particles 2000] [--seed 0] [--out /tmp/intel_mcl.tum]
+    nice -n 10 .venv/bin/hybridloc bench intel_mcl [--particles 2000] [--seed 0] [--out /tmp/intel_mcl.tum]
 
 Starts from the first dense ground-truth pose (known start, no recovery), feeds every raw scan and
 its raw odometry to :class:`hybridloc.mcl.MonteCarloLocalizer` on ``maps/intel.yaml``, and prints
@@ -15,34 +15,36 @@ its raw odometry to :class:`hybridloc.mcl.MonteCarloLocalizer` on ``maps/intel.y
 
 from __future__ import annotations
 
-import argparse
+import dataclasses
 import time
-from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
-DATA = REPO.parent / "shared" / "data" / "intel"  # ../shared beside the repository
+from hybridloc.resources import real_data_path, resource_path
+
+HELP = "MCL tracking of the whole raw Intel Research Lab log: relation error, status, speed"
+
+__all__ = ["track_intel"]
 
 
-def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beams: int, sigma_hit: float,
+def track_intel(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beams: int, sigma_hit: float,
         alpha: float, beam_weight: float = 0.3, update_min: float = 0.0, limit: int | None = None,
         out: str | None = None, config: str | None = None) -> dict:
     from tqdm import tqdm
 
-    from hybridloc.config import load_params
     from hybridloc.datasets import build_intel
     from hybridloc.formats.relations import read_relations, relation_error
     from hybridloc.geometry import relative
     from hybridloc.grid import load_map
     from hybridloc.mcl import MCLParams, MonteCarloLocalizer
+    from hybridloc.schema import load_config
     from hybridloc.sensors import Scan
 
     rl = build_intel(bag, corrected)
     rel = read_relations(relations)
     grid = load_map(map_yaml)
     over = {"n_particles": particles}
-    params = load_params(MCLParams, config, **over) if config else load_params(MCLParams, None, **over)
+    params = dataclasses.replace(load_config(config).mcl if config else MCLParams(), **over)
     params.likelihood.max_beams = max_beams
     params.likelihood.sigma_hit_m = sigma_hit
     params.likelihood.beam_weight = beam_weight
@@ -84,12 +86,11 @@ def run(bag, corrected, relations, map_yaml, particles: int, seed: int, max_beam
             "particles": particles}
 
 
-def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--bag", default=str(DATA / "intel.sort.bag"))
-    ap.add_argument("--corrected-log", default=str(DATA / "intel.gfs.log"))
-    ap.add_argument("--relations", default=str(DATA / "intel.relations"))
-    ap.add_argument("--map", default=str(REPO / "maps" / "intel.yaml"))
+def add_arguments(ap) -> None:
+    ap.add_argument("--bag", default=str(real_data_path("intel/intel.sort.bag", must_exist=False)))
+    ap.add_argument("--corrected-log", default=str(real_data_path("intel/intel.gfs.log", must_exist=False)))
+    ap.add_argument("--relations", default=str(real_data_path("intel/intel.relations", must_exist=False)))
+    ap.add_argument("--map", default=str(resource_path("maps", "intel.yaml", must_exist=False)))
     ap.add_argument("--config", help="MCLParams YAML (default: MCLParams defaults)")
     ap.add_argument("--particles", type=int, default=2000)
     ap.add_argument("--max-beams", type=int, default=60)
@@ -102,8 +103,10 @@ def main(argv=None) -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=int, help="only the first N scans")
     ap.add_argument("--out", help="write the MCL trajectory as TUM here")
-    a = ap.parse_args(argv)
-    r = run(a.bag, a.corrected_log, a.relations, a.map, a.particles, a.seed, a.max_beams, a.sigma_hit, a.alpha,
+
+
+def run(a) -> int:
+    r = track_intel(a.bag, a.corrected_log, a.relations, a.map, a.particles, a.seed, a.max_beams, a.sigma_hit, a.alpha,
             a.beam_weight, a.update_min, a.limit, a.out, a.config)
     print(f"Intel MCL: {r['n']} scans, {r['particles']} particles, max_beams {a.max_beams}, sigma_hit "
           f"{a.sigma_hit} m, alpha {a.alpha}, beam_weight {a.beam_weight}, update_min {a.update_min}, "
@@ -122,7 +125,4 @@ def main(argv=None) -> None:
           and r["status"].get("lost", 0) == 0)
     print(f"  goal (<= 0.05 m and 1 deg mean, status never 'lost'): {'met' if ok else 'NOT met'}; "
           f"position error vs dense gt ever > 0.5 m: {'yes' if (e > 0.5).any() else 'no'}")
-
-
-if __name__ == "__main__":
-    main()
+    return 0
