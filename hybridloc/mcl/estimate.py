@@ -1,4 +1,21 @@
-"""What a localizer believes after a step: the :class:`Estimate` (DESIGN.md section 3)."""
+"""What a localizer believes after a step: the :class:`Estimate` (DESIGN.md section 3).
+
+Conditions that do not raise but are reported in ``Estimate.flags`` (the flags of the latest call):
+
+* ``odom_invalid``: odometry with NaN/inf or |x|, |y| > 1e9 m -> ignored (no motion applied).
+* ``odom_jump``: one odometry step longer than ``max_step_d_m`` or turning more than
+  ``max_step_a_rad`` -> that step (and the motion since the last filter step, which is below the
+  update thresholds) is not applied; later steps are relative to the new odometry.
+* ``time_backwards``: a scan stamped earlier than the previous one -> the whole update is skipped.
+* ``invalid_stamp``: a NaN / inf stamp -> the scan is used but its stamp is ignored.
+* ``no_valid_beams``: no beam of the scan has a return -> the scan update is skipped.
+* ``all_weights_-inf``: every log-weight became -inf (or NaN) -> weights reset to uniform over
+  the current particles.
+* ``nan_log_lik``: ``reweight`` received NaN values -> counted as -inf.
+* ``injected``: augmented MCL replaced some particles with uniform free-space poses.
+* ``resampled``: the set was resampled; ``moved``: resample-move ran.
+* ``uninitialized``: an update before any initialization (only the odometry is tracked).
+"""
 
 from __future__ import annotations
 
@@ -29,7 +46,7 @@ class Estimate:
             off-map floor log(z_rand / range_max) at worst; 0.0 before the first scan).
         reason: why the particles were last (re-)initialized ('init_gaussian', 'init_uniform',
             'inject', 'all_weights_-inf') or None.
-        flags: conditions seen during the latest call (see :mod:`hybridloc.mcl.localizer`).
+        flags: conditions seen during the latest call (see the module docstring).
         timings_ms: time per stage of the latest filter step (motion, scan, resample, estimate).
         stamp: the latest valid scan stamp (s) or None.
         cluster_weight: fraction of the total weight in the heaviest cluster (0..1).

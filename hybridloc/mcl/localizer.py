@@ -10,21 +10,7 @@ their own modules: :mod:`~hybridloc.mcl.odometry` (odometry bookkeeping), :mod:`
 :mod:`~hybridloc.mcl.augmented`, :mod:`~hybridloc.mcl.cluster`, :mod:`~hybridloc.mcl.lost` and
 :mod:`~hybridloc.mcl.move`.
 
-Conditions that do not raise but are reported in ``Estimate.flags`` (the flags of the latest call):
-
-* ``odom_invalid``: odometry with NaN/inf or |x|, |y| > 1e9 m -> ignored (no motion applied).
-* ``odom_jump``: one odometry step longer than ``max_step_d_m`` or turning more than
-  ``max_step_a_rad`` -> that step (and the motion since the last filter step, which is below the
-  update thresholds) is not applied; later steps are relative to the new odometry.
-* ``time_backwards``: a scan stamped earlier than the previous one -> the whole update is skipped.
-* ``invalid_stamp``: a NaN / inf stamp -> the scan is used but its stamp is ignored.
-* ``no_valid_beams``: no beam of the scan has a return -> the scan update is skipped.
-* ``all_weights_-inf``: every log-weight became -inf (or NaN) -> weights reset to uniform over
-  the current particles.
-* ``nan_log_lik``: ``reweight`` received NaN values -> counted as -inf.
-* ``injected``: augmented MCL replaced some particles with uniform free-space poses.
-* ``resampled``: the set was resampled; ``moved``: resample-move ran.
-* ``uninitialized``: an update before any initialization (only the odometry is tracked).
+Conditions that do not raise are reported in ``Estimate.flags`` (listed in :mod:`hybridloc.mcl.estimate`).
 
 Particles always stay inside the map bounds: after every motion update x and y are clipped to the
 map rectangle (particles that walk into walls are left to the scan update to discount).
@@ -37,31 +23,23 @@ import time
 
 import numpy as np
 
-from hybridloc.errors import InputError, MapError
+from hybridloc.errors import InputError
 from hybridloc.geometry import compose, wrap_angle
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl.augmented import AugmentedTracker
 from hybridloc.mcl.cluster import heaviest_cluster
 from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
-from hybridloc.mcl.kld import kld_prefix_size
+from hybridloc.mcl.initialization import floats, gaussian_free_poses, particle_count, particles_in, uniform_free_poses
 from hybridloc.mcl.likelihood import LikelihoodField
 from hybridloc.mcl.lost import LostDetector
 from hybridloc.mcl.motion import sample_odometry_motion
 from hybridloc.mcl.move import metropolis_moves
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
-from hybridloc.mcl.resampling import RESAMPLERS, normalize_log_weights
+from hybridloc.mcl.resampling import RESAMPLERS, normalize_log_weights, resample_set
 from hybridloc.sensors import LidarSpec, Scan, check_scan
 
 __all__ = ["MonteCarloLocalizer", "Estimate"]
-
-
-def _floats(x, name: str) -> np.ndarray:
-    """np.asarray(x, float64), with an InputError naming ``name`` instead of NumPy's TypeError/ValueError."""
-    try:
-        return np.asarray(x, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: expected numbers, got {x!r:.80}") from None
 
 
 class MonteCarloLocalizer:
@@ -146,10 +124,7 @@ class MonteCarloLocalizer:
 
     # ------------------------------------------------------------------ initialization
     def _n(self, n) -> int:
-        n = self.params.n_particles if n is None else n
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-            raise InputError(f"n: expected a particle count >= 1, got {n!r}")
-        return int(n)
+        return particle_count(self.params.n_particles if n is None else n)
 
     def _set(self, poses: np.ndarray, log_w: np.ndarray | None, reason: str) -> None:
         self._poses = np.ascontiguousarray(poses, dtype=np.float64)
@@ -169,44 +144,14 @@ class MonteCarloLocalizer:
         Draws that fall outside free space are redrawn (up to 20 rounds), then replaced by copies
         of accepted draws; if none is free, they are kept, clipped to the map bounds.
         """
-        n = self._n(n)
-        mean = _floats(mean, "init_gaussian: mean")
-        cov = _floats(cov, "init_gaussian: cov")
-        if mean.shape != (3,) or not np.all(np.isfinite(mean)):
-            raise InputError(f"init_gaussian: mean must be 3 finite numbers, got {mean!r}")
-        if cov.shape != (3, 3) or not np.all(np.isfinite(cov)):
-            raise InputError(f"init_gaussian: cov must be a finite (3, 3) matrix, got shape {cov.shape}")
-        cov = 0.5 * (cov + cov.T)
-        lam, vec = np.linalg.eigh(cov)
-        if lam.min() < -1e-9 * max(1.0, abs(lam.max())):
-            raise InputError(f"init_gaussian: cov is not positive semi-definite (eigenvalues {lam})")
-        root = vec * np.sqrt(np.clip(lam, 0.0, None))
-        poses = mean + self.rng.standard_normal((n, 3)) @ root.T
-        ok = self.grid.is_free(poses[:, :2])
-        for _ in range(20):
-            if ok.all():
-                break
-            bad = np.nonzero(~ok)[0]
-            poses[bad] = mean + self.rng.standard_normal((bad.size, 3)) @ root.T
-            ok[bad] = self.grid.is_free(poses[bad, :2])
-        if not ok.all() and ok.any():
-            bad = np.nonzero(~ok)[0]
-            good = np.nonzero(ok)[0]
-            poses[bad] = poses[self.rng.choice(good, size=bad.size)]
+        poses = gaussian_free_poses(self.grid, self.rng, mean, cov, self._n(n))
         poses[:, :2] = np.clip(poses[:, :2], self._lo, self._hi)
         self._set(poses, None, "init_gaussian")
 
     def init_uniform(self, n: int | None = None) -> None:
         """Global localization: n particles uniform over free space (area-uniform, θ uniform)."""
-        n = self._n(n)
-        self._set(self._free_poses(n, self.params.init_clearance_m), None, "init_uniform")
-
-    def _free_poses(self, n: int, clearance_m: float) -> np.ndarray:
-        """n uniform free-space poses at least ``clearance_m`` from obstacles (any free cell if none is)."""
-        try:
-            return self.grid.sample_free_poses(n, self.rng, clearance_m)
-        except MapError:
-            return self.grid.sample_free_poses(n, self.rng, 0.0)
+        self._set(uniform_free_poses(self.grid, self.rng, self._n(n), self.params.init_clearance_m), None,
+                  "init_uniform")
 
     def propose(self, poses, log_weights) -> None:
         """Replace the particle set by a proposal step's output (same count), keeping the filter state.
@@ -215,17 +160,12 @@ class MonteCarloLocalizer:
         w_slow / w_fast averages, not the update schedule, not ``Estimate.reason``. Poses (N, 3) must be
         finite; they are clipped to the map bounds. Log-weights (N,) are normalized (NaN counts as -inf).
         """
-        p = np.asarray(poses, dtype=np.float64)
-        lw = np.asarray(log_weights, dtype=np.float64)
-        if p.shape != (self.n, 3) or not np.all(np.isfinite(p)):
-            raise InputError(f"propose: poses must be a finite ({self.n}, 3) array, got shape {p.shape}")
-        if lw.shape != (self.n,):
-            raise InputError(f"propose: log_weights must have shape ({self.n},), got {lw.shape}")
-        p = p.copy()
+        if log_weights is None:
+            raise InputError("propose: log_weights (N,) are required")
+        p, lw = particles_in(poses, log_weights, "propose", n=self.n)
         np.clip(p[:, :2], self._lo, self._hi, out=p[:, :2])
         p[:, 2] = wrap_angle(p[:, 2])
-        self._poses = p
-        self._log_w = np.where(np.isnan(lw), -np.inf, lw)
+        self._poses, self._log_w = p, lw
         self._normalize()
 
     def inject(self, poses, log_weights=None, replace: bool = False) -> None:
@@ -236,20 +176,12 @@ class MonteCarloLocalizer:
         With ``replace=True`` they become the set (default: uniform weights). Poses are clipped to
         the map bounds. The particle count returns to the target at the next resampling.
         """
-        p = _floats(poses, "inject: poses")
-        if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] == 0 or not np.all(np.isfinite(p)):
-            raise InputError(f"inject: poses must be a finite (M, 3) array with M >= 1, got shape {p.shape}")
-        p = p.copy()
+        p, lw = particles_in(poses, log_weights, "inject")
         p[:, :2] = np.clip(p[:, :2], self._lo, self._hi)
-        if log_weights is not None:
-            lw = _floats(log_weights, "inject: log_weights")
-            if lw.shape != (p.shape[0],):
-                raise InputError(f"inject: log_weights must have shape ({p.shape[0]},), got {lw.shape}")
-            lw = np.where(np.isnan(lw), -np.inf, lw)
         if replace or not self.initialized:
-            self._set(p, None if log_weights is None else lw, "inject")
+            self._set(p, lw, "inject")
             return
-        if log_weights is None:
+        if lw is None:
             lw = np.full(p.shape[0], -math.log(self.n))
         self._poses = np.concatenate([self._poses, p])
         self._poses[:, 2] = wrap_angle(self._poses[:, 2])
@@ -308,7 +240,7 @@ class MonteCarloLocalizer:
 
     def reweight(self, log_lik) -> None:
         """Extra measurement update: log-weights += log_lik (N,) (e.g. the network pose), normalize."""
-        ll = _floats(log_lik, "reweight: log_lik")
+        ll = floats(log_lik, "reweight: log_lik")
         if ll.shape != (self.n,):
             raise InputError(f"reweight: log_lik must have shape ({self.n},), got {ll.shape}")
         if np.isnan(ll).any():
@@ -355,20 +287,11 @@ class MonteCarloLocalizer:
 
     def resample(self) -> None:
         """Resample now (KLD-adapted count if enabled; augmented-MCL injection if enabled)."""
-        rp, kp = self.params.resampling, self.params.kld
-        w = np.exp(self._log_w)
-        pick = RESAMPLERS[rp.method]
-        if kp.enabled:
-            cand = self._poses[pick(w, self.rng, kp.max_particles)]
-            cand = cand[self.rng.permutation(cand.shape[0])]
-            poses = cand[: kld_prefix_size(cand, kp)]
-        else:
-            poses = self._poses[pick(w, self.rng, self.params.n_particles)]
-        p_inj = self.inject_probability()
-        self._injected = int(self.rng.binomial(poses.shape[0], p_inj)) if p_inj > 0 else 0
+        poses, self._injected = resample_set(
+            self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, self.params.n_particles,
+            self.params.kld if self.params.kld.enabled else None, self.inject_probability(),
+            lambda k: uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m))
         if self._injected:
-            where = self.rng.choice(poses.shape[0], size=self._injected, replace=False)
-            poses[where] = self._free_poses(self._injected, self.params.augmented.clearance_m)
             self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
         self._poses = np.ascontiguousarray(poses)
         self._log_w = np.full(self.n, -math.log(self.n))

@@ -18,8 +18,10 @@ import numba as nb
 import numpy as np
 
 from hybridloc.errors import InputError
+from hybridloc.mcl.kld import kld_prefix_size
 
 __all__ = [
+    "resample_set",
     "normalize_log_weights",
     "effective_sample_size",
     "systematic_resample",
@@ -193,3 +195,29 @@ def resample(log_weights, rng: np.random.Generator, method: str = "systematic",
         raise InputError(f"resampling method must be one of {sorted(RESAMPLERS)}, got {method!r}")
     lw, _ = normalize_log_weights(log_weights)
     return RESAMPLERS[method](np.exp(lw), rng, n_out)
+
+
+def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generator, method: str, n_out: int,
+                 kld=None, inject_probability: float = 0.0, sample_free=None) -> tuple[np.ndarray, int]:
+    """One resampling of a particle set: the new poses and how many of them were injected.
+
+    Args:
+        poses: (N, 3) particles; weights: (N,) their weights (normalized or not).
+        method: a name of :data:`RESAMPLERS`; n_out: the count without KLD sampling.
+        kld: :class:`~hybridloc.mcl.params.KLDParams` to adapt the count (Fox 2003: draw ``max_particles``,
+            shuffle, keep the KLD-bounded prefix), or None.
+        inject_probability: augmented MCL (PR table 8.3): each new particle is replaced with this
+            probability by ``sample_free(k) -> (k, 3)`` uniform free-space poses.
+    """
+    pick = RESAMPLERS[method]
+    if kld is not None:
+        cand = poses[pick(weights, rng, kld.max_particles)]
+        cand = cand[rng.permutation(cand.shape[0])]
+        out = cand[: kld_prefix_size(cand, kld)]
+    else:
+        out = poses[pick(weights, rng, n_out)]
+    injected = int(rng.binomial(out.shape[0], inject_probability)) if inject_probability > 0 else 0
+    if injected:
+        where = rng.choice(out.shape[0], size=injected, replace=False)
+        out[where] = sample_free(injected)
+    return out, injected
