@@ -19,10 +19,10 @@ import math
 import numba as nb
 import numpy as np
 
-from hybridloc.geometry import angle_diff, relative
+from hybridloc.geometry import angle_diff, relative, wrap_angle
 from hybridloc.mcl.params import MotionParams
 
-__all__ = ["odometry_delta", "sample_odometry_motion"]
+__all__ = ["odometry_delta", "sample_odometry_motion", "apply_motion", "apply_motion_reference"]
 
 
 def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
@@ -89,3 +89,20 @@ def _apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2):
             a += two_pi
         out[i, 2] = a
     return out
+
+
+def apply_motion_reference(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.ndarray:
+    """Plain NumPy twin of the numba motion kernel (PR table 5.6 lines 5-10) with standard normals z (3, N)."""
+    h = poses[:, 2] + (rot1 - s_r1 * z[0])
+    t = trans - s_t * z[1]
+    out = np.empty_like(poses)
+    out[:, 0] = poses[:, 0] + t * np.cos(h)
+    out[:, 1] = poses[:, 1] + t * np.sin(h)
+    out[:, 2] = wrap_angle(h + (rot2 - s_r2 * z[2]))
+    return out
+
+
+def apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.ndarray:
+    """The numba motion kernel (public name of the hot loop, held to :func:`apply_motion_reference`)."""
+    return _apply_motion(np.ascontiguousarray(poses, dtype=np.float64), np.ascontiguousarray(z), rot1, trans, rot2,
+                         s_r1, s_t, s_r2)
