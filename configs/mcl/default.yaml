@@ -10,8 +10,10 @@ mcl:
     alpha4: 0.2      # trans noise from rot
     update_min_d_m: 0.05
     update_min_a_rad: 0.05
-    max_step_d_m: 5.0      # larger single odometry steps are jumps: not applied, flagged
-    max_step_a_rad: 2.0
+    noise_step_m: 0.25     # the alphas describe steps up to this; beyond, the errors add up like a random walk
+    noise_step_rad: 0.25
+    max_step_d_m: 5.0      # a longer odometry step implying more than max_speed_mps is a jump (a reset or a
+    max_speed_mps: 10.0    # spike): not applied, flagged. Rotations are always applied.
   likelihood:        # likelihood field, PR table 6.3, log domain
     z_hit: 0.95
     z_rand: 0.05

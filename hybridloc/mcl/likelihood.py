@@ -30,7 +30,7 @@ from hybridloc.mcl.kernels import (
 from hybridloc.mcl.params import LikelihoodFieldParams
 from hybridloc.sensors import Scan
 
-__all__ = ["LikelihoodField", "beam_subset"]
+__all__ = ["LikelihoodField", "beam_subset", "effective_beams"]
 
 
 def beam_subset(num_beams: int, max_beams: int) -> np.ndarray:
@@ -38,6 +38,20 @@ def beam_subset(num_beams: int, max_beams: int) -> np.ndarray:
     if max_beams <= 0 or max_beams >= num_beams:
         return np.arange(num_beams)
     return np.unique(np.floor(np.arange(max_beams) * (num_beams / max_beams)).astype(np.int64))
+
+
+def effective_beams(endpoints_m: np.ndarray, correlation_length_m: float) -> float:
+    """N_eff = 1 + Σ_k min(1, ‖e_k − e_{k−1}‖ / length) of endpoints (K, 2) in beam order (K >= 1).
+
+    Neighbouring beams whose endpoints lie within ``correlation_length_m`` of each other see the same
+    wall and the same map error: together they count as one independent beam; endpoints farther apart
+    count fully. A scan of a corridor wall at 1 m with 1° beams counts about one beam per length.
+    """
+    e = np.asarray(endpoints_m, dtype=np.float64).reshape(-1, 2)
+    if e.shape[0] == 0:
+        return 0.0
+    gaps = np.hypot(np.diff(e[:, 0]), np.diff(e[:, 1]))
+    return 1.0 + float(np.minimum(1.0, gaps / correlation_length_m).sum())
 
 
 class LikelihoodField:
@@ -90,12 +104,20 @@ class LikelihoodField:
                 np.float32(self.off_map_log_lik))
 
     # ------------------------------------------------------------------ evaluation
-    def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False) -> np.ndarray:
-        """Σ_k beam_weight * llf(endpoint_k transformed by pose_i) for poses (N, 3): (N,) float64.
+    def scan_weight(self, endpoints_m) -> float:
+        """The weight of each beam's log-likelihood for this scan: ``beam_weight`` times the tempering
+        min(1, N_eff / K) of :func:`effective_beams` (1 without ``correlation_length_m``)."""
+        w = self.params.beam_weight
+        ell = self.params.correlation_length_m
+        e = np.asarray(endpoints_m, dtype=np.float64).reshape(-1, 2)
+        if ell > 0 and e.shape[0] > 1:
+            w *= min(1.0, effective_beams(e, ell) / e.shape[0])
+        return w
 
-        ``reference=True`` runs the plain NumPy kernel (same result, for tests and benchmarks).
-        Poses must be finite (the localizer guarantees it).
-        """
+    def sum_log_likelihood(self, poses, endpoints_m, reference: bool = False) -> np.ndarray:
+        """Σ_k llf(endpoint_k transformed by pose_i) for poses (N, 3), endpoints (K, 2): (N,) float64,
+        untempered. ``reference=True`` runs the plain NumPy kernel (same result, for tests and benchmarks).
+        Poses must be finite (the localizer guarantees it)."""
         args = self._args(poses, endpoints_m)
         if args[0].shape[0] == 0 or args[1].shape[0] == 0:
             return np.zeros(args[0].shape[0])
@@ -105,17 +127,22 @@ class LikelihoodField:
             fn = likelihood_field_numba_serial
         else:
             fn = likelihood_field_numba
-        out = fn(*args)
-        if self.params.beam_weight != 1.0:
-            out *= self.params.beam_weight
+        return fn(*args)
+
+    def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False) -> np.ndarray:
+        """The scan log-likelihood the filter weighs particles by: :meth:`scan_weight` × Σ_k llf(endpoint_k
+        transformed by pose_i) for poses (N, 3): (N,) float64."""
+        out = self.sum_log_likelihood(poses, endpoints_m, reference)
+        w = self.scan_weight(endpoints_m)
+        if w != 1.0:
+            out *= w
         return out
 
     def mean_log_likelihood_endpoints(self, poses, endpoints_m) -> np.ndarray:
-        """The scan fit: mean per-beam log-likelihood (beam_weight not applied) of endpoints (K, 2) at
+        """The scan fit: mean per-beam log-likelihood (no weight or tempering applied) of endpoints (K, 2) at
         poses (N, 3): (N,) float64 (0 where K = 0). This is the scale of :attr:`Estimate.fit`."""
         k = np.asarray(endpoints_m).reshape(-1, 2).shape[0]
-        bw = self.params.beam_weight if self.params.beam_weight > 0 else 1.0
-        return self.log_likelihood_endpoints(poses, endpoints_m) / (bw * max(k, 1))
+        return self.sum_log_likelihood(poses, endpoints_m) / max(k, 1)
 
     def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
                        reference: bool = False) -> tuple[np.ndarray, int]:

@@ -81,6 +81,7 @@ class MonteCarloLocalizer:
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
         self._stamp_last: float | None = None
+        self._dt: float | None = None  # time since the previous stamped scan (s)
         self._force = False
         self._reason: str | None = None
         self._flags: list[str] = []
@@ -356,7 +357,7 @@ class MonteCarloLocalizer:
 
     def _begin(self, scan: Scan | None = None) -> bool:
         """Start a call: clear flags and timings; False (flag) if the scan goes back in time."""
-        self._flags, self._timings = [], {}
+        self._flags, self._timings, self._dt = [], {}, None
         if scan is None:
             return True
         check_scan(scan, self.lidar)
@@ -367,6 +368,7 @@ class MonteCarloLocalizer:
         if st is not None and self._stamp_last is not None and st < self._stamp_last:
             self._flag("time_backwards")
             return False
+        self._dt = None if st is None or self._stamp_last is None else float(st) - self._stamp_last
         if st is not None:
             self._stamp_last = float(st)
         return True
@@ -383,7 +385,7 @@ class MonteCarloLocalizer:
         (e.g. to :meth:`propose` particles), ``measurement(poses (N, 3)) -> log_lik (N,)`` is an extra
         measurement applied after the scan update.
         """
-        if self._begin(scan) and self.odometry.accept(odom, self._flag) and self._update_due():
+        if self._begin(scan) and self.odometry.accept(odom, self._flag, self._dt) and self._update_due():
             self._timed("motion", self._propagate)
             if proposal is not None:
                 self._timed("inject", proposal)

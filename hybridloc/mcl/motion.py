@@ -7,7 +7,9 @@ particle gets independently perturbed copies with standard deviations
     sigma_trans = sqrt(alpha3 * trans² + alpha4 * (rot1² + rot2²))
     sigma_rot2  = sqrt(alpha1 * rot2² + alpha2 * trans²)
 
-(the variance form that ROS amcl uses). As in amcl, rot1 is taken as 0 for translations under
+(the variance form that ROS amcl uses), where a squared term x² stands for |x|·min(|x|, step) with
+``noise_step_m`` / ``noise_step_rad`` (:func:`motion_noise_std`): the book's model for short steps,
+errors adding up independently over longer ones. As in amcl, rot1 is taken as 0 for translations under
 1 cm (the heading of a tiny displacement is noise), and a backward motion uses the smaller of
 |rot1| and |π - rot1| in the noise terms so that reversing is not treated as a half turn.
 """
@@ -22,7 +24,7 @@ import numpy as np
 from hybridloc.geometry import angle_diff, relative, wrap_angle
 from hybridloc.mcl.params import MotionParams
 
-__all__ = ["odometry_delta", "sample_odometry_motion", "apply_motion", "apply_motion_reference"]
+__all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "apply_motion", "apply_motion_reference"]
 
 
 def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
@@ -34,6 +36,24 @@ def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
     rot1 = 0.0 if trans < 0.01 else float(angle_diff(math.atan2(dy, dx), p[2]))
     rot2 = float(angle_diff(angle_diff(q[2], p[2]), rot1))
     return rot1, trans, rot2
+
+
+def motion_noise_std(rot1: float, trans: float, rot2: float, params: MotionParams) -> tuple[float, float, float]:
+    """Standard deviations (rad, m, rad) of the noise on (rot1, trans, rot2) for one odometry step.
+
+    PR table 5.6 (amcl's variance form) with each squared term x² replaced by |x|·min(|x|, step), the
+    step being ``noise_step_m`` for translations and ``noise_step_rad`` for rotations (the book's model
+    for steps up to that size, a random walk beyond). A backward motion uses the smaller of |rot| and
+    |π - rot| (reversing is not a half turn).
+    """
+    r1 = min(abs(rot1), abs(float(angle_diff(rot1, math.pi))))
+    r2 = min(abs(rot2), abs(float(angle_diff(rot2, math.pi))))
+    t = abs(trans)
+    tt = t * min(t, params.noise_step_m)
+    rr1 = r1 * min(r1, params.noise_step_rad)
+    rr2 = r2 * min(r2, params.noise_step_rad)
+    a1, a2, a3, a4 = params.alpha1, params.alpha2, params.alpha3, params.alpha4
+    return math.sqrt(a1 * rr1 + a2 * tt), math.sqrt(a3 * tt + a4 * (rr1 + rr2)), math.sqrt(a1 * rr2 + a2 * tt)
 
 
 def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
@@ -49,12 +69,7 @@ def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: Motio
     n = poses.shape[0]
     if n == 0:
         return poses.copy()
-    r1n = min(abs(rot1), abs(float(angle_diff(rot1, math.pi))))
-    r2n = min(abs(rot2), abs(float(angle_diff(rot2, math.pi))))
-    a1, a2, a3, a4 = params.alpha1, params.alpha2, params.alpha3, params.alpha4
-    s_r1 = math.sqrt(a1 * r1n * r1n + a2 * trans * trans)
-    s_t = math.sqrt(a3 * trans * trans + a4 * (r1n * r1n + r2n * r2n))
-    s_r2 = math.sqrt(a1 * r2n * r2n + a2 * trans * trans)
+    s_r1, s_t, s_r2 = motion_noise_std(rot1, trans, rot2, params)
     if s_r1 == 0.0 and s_t == 0.0 and s_r2 == 0.0:
         from hybridloc.geometry import compose
 

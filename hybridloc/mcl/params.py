@@ -49,25 +49,37 @@ class MotionParams:
         alpha2: rotation noise from translation (PR alpha_2, ``odom_alpha2``), rad²/m².
         alpha3: translation noise from translation (PR alpha_3, ``odom_alpha3``), m²/m².
         alpha4: translation noise from rotation (PR alpha_4, ``odom_alpha4``), m²/rad².
+        noise_step_m / noise_step_rad: the alphas describe steps up to this long (m) / this much turn
+            (rad); over longer steps the odometry errors of successive such pieces add up independently,
+            so the variance grows linearly instead of with the square of the step (each squared term x² of
+            PR table 5.6 becomes |x|·min(|x|, step)). The noise then stays sane when scans are far apart
+            (a log that stores a scan every metre) without changing it where steps are short.
+            ``inf`` is the book's model.
         update_min_d_m: travelled distance that triggers a filter update (amcl ``update_min_d``).
         update_min_a_rad: rotation that triggers a filter update (amcl ``update_min_a``).
-        max_step_d_m / max_step_a_rad: an odometry step larger than this between two consecutive
-            odometry poses is a jump: it is not applied and the Estimate carries ``odom_jump``.
+        max_step_d_m / max_speed_mps: an odometry step longer than ``max_step_d_m`` (m) that implies a
+            speed above ``max_speed_mps`` (m/s; without stamps: any such step) is a jump (an odometry reset
+            or a spike): it is not applied and the Estimate carries ``odom_jump``. Rotations are always
+            applied (a robot may turn around between two stored scans).
     """
 
     alpha1: float = 0.2
     alpha2: float = 0.2
     alpha3: float = 0.2
     alpha4: float = 0.2
+    noise_step_m: float = 0.25
+    noise_step_rad: float = 0.25
     update_min_d_m: float = 0.05
     update_min_a_rad: float = 0.05
     max_step_d_m: float = 5.0
-    max_step_a_rad: float = 2.0
+    max_speed_mps: float = 10.0
 
     def __post_init__(self):
         _finite_nonneg(self, ("alpha1", "alpha2", "alpha3", "alpha4", "update_min_d_m", "update_min_a_rad"),
                        "motion")
-        _check(self.max_step_d_m > 0 and self.max_step_a_rad > 0, "motion.max_step_d_m/max_step_a_rad",
+        _check(self.noise_step_m > 0 and self.noise_step_rad > 0, "motion.noise_step_m/noise_step_rad",
+               "must be > 0 (inf: the book's model)")
+        _check(self.max_speed_mps > 0 and self.max_step_d_m > 0, "motion.max_step_d_m/max_speed_mps",
                "must be > 0")
 
 
@@ -83,7 +95,13 @@ class LikelihoodFieldParams:
         max_distance_m: distances are capped here (amcl ``laser_likelihood_max_dist``), m.
         max_beams: beams used per scan, subsampled evenly (amcl ``laser_max_beams``); 0 = all.
         beam_weight: every per-beam log-likelihood is multiplied by this (1 = the book's product of
-            independent beams; < 1 tempers the over-confidence of correlated beams).
+            independent beams; < 1 tempers the over-confidence of correlated beams), on top of the
+            tempering below.
+        correlation_length_m: the scan is tempered by its effective number of independent beams: beams
+            whose endpoints lie closer than this (m) to their neighbour's measure nearly the same thing
+            (the same wall, the same map error), so a scan counts as N_eff = 1 + Σ min(1, gap / length)
+            beams over its K used ones, and each beam's log-likelihood is weighted by min(1, N_eff / K).
+            More beams then add accuracy, not confidence. 0 = every beam independent (the book).
         parallel_min_evals: scan updates with fewer than this many particle × beam evaluations run
             the single-threaded kernel (0 = always multi-threaded).
     """
@@ -94,10 +112,11 @@ class LikelihoodFieldParams:
     max_distance_m: float = 2.0
     max_beams: int = 60
     beam_weight: float = 1.0
+    correlation_length_m: float = 0.0
     parallel_min_evals: int = 2_000_000
 
     def __post_init__(self):
-        _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight"), "likelihood")
+        _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight", "correlation_length_m"), "likelihood")
         _check(isinstance(self.parallel_min_evals, int) and self.parallel_min_evals >= 0,
                "likelihood.parallel_min_evals", f"must be an integer >= 0, got {self.parallel_min_evals!r}")
         _check(self.z_rand > 0, "likelihood.z_rand", "must be > 0 (it is the log floor)")

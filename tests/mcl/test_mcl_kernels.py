@@ -127,3 +127,19 @@ def test_distance_cap_and_empty_map():
     assert g[0, 3] == pytest.approx(cap, abs=1e-6)  # inf capped too
     g2 = log_likelihood_grid(d, 0.9, 0.1, 1.0, 10.0)
     assert g2[0, 3] == pytest.approx(LOFF, abs=1e-6)  # no obstacle at all: the floor
+
+
+def test_effective_beams_and_tempering_hand_values():
+    from hybridloc.mcl.likelihood import effective_beams
+
+    # five endpoints 0.1 m apart along a wall, then one 3 m away: 1 + 4 * 0.25 + 1 = 3 beams at 0.4 m
+    e = np.array([[1.0, 0.0], [1.0, 0.1], [1.0, 0.2], [1.0, 0.3], [1.0, 0.4], [4.0, 0.4]])
+    assert effective_beams(e, 0.4) == pytest.approx(3.0)
+    assert effective_beams(e, 0.05) == pytest.approx(6.0)  # all farther apart than 5 cm: independent
+    assert effective_beams(e[:1], 0.4) == 1.0 and effective_beams(e[:0], 0.4) == 0.0
+    grid = OccupancyGrid(np.zeros((20, 20), np.int16), 0.5, (0.0, 0.0, 0.0))
+    lf = LikelihoodField(grid, LikelihoodFieldParams(correlation_length_m=0.4, beam_weight=0.5), range_max_m=10.0)
+    assert lf.scan_weight(e) == pytest.approx(0.5 * 3.0 / 6.0)
+    poses = np.array([[2.0, 2.0, 0.3]])
+    np.testing.assert_allclose(lf.log_likelihood_endpoints(poses, e), 0.25 * lf.sum_log_likelihood(poses, e))
+    np.testing.assert_allclose(lf.mean_log_likelihood_endpoints(poses, e), lf.sum_log_likelihood(poses, e) / 6)

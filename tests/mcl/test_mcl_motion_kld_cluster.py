@@ -36,17 +36,36 @@ def test_noiseless_motion_moves_each_particle_in_its_frame():
 
 
 def test_translation_noise_statistics():
-    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0)
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0, noise_step_m=math.inf)
     poses = np.zeros((200_000, 3))
     out = sample_odometry_motion(poses, [0, 0, 0], [2, 0, 0], p, np.random.default_rng(1))
-    # trans ~ N(2, (sqrt(0.04) * 2)^2) = N(2, 0.4^2); no rotation noise
+    # the book's model: trans ~ N(2, (sqrt(0.04) * 2)^2) = N(2, 0.4^2); no rotation noise
     assert out[:, 0].mean() == pytest.approx(2.0, abs=0.005)
     assert out[:, 0].std() == pytest.approx(0.4, rel=0.01)
     np.testing.assert_allclose(out[:, 1:], 0.0, atol=1e-12)
+    # beyond noise_step_m = 0.25 the variance grows linearly: 0.04 * 2 * 0.25 = 0.02
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0, noise_step_m=0.25)
+    out = sample_odometry_motion(poses, [0, 0, 0], [2, 0, 0], p, np.random.default_rng(1))
+    assert out[:, 0].std() == pytest.approx(math.sqrt(0.02), rel=0.01)
+
+
+def test_motion_noise_is_rate_invariant_beyond_the_noise_step():
+    """Eight steps of 0.25 m and one step of 2 m spread the particles alike (translation noise only);
+    with the book's model the single long step spreads them sqrt(8) times wider."""
+    from hybridloc.mcl.motion import motion_noise_std
+
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.1, alpha4=0.0, noise_step_m=0.25)
+    many = math.sqrt(8 * motion_noise_std(0.0, 0.25, 0.0, p)[1] ** 2)
+    assert motion_noise_std(0.0, 2.0, 0.0, p)[1] == pytest.approx(many, rel=1e-12)
+    book = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.1, alpha4=0.0, noise_step_m=math.inf)
+    assert motion_noise_std(0.0, 2.0, 0.0, book)[1] == pytest.approx(math.sqrt(8) * many, rel=1e-12)
+    # below the step the book's model holds: sigma_rot1 = sqrt(a1 rot1² + a2 trans²)
+    q = MotionParams(alpha1=0.2, alpha2=0.1, alpha3=0.0, alpha4=0.0)
+    assert motion_noise_std(0.1, 0.2, 0.0, q)[0] == pytest.approx(math.sqrt(0.2 * 0.01 + 0.1 * 0.04), rel=1e-12)
 
 
 def test_rotation_noise_statistics_and_backward_motion_is_not_a_half_turn():
-    p = MotionParams(alpha1=0.01, alpha2=0.0, alpha3=0.0, alpha4=0.0)
+    p = MotionParams(alpha1=0.01, alpha2=0.0, alpha3=0.0, alpha4=0.0, noise_step_rad=math.inf)
     poses = np.zeros((100_000, 3))
     out = sample_odometry_motion(poses, [0, 0, 0], [-1, 0, 0], p, np.random.default_rng(2))
     # reversing 1 m: rot1 = pi but its noise uses min(|rot1|, |pi - rot1|) = 0 -> no heading noise
