@@ -20,7 +20,7 @@ def test_every_shipped_config_loads():
         assert isinstance(cfg, Config) and cfg.source == str(f)
     assert load_config(resource_path("configs", "mcl/amcl.yaml")).amcl.kld.enabled
     assert load_config(resource_path("configs", "net/small.yaml")).net.name == "small"
-    assert load_config(None).mcl.lost.fit_threshold == -2.0  # configs/hybrid/default.yaml
+    assert load_config(None).mcl.lost.fit_fraction == 0.55  # configs/hybrid/default.yaml
 
 
 def test_round_trip_and_defaults(tmp_path):

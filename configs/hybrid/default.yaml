@@ -6,7 +6,7 @@ mcl:
   augmented:           # uniform injection when the scan fit drops (w_fast / w_slow): the fallback when
     enabled: true      # no network hypothesis is accepted
   lost:                # the one lost detector (hybridloc.mcl.lost), fed by the MCL and the hybrid
-    fit_threshold: -2.0    # mean per-beam log-likelihood at the estimate
+    fit_fraction: 0.55     # fit below floor + 0.55 (peak - floor) of the likelihood field: -2.1 per beam (12 m LiDAR)
     fit_after: 1           # consecutive low filter steps
     disagree_mahalanobis: 4.0
     disagree_after: 3      # consecutive disagreeing accepted network poses

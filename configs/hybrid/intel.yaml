@@ -6,7 +6,6 @@ mcl:
   n_particles: 2000
   motion: {alpha1: 0.5, alpha2: 0.5, alpha3: 0.5, alpha4: 0.5, update_min_d_m: 0.0, update_min_a_rad: 0.0}
   likelihood: {sigma_hit_m: 0.1, max_beams: 60, beam_weight: 0.3}
-  lost: {fit_threshold: -3.0, fit_after: 1}
 hybrid:
   gate: {enabled: true, percentile: 70}
   init: {particles: 2000}

@@ -12,8 +12,8 @@ mcl:
     update_min_a_rad: 0.05
     noise_step_m: 0.25     # the alphas describe steps up to this; beyond, the errors add up like a random walk
     noise_step_rad: 0.25
-    max_step_d_m: 5.0      # a longer odometry step implying more than max_speed_mps is a jump (a reset or a
-    max_speed_mps: 10.0    # spike): not applied, flagged. Rotations are always applied.
+    max_step_d_m: 5.0      # a longer odometry step is a jump (a spike or a reset): not applied, flagged.
+                           # Every turn is applied (a robot may turn around between two stored scans).
   likelihood:        # likelihood field, PR table 6.3, log domain
     z_hit: 0.95
     z_rand: 0.05
@@ -45,7 +45,7 @@ mcl:
     bin_xy_m: 0.5
     bin_theta_rad: 0.17453292519943295
   lost:              # the one lost detector (hybridloc.mcl.lost)
-    fit_threshold: -2.5    # mean per-beam log-likelihood at the estimate ...
+    fit_fraction: 0.49     # fit below floor + 0.49 (peak - floor) of the likelihood field (-2.5 per beam, 12 m) ...
     fit_after: 3           # ... on this many consecutive filter steps: status 'lost'
     disagree_mahalanobis: 4.0   # hybrid only: an accepted network pose this far (Mahalanobis) disagrees
     disagree_after: 3           # ... this many in a row make the estimate suspect

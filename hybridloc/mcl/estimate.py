@@ -3,10 +3,9 @@
 Conditions that do not raise but are reported in ``Estimate.flags`` (the flags of the latest call):
 
 * ``odom_invalid``: odometry with NaN/inf or |x|, |y| > 1e9 m -> ignored (no motion applied).
-* ``odom_jump``: an odometry step longer than ``max_step_d_m`` that implies a speed above
-  ``max_speed_mps`` (any such step without stamps) -> that step (and the motion since the last filter
-  step, which is below the update thresholds) is not applied; later steps are relative to the new
-  odometry. Rotations are always applied.
+* ``odom_jump``: one odometry step translating more than ``max_step_d_m`` -> that step (and the
+  motion since the last filter step, which is below the update thresholds) is not applied; later steps
+  are relative to the new odometry. Every turn is applied.
 * ``time_backwards``: a scan stamped earlier than the previous one -> the whole update is skipped.
 * ``invalid_stamp``: a NaN / inf stamp -> the scan is used but its stamp is ignored.
 * ``no_valid_beams``: no beam of the scan has a return -> the scan update is skipped.

@@ -83,6 +83,17 @@ class LikelihoodField:
         self._origin = (float(grid.origin[0]), float(grid.origin[1]))
         self._inv_res = 1.0 / grid.resolution
 
+    @property
+    def peak_log_lik(self) -> float:
+        """Per-beam log-likelihood of an endpoint on an obstacle: log(z_hit N(0; 0, σ) + z_rand / range_max)."""
+        p = self.params
+        return math.log(p.z_hit / (p.sigma_hit_m * math.sqrt(2.0 * math.pi)) + p.z_rand / self.range_max_m)
+
+    def fit_level(self, fraction: float) -> float:
+        """The scan fit (mean per-beam log-likelihood) ``fraction`` of the way from the floor (0: beams the
+        map does not explain) to the peak (1: every beam on an obstacle)."""
+        return self.off_map_log_lik + fraction * (self.peak_log_lik - self.off_map_log_lik)
+
     # ------------------------------------------------------------------ endpoints
     def endpoints(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)) -> np.ndarray:
         """Used beam endpoints (K, 2) in the robot frame, metres (no-returns skipped, then subsampled)."""

@@ -81,7 +81,6 @@ class MonteCarloLocalizer:
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
         self._stamp_last: float | None = None
-        self._dt: float | None = None  # time since the previous stamped scan (s)
         self._force = False
         self._reason: str | None = None
         self._flags: list[str] = []
@@ -313,7 +312,10 @@ class MonteCarloLocalizer:
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
-        self.lost.observe_fit(self._fit, same_step=same_step)
+        lf = self._last_endpoints[0] if self._last_endpoints is not None else (
+            self.field_for(self.lidar.range_max_m) if self.lidar is not None else None)
+        threshold = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)
+        self.lost.observe_fit(self._fit, threshold, same_step=same_step)
         if self.lost.low_fit:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:
@@ -357,7 +359,7 @@ class MonteCarloLocalizer:
 
     def _begin(self, scan: Scan | None = None) -> bool:
         """Start a call: clear flags and timings; False (flag) if the scan goes back in time."""
-        self._flags, self._timings, self._dt = [], {}, None
+        self._flags, self._timings = [], {}
         if scan is None:
             return True
         check_scan(scan, self.lidar)
@@ -368,7 +370,6 @@ class MonteCarloLocalizer:
         if st is not None and self._stamp_last is not None and st < self._stamp_last:
             self._flag("time_backwards")
             return False
-        self._dt = None if st is None or self._stamp_last is None else float(st) - self._stamp_last
         if st is not None:
             self._stamp_last = float(st)
         return True
@@ -385,7 +386,7 @@ class MonteCarloLocalizer:
         (e.g. to :meth:`propose` particles), ``measurement(poses (N, 3)) -> log_lik (N,)`` is an extra
         measurement applied after the scan update.
         """
-        if self._begin(scan) and self.odometry.accept(odom, self._flag, self._dt) and self._update_due():
+        if self._begin(scan) and self.odometry.accept(odom, self._flag) and self._update_due():
             self._timed("motion", self._propagate)
             if proposal is not None:
                 self._timed("inject", proposal)

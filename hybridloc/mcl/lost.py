@@ -3,8 +3,13 @@
 Two kinds of evidence make an estimate *suspect*:
 
 * **scan fit**: the mean per-beam log-likelihood of the scan at the estimate
-  (:attr:`hybridloc.mcl.Estimate.fit`) below ``fit_threshold`` on ``fit_after`` consecutive filter
-  steps (hysteresis: one cluttered scan of a real environment does not make a good track suspect);
+  (:attr:`hybridloc.mcl.Estimate.fit`) below a threshold on ``fit_after`` consecutive filter steps
+  (hysteresis: one cluttered scan of a real environment does not make a good track suspect). The
+  threshold sits ``fit_fraction`` of the way from the likelihood field's floor (a beam the map does not
+  explain, log(z_rand / range_max)) to its peak (a beam ending on an obstacle), so it follows the
+  sensor and the model: with the default model it is −2.1 per beam for a 12 m LiDAR and −3.0 for an
+  80 m one (0.55 sits between the −2.0 the simulated worlds' kidnap runs were tuned with and the −3.0 that
+  kept the real Intel log free of false re-initializations) (:meth:`hybridloc.mcl.LikelihoodField.fit_level`);
 * **network disagreement** (only where a network exists): ``disagree_after`` consecutive accepted
   network poses farther than ``disagree_mahalanobis`` from the estimate (Mahalanobis distance, 3 dof,
   both covariances summed).
@@ -36,8 +41,8 @@ class LostParams:
     """When the estimate is suspect.
 
     Attributes:
-        fit_threshold: the scan fit (mean per-beam log-likelihood at the estimate) below which a filter
-            step counts as low.
+        fit_fraction: where between the likelihood field's floor (0) and peak (1) the scan fit (mean
+            per-beam log-likelihood at the estimate) counts as low.
         fit_after: that many consecutive low filter steps make the estimate suspect (status 'lost'); the
             MCL-alone tracking config (configs/mcl/default.yaml) uses 3 with -2.5, so one cluttered real scan
             does not make a good track read 'lost'.
@@ -46,7 +51,7 @@ class LostParams:
         disagree_after: that many consecutive disagreeing accepted network poses make the estimate suspect.
     """
 
-    fit_threshold: float = -2.0
+    fit_fraction: float = 0.55
     fit_after: int = 1
     disagree_mahalanobis: float = 4.0
     disagree_after: int = 3
@@ -56,8 +61,8 @@ class LostParams:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ConfigError(f"lost.{name}: must be an integer >= 1, got {v!r}")
-        if not math.isfinite(self.fit_threshold):
-            raise ConfigError(f"lost.fit_threshold: must be finite, got {self.fit_threshold}")
+        if not 0.0 <= self.fit_fraction <= 1.0:
+            raise ConfigError(f"lost.fit_fraction: must be in [0, 1], got {self.fit_fraction}")
         if not self.disagree_mahalanobis > 0:
             raise ConfigError(f"lost.disagree_mahalanobis: must be > 0, got {self.disagree_mahalanobis}")
 
@@ -88,11 +93,12 @@ class LostDetector:
         self._low_before_step = 0
         self.disagreements = 0
 
-    def observe_fit(self, fit: float, same_step: bool = False) -> None:
-        """The scan fit of a new filter step's estimate; ``same_step=True`` re-judges the latest step."""
+    def observe_fit(self, fit: float, threshold: float, same_step: bool = False) -> None:
+        """The scan fit of a new filter step's estimate against the threshold (per beam) of the likelihood
+        field in use; ``same_step=True`` re-judges the latest step."""
         if not same_step:
             self._low_before_step = self.low_fit_steps
-        low = not (fit >= self.params.fit_threshold)
+        low = not (fit >= threshold)
         self.low_fit_steps = self._low_before_step + 1 if low else 0
 
     def observe_network(self, distance: float) -> None:

@@ -2,11 +2,9 @@
 
 The MCL moves its particles by the odometry travelled since its last filter step (``reference`` ->
 ``latest``) and runs a filter step only when that exceeds ``update_min_d_m`` or ``update_min_a_rad``
-(amcl's ``update_min_d`` / ``update_min_a``). An odometry step longer than ``max_step_d_m`` that (when
-the scans are stamped) implies a speed above ``max_speed_mps`` is a jump (an odometry reset or a
-spike): it is dropped with the motion not yet applied. Rotations are always applied: a robot may turn
-around between two stored scans. Short steps are always applied too: logged stamps are often too
-coarse (odometry messages a millisecond apart) to judge a speed from them.
+(amcl's ``update_min_d`` / ``update_min_a``). An odometry step longer than ``max_step_d_m`` (a spike, or
+a reset far from the origin: :meth:`OdometryTracker.is_jump`) is dropped with the motion not yet
+applied; every turn is applied.
 """
 
 from __future__ import annotations
@@ -30,12 +28,12 @@ class OdometryTracker:
         self.reference: np.ndarray | None = None
         self.latest: np.ndarray | None = None
 
-    def accept(self, odom, flag, dt_s: float | None = None) -> bool:
+    def accept(self, odom, flag) -> bool:
         """Take a cumulative odometry pose (3,); True if it is usable.
 
-        ``dt_s`` is the time since the previous odometry pose (s), or None when unknown. ``flag(name)``
-        reports ``odom_invalid`` (NaN / inf / beyond 1e9 m: ignored) and ``odom_jump`` (the step is not
-        applied; later steps are relative to the new odometry). InputError if ``odom`` is not 3 numbers.
+        ``flag(name)`` reports ``odom_invalid`` (NaN / inf / beyond 1e9 m: ignored) and ``odom_jump`` (the
+        step is not applied; later steps are relative to the new odometry). InputError if ``odom`` is not 3
+        numbers.
         """
         o = as_odometry(odom)
         if o is None:
@@ -46,7 +44,7 @@ class OdometryTracker:
         if self.latest is None:
             self.reference = self.latest = o
             return True
-        if self.is_jump(relative(self.latest, o), dt_s):
+        if self.is_jump(relative(self.latest, o)):
             flag("odom_jump")
             # drop the jump and the motion not yet applied (below update_min_d / update_min_a);
             # re-anchoring through compose(o, inverse(pending)) loses metres to cancellation at large |o|
@@ -54,16 +52,13 @@ class OdometryTracker:
         self.latest = o
         return True
 
-    def is_jump(self, step, dt_s: float | None) -> bool:
-        """True when the odometry step (3,) over ``dt_s`` seconds (None: unknown) cannot be robot motion: longer
-        than ``max_step_d_m`` and, when the time is known, faster than ``max_speed_mps``. A rotation alone is
-        never a jump: a heading step is at most π, and dropping a real turn (a robot that turned around
-        between two stored scans) loses the track for good."""
-        mp = self.params
-        d = math.hypot(step[0], step[1])
-        if d <= mp.max_step_d_m:
-            return False
-        return dt_s is None or not dt_s > 0 or d > mp.max_speed_mps * dt_s
+    def is_jump(self, step) -> bool:
+        """True when the odometry step (3,) cannot be robot motion: a translation longer than ``max_step_d_m``
+        (an odometry spike, or a reset far from the odometry origin). Everything else is motion: a robot may
+        turn around between two stored scans, and logged odometry often arrives in bursts (the Intel log
+        moves 0.5 m between scans 9 ms apart), so neither the size of a turn nor a speed computed from the
+        stamps can tell a reset from motion; a reset near the origin is then a kidnap for the recovery."""
+        return math.hypot(step[0], step[1]) > self.params.max_step_d_m
 
     def pending(self) -> np.ndarray:
         """Odometry motion (3,) since the last filter step, in the odometry frame of the reference."""

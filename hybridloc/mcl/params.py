@@ -57,10 +57,11 @@ class MotionParams:
             ``inf`` is the book's model.
         update_min_d_m: travelled distance that triggers a filter update (amcl ``update_min_d``).
         update_min_a_rad: rotation that triggers a filter update (amcl ``update_min_a``).
-        max_step_d_m / max_speed_mps: an odometry step longer than ``max_step_d_m`` (m) that implies a
-            speed above ``max_speed_mps`` (m/s; without stamps: any such step) is a jump (an odometry reset
-            or a spike): it is not applied and the Estimate carries ``odom_jump``. Rotations are always
-            applied (a robot may turn around between two stored scans).
+        max_step_d_m: an odometry step translating more than this (m) between two consecutive odometry
+            poses is a jump (a spike, or a reset far from the odometry origin): it is not applied and the
+            Estimate carries ``odom_jump``. Every turn is applied: a robot may turn around between two
+            stored scans (a rule that dropped turns over 2 rad lost a real log's track for good), and
+            logged odometry often comes in bursts, so no speed can be judged from the stamps.
     """
 
     alpha1: float = 0.2
@@ -72,15 +73,13 @@ class MotionParams:
     update_min_d_m: float = 0.05
     update_min_a_rad: float = 0.05
     max_step_d_m: float = 5.0
-    max_speed_mps: float = 10.0
 
     def __post_init__(self):
         _finite_nonneg(self, ("alpha1", "alpha2", "alpha3", "alpha4", "update_min_d_m", "update_min_a_rad"),
                        "motion")
         _check(self.noise_step_m > 0 and self.noise_step_rad > 0, "motion.noise_step_m/noise_step_rad",
                "must be > 0 (inf: the book's model)")
-        _check(self.max_speed_mps > 0 and self.max_step_d_m > 0, "motion.max_step_d_m/max_speed_mps",
-               "must be > 0")
+        _check(self.max_step_d_m > 0, "motion.max_step_d_m", "must be > 0")
 
 
 @dataclass

@@ -27,7 +27,7 @@ def test_lost_after_consecutive_low_fits(lab_map_path):
         e = mcl.update(odom, scan)
         statuses.append(e.status)
         fits.append(e.fit)
-    th = LostParams().fit_threshold
+    th = mcl.field_for(10.0).fit_level(LostParams().fit_fraction)
     assert fits[0] > th and all(f < th for f in fits[1:])  # the premise: three low fits in a row
     assert statuses[:3] == ["tracking", "tracking", "tracking"]  # one or two cluttered scans: not lost yet
     assert statuses[3] == "lost" and mcl.lost.low_fit_steps == 3
@@ -36,18 +36,18 @@ def test_lost_after_consecutive_low_fits(lab_map_path):
 
 
 def test_detector_counts_rejudges_and_disagreements():
-    d = LostDetector(LostParams(fit_threshold=-2.0, fit_after=2, disagree_mahalanobis=4.0, disagree_after=2))
-    d.observe_fit(-3.0)
+    d = LostDetector(LostParams(fit_after=2, disagree_mahalanobis=4.0, disagree_after=2))
+    d.observe_fit(-3.0, -2.0)
     assert d.low_fit_steps == 1 and not d.low_fit
-    d.observe_fit(-1.0, same_step=True)  # a second estimate within the step re-judges it: not low after all
+    d.observe_fit(-1.0, -2.0, same_step=True)  # a second estimate within the step re-judges it: not low after all
     assert d.low_fit_steps == 0
-    d.observe_fit(-3.0, same_step=True)  # ... and back
+    d.observe_fit(-3.0, -2.0, same_step=True)  # ... and back
     assert d.low_fit_steps == 1
-    d.observe_fit(-2.5)
+    d.observe_fit(-2.5, -2.0)
     assert d.low_fit and d.suspect
-    d.observe_fit(float("nan"))  # an undefined fit counts as low
+    d.observe_fit(float("nan"), -2.0)  # an undefined fit counts as low
     assert d.low_fit_steps == 3
-    d.observe_fit(-2.0)  # at the threshold is not low
+    d.observe_fit(-2.0, -2.0)  # at the threshold is not low
     assert d.low_fit_steps == 0 and not d.suspect
     d.observe_network(5.0)
     assert not d.disagreeing
@@ -64,3 +64,19 @@ def test_mahalanobis_hand_value():
     got = mahalanobis(np.array([1.0, 0.0, math.pi / 2]), np.diag([0.5, 1.0, 0.05]), np.array([0.0, 0.0, -math.pi / 2]),
                       np.diag([0.5, 0.0, 0.05]))
     assert got == pytest.approx(math.sqrt(1 / 1.0001 + math.pi**2 / 0.1001), rel=1e-12)
+
+
+def test_fit_threshold_follows_the_sensor_and_the_model():
+    from hybridloc.grid import OccupancyGrid
+    from hybridloc.mcl import LikelihoodField, LikelihoodFieldParams
+
+    grid = OccupancyGrid(np.zeros((10, 10), np.int16), 0.1, (0.0, 0.0, 0.0))
+    p = LikelihoodFieldParams(z_hit=0.95, z_rand=0.05, sigma_hit_m=0.2)
+    for rmax in (12.0, 80.0):
+        lf = LikelihoodField(grid, p, rmax)
+        floor = math.log(0.05 / rmax)
+        peak = math.log(0.95 / (0.2 * math.sqrt(2 * math.pi)) + 0.05 / rmax)
+        assert lf.peak_log_lik == pytest.approx(peak, rel=1e-12)
+        assert lf.fit_level(0.57) == pytest.approx(floor + 0.57 * (peak - floor), rel=1e-6)
+    assert LikelihoodField(grid, p, 12.0).fit_level(0.55) == pytest.approx(-2.11, abs=0.01)
+    assert LikelihoodField(grid, p, 80.0).fit_level(0.55) == pytest.approx(-2.97, abs=0.01)
