@@ -28,8 +28,8 @@ from hybridloc.mcl.motion import odometry_delta
 from hybridloc.mcl.params import MotionParams
 from hybridloc.sensors import LidarSpec, valid_returns
 
-__all__ = ["FitResult", "update_steps", "motion_residuals", "fit_motion_noise", "fit_range_noise", "fit_likelihood_field",
-           "motion_nll"]
+__all__ = ["FitResult", "update_steps", "motion_residuals", "fit_motion_noise", "fit_range_noise",
+           "fit_likelihood_field", "motion_nll"]
 
 #: Variance floors (m², rad²) of the motion fit: keeps a variance positive where a step does not move (10 µm / 10 µrad).
 _VAR_FLOOR = (1e-10, 1e-10, 1e-10)
