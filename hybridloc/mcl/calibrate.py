@@ -225,7 +225,8 @@ def fit_likelihood_field(grid, poses, ranges, lidar: LidarSpec, max_distance_m: 
                          seed: int = 0) -> FitResult:
     """z_hit, z_rand, sigma_hit_m and correlation_length_m of the likelihood field, at ground-truth poses.
 
-    The endpoint distances d to the nearest obstacle (capped at ``max_distance_m``) are fitted by EM as
+    The endpoint distances d to the nearest obstacle (capped at ``max_distance_m``, spread uniformly over
+    their map cell) are fitted by EM as
     w · HalfNormal(σ) + (1 − w) · Uniform(0, max_distance_m); the likelihood field's
     log(z_hit N(d; 0, σ) + z_rand / range_max) equals that mixture's log-density up to a constant when
     z_rand / z_hit = (1 − w) · range_max / (2 w · max_distance_m). The correlation length is the endpoint
@@ -241,7 +242,9 @@ def fit_likelihood_field(grid, poses, ranges, lidar: LidarSpec, max_distance_m: 
     ex = sensor[:, 0:1] + r * np.cos(ang)
     ey = sensor[:, 1:2] + r * np.sin(ang)
     d = grid.distance_at(np.column_stack([ex[ok], ey[ok]]), off_map=max_distance_m)
-    d = np.minimum(d, max_distance_m)
+    # the distance field is known per cell: an endpoint anywhere in an occupied cell reads 0. Spread each
+    # distance over its cell (seeded) so that EM does not collapse the hit term onto the exact zeros.
+    d = np.minimum(d + rng.uniform(0.0, grid.resolution, d.shape[0]), max_distance_m)
     if d.shape[0] < 100:
         raise InputError("fit_likelihood_field: too few valid beams")
     sigma, w = _em_gauss_uniform(np.concatenate([d, -d]), 2.0 * max_distance_m)  # half-normal as a folded normal

@@ -28,17 +28,18 @@ __all__ = ["likelihood_field_numba", "likelihood_field_numba_serial", "likelihoo
 
 
 def log_likelihood_grid(distance_m: np.ndarray, z_hit: float, z_rand: float, sigma_hit_m: float,
-                        range_max_m: float, max_distance_m: float = np.inf) -> np.ndarray:
+                        random_span_m: float, max_distance_m: float = np.inf) -> np.ndarray:
     """Per-cell beam log-likelihood (H, W) float32 from a distance field (H, W) in metres.
 
-    log(z_hit * N(min(d, d_max); 0, sigma_hit) + z_rand / range_max), the likelihood-field model of
-    Probabilistic Robotics table 6.3 (z_hit, z_rand, sigma_hit) kept in the log domain. An infinite
-    distance (no obstacle on the map) gives the floor log(z_rand / range_max).
+    log(z_hit * N(min(d, d_max); 0, sigma_hit) + z_rand / span), the likelihood-field model of
+    Probabilistic Robotics table 6.3 (z_hit, z_rand, sigma_hit; the book's span is the sensor's
+    range_max) kept in the log domain. An infinite distance (no obstacle on the map) gives the floor
+    log(z_rand / span).
     """
     d = np.minimum(np.asarray(distance_m, dtype=np.float64), max_distance_m)
     gauss = np.exp(-0.5 * (d / sigma_hit_m) ** 2) / (math.sqrt(2.0 * math.pi) * sigma_hit_m)
     gauss = np.where(np.isfinite(d), gauss, 0.0)
-    return np.log(z_hit * gauss + z_rand / range_max_m).astype(np.float32)
+    return np.log(z_hit * gauss + z_rand / random_span_m).astype(np.float32)
 
 
 @nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")

@@ -1,14 +1,16 @@
 """Likelihood-field scan model (PR section 6.4) precomputed once per map.
 
 ``LikelihoodField(grid, params)`` turns ``grid.distance_field()`` into a float32 per-cell
-log-likelihood ``log(z_hit * N(d; 0, sigma_hit) + z_rand / range_max)`` and evaluates scans for
-many particle poses with the numba kernel of :mod:`hybridloc.mcl.kernels`.
+log-likelihood ``log(z_hit * N(d; 0, sigma_hit) + z_rand / span)`` and evaluates scans for many
+particle poses with the numba kernel of :mod:`hybridloc.mcl.kernels`. The span of the uniform term is
+2 × max_distance (``random_term: distance``, the default: a density over endpoint distances, the same
+for every sensor) or the sensor's range_max (``random_term: range``, the book's).
 
 Conventions:
   * A beam with no return (NaN, ±inf, <= range_min, >= range_max) is skipped; the beams with a
     return are then subsampled evenly to ``max_beams`` (amcl subsamples first and skips after, so
     a scan with many dropouts can lose most of its beams; here it keeps ``max_beams`` if it has them).
-  * An endpoint outside the map gets ``off_map_log_lik = log(z_rand / range_max)``, the floor.
+  * An endpoint outside the map gets ``off_map_log_lik = log(z_rand / span)``, the floor.
   * The sensor's mounting pose (robot frame) is composed into the endpoints, so particles are robot
     (base) poses.
 """
@@ -60,11 +62,12 @@ class LikelihoodField:
     Args:
         grid: the occupancy grid (its distance field is computed once and cached by the grid).
         params: z_hit, z_rand, sigma_hit_m, max_distance_m, max_beams, beam_weight.
-        range_max_m: the sensor's maximum range (m) used in z_rand / range_max.
+        range_max_m: the sensor's maximum range (m), the span of the uniform term with ``random_term: range``.
 
     Attributes:
         llf: (H, W) float32 per-cell log-likelihood, ``llf[iy, ix]``.
-        off_map_log_lik: value of an off-map endpoint, log(z_rand / range_max).
+        random_span_m: the span of the uniform term (m).
+        off_map_log_lik: value of an off-map endpoint, log(z_rand / span).
     """
 
     def __init__(self, grid: OccupancyGrid, params: LikelihoodFieldParams | None = None,
@@ -75,19 +78,20 @@ class LikelihoodField:
             raise InputError(f"range_max_m must be finite and > 0, got {range_max_m}")
         self.range_max_m = float(range_max_m)
         p = self.params
+        self.random_span_m = 2.0 * p.max_distance_m if p.random_term == "distance" else self.range_max_m
         self.llf = np.ascontiguousarray(
-            log_likelihood_grid(grid.distance_field(), p.z_hit, p.z_rand, p.sigma_hit_m, self.range_max_m,
+            log_likelihood_grid(grid.distance_field(), p.z_hit, p.z_rand, p.sigma_hit_m, self.random_span_m,
                                 p.max_distance_m)
         )
-        self.off_map_log_lik = float(np.float32(math.log(p.z_rand / self.range_max_m)))
+        self.off_map_log_lik = float(np.float32(math.log(p.z_rand / self.random_span_m)))
         self._origin = (float(grid.origin[0]), float(grid.origin[1]))
         self._inv_res = 1.0 / grid.resolution
 
     @property
     def peak_log_lik(self) -> float:
-        """Per-beam log-likelihood of an endpoint on an obstacle: log(z_hit N(0; 0, σ) + z_rand / range_max)."""
+        """Per-beam log-likelihood of an endpoint on an obstacle: log(z_hit N(0; 0, σ) + z_rand / span)."""
         p = self.params
-        return math.log(p.z_hit / (p.sigma_hit_m * math.sqrt(2.0 * math.pi)) + p.z_rand / self.range_max_m)
+        return math.log(p.z_hit / (p.sigma_hit_m * math.sqrt(2.0 * math.pi)) + p.z_rand / self.random_span_m)
 
     def fit_level(self, fraction: float) -> float:
         """The scan fit (mean per-beam log-likelihood) ``fraction`` of the way from the floor (0: beams the

@@ -87,9 +87,16 @@ class LikelihoodFieldParams:
     """Likelihood-field scan model (PR table 6.3) in the log domain.
 
     Attributes:
-        z_hit: weight of the Gaussian hit term (PR z_hit, amcl ``laser_z_hit``).
-        z_rand: weight of the uniform random term (PR z_rand, ``laser_z_rand``); z_rand / range_max
-            is the density floor and also the value of an off-map endpoint.
+        z_hit: weight of the Gaussian hit term (PR z_hit, amcl ``laser_z_hit``): the share of beams that
+            end on a mapped obstacle.
+        z_rand: weight of the uniform random term (PR z_rand, ``laser_z_rand``): the share of beams the
+            map does not explain (people, clutter, map changes). z_rand / span is the density floor and
+            also the value of an off-map endpoint.
+        random_term: the span of that uniform density: ``"distance"`` = 2 × max_distance_m, a density over
+            the endpoint's distance to the nearest obstacle like the hit term, the same for every sensor
+            (z_hit and z_rand are then the mixture's true shares); ``"range"`` = the sensor's range_max
+            (the book's z_rand / z_max, which makes the floor 7x deeper for an 80 m LiDAR than for a 12 m
+            one with the same z's).
         sigma_hit_m: std of the hit Gaussian (PR sigma_hit, ``laser_sigma_hit``), m.
         max_distance_m: distances are capped here (amcl ``laser_likelihood_max_dist``), m.
         max_beams: beams used per scan, subsampled evenly (amcl ``laser_max_beams``); 0 = all.
@@ -107,6 +114,7 @@ class LikelihoodFieldParams:
 
     z_hit: float = 0.95
     z_rand: float = 0.05
+    random_term: str = "distance"
     sigma_hit_m: float = 0.2
     max_distance_m: float = 2.0
     max_beams: int = 60
@@ -119,6 +127,8 @@ class LikelihoodFieldParams:
         _check(isinstance(self.parallel_min_evals, int) and self.parallel_min_evals >= 0,
                "likelihood.parallel_min_evals", f"must be an integer >= 0, got {self.parallel_min_evals!r}")
         _check(self.z_rand > 0, "likelihood.z_rand", "must be > 0 (it is the log floor)")
+        _check(self.random_term in ("distance", "range"), "likelihood.random_term",
+               f"must be 'distance' or 'range', got {self.random_term!r}")
         _check(self.sigma_hit_m > 0, "likelihood.sigma_hit_m", f"must be > 0, got {self.sigma_hit_m}")
         _check(self.max_distance_m > 0, "likelihood.max_distance_m", "must be > 0")
         _check(isinstance(self.max_beams, int) and self.max_beams >= 0, "likelihood.max_beams",

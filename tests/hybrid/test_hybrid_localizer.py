@@ -10,7 +10,7 @@ from hybridhelp import LIDAR, localizer, path, pred, scans_along
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.hybrid import HybridLocalizer, HybridParams, InjectionParams, MoveParams, NetworkOutput
-from hybridloc.mcl import MCLParams, mahalanobis
+from hybridloc.mcl import LikelihoodFieldParams, MCLParams, mahalanobis
 
 
 def test_tracking_without_network_and_hostile_inputs(lab_map_path):
@@ -105,12 +105,14 @@ def test_broad_network_pose_metres_away_is_injected_even_when_mahalanobis_agrees
     gt = np.array([[2.0 + 0.02 * k, 1.0, 0.0] for k in range(100)])
     scans = scans_along(grid, gt)
     outputs = [NetworkOutput(pred(g, u_p=2.0, u_q=0.05), True) for g in gt]
+    # the book's uniform term (z_rand / range_max), as when the rule was measured: a deep floor separates
+    # the look-alike from the truth by the one extra alcove
+    mcl = MCLParams(n_particles=1000, likelihood=LikelihoodFieldParams(random_term="range"))
     found = {}
     for dist in (1.0, math.inf):
         found[dist] = 0
         for seed in range(1, 7):
-            loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=1000),
-                                  HybridParams(injection=InjectionParams(agree_dist_m=dist)),
+            loc = HybridLocalizer(grid, None, None, LIDAR, mcl, HybridParams(injection=InjectionParams(agree_dist_m=dist)),
                                   np.random.default_rng(seed))
             loc.initialize(gt[0] + np.array([3.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
             e0 = loc.mcl.estimate()

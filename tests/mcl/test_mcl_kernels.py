@@ -22,7 +22,8 @@ from hybridloc.sensors import Scan
 #   d = sqrt 2 : log(0.9 * 0.39894228 * exp(-1) + 0.01)    = log(0.14208628)
 #   off map    : log(0.1 / 10)                             = log(0.01)
 L0, L1, L2, LOFF = math.log(0.36904805), math.log(0.22777372), math.log(0.14208628), math.log(0.01)
-PARAMS = LikelihoodFieldParams(z_hit=0.9, z_rand=0.1, sigma_hit_m=1.0, max_distance_m=1e9, max_beams=0)
+PARAMS = LikelihoodFieldParams(z_hit=0.9, z_rand=0.1, sigma_hit_m=1.0, max_distance_m=1e9, max_beams=0,
+                               random_term="range")
 
 
 def five_by_five():
@@ -143,3 +144,17 @@ def test_effective_beams_and_tempering_hand_values():
     poses = np.array([[2.0, 2.0, 0.3]])
     np.testing.assert_allclose(lf.log_likelihood_endpoints(poses, e), 0.25 * lf.sum_log_likelihood(poses, e))
     np.testing.assert_allclose(lf.mean_log_likelihood_endpoints(poses, e), lf.sum_log_likelihood(poses, e) / 6)
+
+
+def test_distance_random_term_is_the_same_for_every_sensor():
+    """The default uniform term spans 2 x max_distance: the floor log(z_rand / 4 m) for max_distance 2 m,
+    whatever the sensor's range; with random_term 'range' it is the book's log(z_rand / range_max)."""
+    from dataclasses import replace
+
+    p = LikelihoodFieldParams(z_hit=0.9, z_rand=0.1, sigma_hit_m=1.0, max_distance_m=2.0)
+    for rmax in (12.0, 80.0):
+        lf = LikelihoodField(five_by_five(), p, range_max_m=rmax)
+        assert lf.off_map_log_lik == pytest.approx(math.log(0.1 / 4.0), rel=1e-6)
+        assert float(lf.llf[2, 2]) == pytest.approx(math.log(0.9 * 0.39894228 + 0.1 / 4.0), rel=1e-6)
+    book = LikelihoodField(five_by_five(), replace(p, random_term="range"), range_max_m=80.0)
+    assert book.off_map_log_lik == pytest.approx(math.log(0.1 / 80.0), rel=1e-6)

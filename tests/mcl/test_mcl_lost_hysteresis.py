@@ -71,7 +71,7 @@ def test_fit_threshold_follows_the_sensor_and_the_model():
     from hybridloc.mcl import LikelihoodField, LikelihoodFieldParams
 
     grid = OccupancyGrid(np.zeros((10, 10), np.int16), 0.1, (0.0, 0.0, 0.0))
-    p = LikelihoodFieldParams(z_hit=0.95, z_rand=0.05, sigma_hit_m=0.2)
+    p = LikelihoodFieldParams(z_hit=0.95, z_rand=0.05, sigma_hit_m=0.2, random_term="range")
     for rmax in (12.0, 80.0):
         lf = LikelihoodField(grid, p, rmax)
         floor = math.log(0.05 / rmax)
@@ -80,3 +80,7 @@ def test_fit_threshold_follows_the_sensor_and_the_model():
         assert lf.fit_level(0.57) == pytest.approx(floor + 0.57 * (peak - floor), rel=1e-6)
     assert LikelihoodField(grid, p, 12.0).fit_level(0.55) == pytest.approx(-2.11, abs=0.01)
     assert LikelihoodField(grid, p, 80.0).fit_level(0.55) == pytest.approx(-2.97, abs=0.01)
+    # the default uniform term spans 2 x max_distance: one threshold for every sensor
+    d = LikelihoodFieldParams(z_hit=0.95, z_rand=0.05, sigma_hit_m=0.2, max_distance_m=2.0)
+    assert LikelihoodField(grid, d, 12.0).fit_level(0.55) == LikelihoodField(grid, d, 80.0).fit_level(0.55)
+    assert LikelihoodField(grid, d, 12.0).off_map_log_lik == pytest.approx(math.log(0.05 / 4.0), rel=1e-6)
