@@ -112,8 +112,8 @@ def test_broad_network_pose_metres_away_is_injected_even_when_mahalanobis_agrees
     for dist in (1.0, math.inf):
         found[dist] = 0
         for seed in range(1, 7):
-            loc = HybridLocalizer(grid, None, None, LIDAR, mcl, HybridParams(injection=InjectionParams(agree_dist_m=dist)),
-                                  np.random.default_rng(seed))
+            hp = HybridParams(injection=InjectionParams(agree_dist_m=dist))
+            loc = HybridLocalizer(grid, None, None, LIDAR, mcl, hp, np.random.default_rng(seed))
             loc.initialize(gt[0] + np.array([3.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
             e0 = loc.mcl.estimate()
             assert mahalanobis(gt[0], np.diag([0.5, 0.5, 0.05]) * 4.0, e0.pose, e0.cov) < 4.0
