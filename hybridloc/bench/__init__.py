@@ -1,7 +1,7 @@
 """Every benchmark of the project, run as ``hybridloc bench <target>`` (the one benchmarks home).
 
 Targets: ``grid``, ``mcl`` (with the C++ reference kernel ``lf_ref.cpp`` vendored beside it),
-``mcl_accuracy``, ``intel_mcl``, ``reallogs`` (the real logs, hybridloc beside nav2's AMCL), ``sim``,
+``mcl_accuracy``, ``reallogs`` (the real logs, hybridloc beside nav2's AMCL), ``sim``,
 ``net``, ``hybrid``, ``soak``; :mod:`~hybridloc.bench.room` is the reliability room the soak drives
 through (also used by the reliability tests), :mod:`~hybridloc.bench.nav2_amcl` the adapter of nav2's
 AMCL bindings (optional extra ``nav2``) and :mod:`~hybridloc.bench.reallogs_run` the runs of ``reallogs``.
