@@ -33,25 +33,16 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridloc.bench.reallogs_run import (
-    KEYFRAME_A_RAD,
-    KEYFRAME_D_M,
-    METHODS,
-    RATES,
-    START_STD,
-    PreparedLog,
-    benchmark_log,
-    keyframes,
-    trajectory_metrics,
-)
+from hybridloc.bench.reallogs_run import METHODS, RATES, PreparedLog, benchmark_log
 from hybridloc.errors import HybridlocError
+from hybridloc.eval.tracking import KEYFRAME_A_RAD, KEYFRAME_D_M, START_STD, keyframes, trajectory_metrics
 from hybridloc.resources import real_data_path, resource_path
 
 HELP = "hybridloc mcl / amcl and nav2 AMCL side by side on the real logs (full rate and keyframed)"
 
 __all__ = ["LogEntry", "LOGS", "CACHE_VERSION", "build_intel_sequence", "prepare_log", "quality_lines", "format_table",
            "method_params", "machine_line",
-           # re-exported from hybridloc.bench.reallogs_run
+           # re-exported from hybridloc.bench.reallogs_run and hybridloc.eval.tracking
            "KEYFRAME_D_M", "KEYFRAME_A_RAD", "START_STD", "METHODS", "RATES", "PreparedLog", "keyframes",
            "trajectory_metrics", "benchmark_log"]
 

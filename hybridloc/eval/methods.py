@@ -33,7 +33,8 @@ NEEDS_NETWORK = {"e2e", "e2e-gated", "hybrid", "hybrid-nogate"}
 
 @dataclass
 class StepOut:
-    """pose (3,), status string, whether this step (re-)initialized, and the reason."""
+    """pose (3,), status string, whether this step (re-)initialized, and the reason; the scan fit (mean
+    per-beam log-likelihood at the estimate, NaN for methods without a filter)."""
 
     pose: np.ndarray
     status: str
@@ -41,6 +42,7 @@ class StepOut:
     reason: str | None = None
     network_accepted: bool | None = None
     timings_ms: dict | None = None
+    fit: float = float("nan")
 
 
 class PredictionCache:
@@ -99,7 +101,7 @@ class _MCLMethod:
                 reason = "init: known start pose"
             reinit, self.first = True, False
         est = self.mcl.update(odom, scan)
-        return StepOut(est.pose, est.status, reinit, reason, None, est.timings_ms)
+        return StepOut(est.pose, est.status, reinit, reason, None, est.timings_ms, est.fit)
 
 
 class _E2EMethod:
@@ -138,7 +140,7 @@ class _HybridMethod:
         reinit = len(self.loc.events) > self.n_events
         self.n_events = len(self.loc.events)
         return StepOut(est.pose, est.status, reinit, est.reason if reinit else None, est.network_accepted,
-                       est.timings_ms)
+                       est.timings_ms, est.fit)
 
 
 def make_method(name: str, grid, lidar, rng, *, cache: PredictionCache | None = None, mcl_params=None,

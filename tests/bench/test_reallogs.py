@@ -13,9 +13,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybridloc.bench import nav2_amcl, reallogs, reallogs_run
+from hybridloc.bench import nav2_amcl, reallogs
 from hybridloc.bench.nav2_amcl import Nav2Missing, Nav2Params, nav2_cov, nav2_grid, nav2_ranges, run_nav2
 from hybridloc.errors import HybridlocError
+from hybridloc.eval.tracking import dead_reckoning
 from hybridloc.formats.relations import Relations
 from hybridloc.geometry import compose, relative
 from hybridloc.grid import OccupancyGrid
@@ -151,7 +152,7 @@ def test_trajectory_metrics_on_a_known_error():
     rel_off = Relations(t[:-1] + 0.003, t[1:], rel.delta)
     assert reallogs.trajectory_metrics(t, est, gt, rel_off, 0.001)["rel_n"] == 0
     assert reallogs.trajectory_metrics(t, est, gt, rel_off, 0.005)["rel_n"] == 4
-    dr = reallogs_run.dead_reckoning(relative(np.repeat(gt[:1], 5, 0), gt) + [5.0, 0, 0], gt[0])
+    dr = dead_reckoning(relative(np.repeat(gt[:1], 5, 0), gt) + [5.0, 0, 0], gt[0])
     assert np.allclose(compose(gt[0], relative(dr[0], dr[4])), gt[4])
 
 
