@@ -222,15 +222,16 @@ def fit_range_noise(grid, poses, ranges, lidar: LidarSpec, max_scans: int = 1500
 
 
 def fit_likelihood_field(grid, poses, ranges, lidar: LidarSpec, max_distance_m: float = 2.0, max_scans: int = 1500,
-                         seed: int = 0) -> FitResult:
+                         seed: int = 0, random_term: str = "distance") -> FitResult:
     """z_hit, z_rand, sigma_hit_m and correlation_length_m of the likelihood field, at ground-truth poses.
 
     The endpoint distances d to the nearest obstacle (capped at ``max_distance_m``, spread uniformly over
     their map cell) are fitted by EM as
     w · HalfNormal(σ) + (1 − w) · Uniform(0, max_distance_m); the likelihood field's
-    log(z_hit N(d; 0, σ) + z_rand / range_max) equals that mixture's log-density up to a constant when
-    z_rand / z_hit = (1 − w) · range_max / (2 w · max_distance_m). The correlation length is the endpoint
-    gap below which the range residuals of neighbouring beams have a correlation above 1/e.
+    log(z_hit N(d; 0, σ) + z_rand / span) equals that mixture's log-density up to a constant when
+    z_rand / z_hit = (1 − w) · span / (2 w · max_distance_m): z_hit = w with ``random_term`` 'distance'
+    (span = 2 max_distance_m), smaller with 'range' (span = range_max). The correlation length is the
+    endpoint gap below which the range residuals of neighbouring beams have a correlation above 1/e.
     """
     rng = np.random.default_rng(seed)
     poses = np.asarray(poses, np.float64)
@@ -248,7 +249,8 @@ def fit_likelihood_field(grid, poses, ranges, lidar: LidarSpec, max_distance_m: 
     if d.shape[0] < 100:
         raise InputError("fit_likelihood_field: too few valid beams")
     sigma, w = _em_gauss_uniform(np.concatenate([d, -d]), 2.0 * max_distance_m)  # half-normal as a folded normal
-    ratio = (1 - w) * lidar.range_max_m / (2 * w * max_distance_m)
+    span = 2.0 * max_distance_m if random_term == "distance" else lidar.range_max_m
+    ratio = (1 - w) * span / (2 * w * max_distance_m)
     z_hit = 1.0 / (1.0 + ratio)
     ell = _correlation_length(grid, poses[sel], r, lidar, ex, ey, ok)
     return FitResult({"z_hit": z_hit, "z_rand": 1.0 - z_hit, "sigma_hit_m": sigma, "correlation_length_m": ell,
@@ -260,7 +262,8 @@ def _correlation_length(grid, poses, ranges, lidar, ex, ey, ok) -> float:
     res, _ = _residuals(grid, poses, ranges, lidar)
     pair = ok[:, 1:] & ok[:, :-1] & np.isfinite(res[:, 1:]) & np.isfinite(res[:, :-1])
     a, b = res[:, :-1][pair], res[:, 1:][pair]
-    gap = np.hypot(np.diff(ex, axis=1), np.diff(ey, axis=1))[pair]
+    with np.errstate(invalid="ignore"):  # endpoints of no-return beams are NaN; those pairs are not used
+        gap = np.hypot(np.diff(ex, axis=1), np.diff(ey, axis=1))[pair]
     keep = (np.abs(a) < 0.5) & (np.abs(b) < 0.5)
     a, b, gap = a[keep], b[keep], gap[keep]
     edges = np.array([0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0])
