@@ -34,7 +34,8 @@ NEEDS_NETWORK = {"e2e", "e2e-gated", "hybrid", "hybrid-nogate"}
 @dataclass
 class StepOut:
     """pose (3,), status string, whether this step (re-)initialized, and the reason; the scan fit (mean
-    per-beam log-likelihood at the estimate, NaN for methods without a filter)."""
+    per-beam log-likelihood at the estimate, NaN for methods without a filter) and the covariance (3, 3)
+    of the estimate (None for methods without one)."""
 
     pose: np.ndarray
     status: str
@@ -43,6 +44,7 @@ class StepOut:
     network_accepted: bool | None = None
     timings_ms: dict | None = None
     fit: float = float("nan")
+    cov: np.ndarray | None = None
 
 
 class PredictionCache:
@@ -101,7 +103,7 @@ class _MCLMethod:
                 reason = "init: known start pose"
             reinit, self.first = True, False
         est = self.mcl.update(odom, scan)
-        return StepOut(est.pose, est.status, reinit, reason, None, est.timings_ms, est.fit)
+        return StepOut(est.pose, est.status, reinit, reason, None, est.timings_ms, est.fit, est.cov)
 
 
 class _E2EMethod:
@@ -140,7 +142,7 @@ class _HybridMethod:
         reinit = len(self.loc.events) > self.n_events
         self.n_events = len(self.loc.events)
         return StepOut(est.pose, est.status, reinit, est.reason if reinit else None, est.network_accepted,
-                       est.timings_ms, est.fit)
+                       est.timings_ms, est.fit, est.cov)
 
 
 def make_method(name: str, grid, lidar, rng, *, cache: PredictionCache | None = None, mcl_params=None,

@@ -30,6 +30,7 @@ class RunResult:
         reinit_steps: steps at which the method (re-)initialized, with ``reasons``.
         accepted: (S,) whether the network output was accepted (False where none).
         step_ms: (S,) wall time of each step (ms); ``timings``: per-stage lists.
+        cov: (S, 3, 3) covariance of each estimate (NaN where the method gives none).
     """
 
     method: str
@@ -40,6 +41,7 @@ class RunResult:
     accepted: np.ndarray | None = None
     step_ms: np.ndarray | None = None
     timings: dict = field(default_factory=dict)
+    cov: np.ndarray | None = None
 
 
 def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
@@ -51,6 +53,7 @@ def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
     status, reinit, reasons = [], [], []
     acc = np.zeros(n, dtype=bool)
     step_ms = np.zeros(n)
+    cov = np.full((n, 3, 3), np.nan)
     timings: dict[str, list] = {}
     for k in tqdm(range(n), desc=name, unit="step", disable=not progress, leave=False):
         img, scan, odom, _gt, t = stream.frame(k)
@@ -59,6 +62,8 @@ def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
         out = method.step(ref, img, scan, odom, t)
         step_ms[k] = (time.perf_counter() - t0) * 1e3
         est[k] = out.pose
+        if out.cov is not None:
+            cov[k] = out.cov
         status.append(out.status)
         acc[k] = bool(out.network_accepted)
         if out.reinit:
@@ -66,7 +71,7 @@ def run_stream(method, name: str, stream, progress: bool = False) -> RunResult:
             reasons.append(out.reason)
         for key, v in (out.timings_ms or {}).items():
             timings.setdefault(key, []).append(v)
-    return RunResult(name, est, status, reinit, reasons, acc, step_ms, timings)
+    return RunResult(name, est, status, reinit, reasons, acc, step_ms, timings, cov)
 
 
 def false_reinits(reinit_steps, kidnap_steps, t, budget_s: float, good=None) -> int:

@@ -67,6 +67,7 @@ def splice(sequences, segments: list[tuple[int, int, int]]) -> ReplayStream:
         rate_dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.125
         if n == 0:
             cur_odom = so[0].copy()
+            t_cur = float(times[0])  # the first segment keeps the log's own clock (TUM files match its stamps)
         else:
             kidnaps.append(len(refs))
             t_cur += rate_dt
