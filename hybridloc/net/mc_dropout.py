@@ -13,6 +13,10 @@
   as a mean of squared deviations (never E[x²] − E[x]², which can go negative), clamped at 0. The
   same for q = [cos θ, sin θ]. Because the paper's loss fits exp(s) to ‖p − p̂‖² (both components
   together), both terms are "total over components" variances and add up.
+- :func:`mc_mixture_moments` does the same per mode of a mixture head (K > 1): mode k of sample t is
+  output slot k of that sample (the slots are fixed outputs of the heads, so a mode keeps its identity
+  across dropout samples and no matching is needed); its moments are :func:`mc_moments` of slot k, and
+  its weight is the mean over the T samples of its softmax weight.
 """
 
 from __future__ import annotations
@@ -22,9 +26,11 @@ import contextlib
 import torch
 from torch import nn
 
-from hybridloc.net.model import FusionLocNet, MaskedDropout, NetOutput
+from hybridloc.errors import InputError
+from hybridloc.net.model import FusionLocNet, MaskedDropout, MixtureOutput, NetOutput
 
-__all__ = ["mc_dropout_mode", "sample_cached", "sample_naive", "mc_moments", "draw_masks"]
+__all__ = ["mc_dropout_mode", "sample_cached", "sample_naive", "mc_moments", "mc_mixture_moments", "draw_masks",
+           "as_mixture"]
 
 
 @contextlib.contextmanager
@@ -48,21 +54,23 @@ def draw_masks(model: FusionLocNet, t: int, n: int, generator: torch.Generator |
 
 
 @torch.no_grad()
-def sample_cached(model: FusionLocNet, image, scan, masks: torch.Tensor) -> NetOutput:
-    """T MC-dropout samples with the encoders run once: outputs with leading dims (T, N)."""
+def sample_cached(model: FusionLocNet, image, scan, masks: torch.Tensor) -> NetOutput | MixtureOutput:
+    """T MC-dropout samples with the encoders run once: outputs with leading dims (T, N). masks (T, N, z_dim)."""
+    if masks.ndim != 3 or masks.shape[2] != model.z_dim:
+        raise InputError(f"sample_cached: masks expected (T, N, {model.z_dim}), got {tuple(masks.shape)}")
     with mc_dropout_mode(model):
         z = model.encode(image, scan)  # N, Z
         return model.heads(model.dropout(z.unsqueeze(0).expand(masks.shape[0], -1, -1), masks))
 
 
 @torch.no_grad()
-def sample_naive(model: FusionLocNet, image, scan, masks: torch.Tensor) -> NetOutput:
-    """Reference: T full forward passes, pass t with masks[t]. Same output layout as sample_cached."""
+def sample_naive(model: FusionLocNet, image, scan, masks: torch.Tensor) -> NetOutput | MixtureOutput:
+    """Reference: T full forward passes, pass t with masks[t] (T, N, z_dim). Same output layout as sample_cached."""
     outs = []
     with mc_dropout_mode(model):
         for t in range(masks.shape[0]):
             outs.append(model(image, scan, masks[t]))
-    return NetOutput(*(torch.stack([o[i] for o in outs]) for i in range(4)))
+    return type(outs[0])(*(torch.stack([o[i] for o in outs]) for i in range(len(outs[0]))))
 
 
 def mc_moments(p_t, s_p_t, q_t, s_q_t) -> dict:
@@ -82,4 +90,38 @@ def mc_moments(p_t, s_p_t, q_t, s_q_t) -> dict:
         out[f"u_{name}_epistemic"] = epi
         out[f"u_{name}_aleatoric"] = ale
         out[f"u_{name}"] = epi + ale
+    return out
+
+
+def as_mixture(out) -> MixtureOutput:
+    """A :class:`NetOutput` (leading dims L) as a one-mode :class:`MixtureOutput` (mode dim of size 1 after L,
+    logits 0); a MixtureOutput is returned as it is."""
+    if len(out) == 5:
+        return MixtureOutput(*out)
+    p, s_p, q, s_q = out
+    return MixtureOutput(p.unsqueeze(-2), s_p.unsqueeze(-1), q.unsqueeze(-2), s_q.unsqueeze(-1),
+                         torch.zeros_like(s_p).unsqueeze(-1))
+
+
+def mc_mixture_moments(p_t, s_p_t, q_t, s_q_t, logits_t) -> dict:
+    """Per-mode moments of T samples of a mixture head (dim 0 = sample, dim 2 = mode slot).
+
+    Args: p_t (T, N, K, 2), s_p_t (T, N, K), q_t (T, N, K, 2), s_q_t (T, N, K), logits_t (T, N, K).
+    Returns dict of float64 tensors: p_star, q_star (N, K, 2); u_p, u_p_epistemic, u_p_aleatoric, u_q,
+    u_q_epistemic, u_q_aleatoric (N, K), each :func:`mc_moments` of that mode's slot; weight (N, K) =
+    1/T Σ_t softmax(logits_t) (sums to 1 over K; NaN logits give NaN weights, passed through).
+    """
+    p_t, s_p_t, q_t, s_q_t, logits_t = (torch.as_tensor(a, dtype=torch.float64)
+                                        for a in (p_t, s_p_t, q_t, s_q_t, logits_t))
+    if p_t.ndim != 4 or p_t.shape[-1] != 2:
+        raise InputError(f"mc_mixture_moments: p_t expected (T, N, K, 2), got {tuple(p_t.shape)}")
+    t, n, k = p_t.shape[:3]
+    for name, a, shape in (("q_t", q_t, (t, n, k, 2)), ("s_p_t", s_p_t, (t, n, k)), ("s_q_t", s_q_t, (t, n, k)),
+                           ("logits_t", logits_t, (t, n, k))):
+        if tuple(a.shape) != shape:
+            raise InputError(f"mc_mixture_moments: {name} expected {shape}, got {tuple(a.shape)}")
+    flat = mc_moments(p_t.reshape(t, n * k, 2), s_p_t.reshape(t, n * k), q_t.reshape(t, n * k, 2),
+                      s_q_t.reshape(t, n * k))
+    out = {key: v.reshape(n, k, *v.shape[1:]) for key, v in flat.items()}
+    out["weight"] = torch.softmax(logits_t, dim=-1).mean(0)
     return out

@@ -9,6 +9,11 @@ Layout (DESIGN.md 4.1)::
         ─► z = flatten (N, M·D) ─► MC dropout ─► position head [x, y, s_p]
                                                └► orientation head [cos θ, sin θ, s_q]
 
+With ``modes`` K > 1 (a mixture-density head, docs/network_modes.md) the position and orientation
+heads give K such triples each, in fixed output slots (mode k is always output k), and a third
+branch of the same shape gives K mixture-weight logits: :class:`MixtureOutput`. K = 1 builds exactly
+the network above (same modules, same parameters, :class:`NetOutput`).
+
 The only dropout sits on z, after every encoder and after the attention, so
 ``heads(dropout(encode(x)))`` equals the full forward pass: the predictor runs :meth:`encode` once
 and the dropout + heads T times (exact, see tests/net/test_mc_dropout.py).
@@ -22,9 +27,10 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from hybridloc.errors import InputError
 from hybridloc.net.params import ModelParams
 
-__all__ = ["FusionLocNet", "MaskedDropout", "NetOutput"]
+__all__ = ["FusionLocNet", "MaskedDropout", "NetOutput", "MixtureOutput"]
 
 
 class MaskedDropout(nn.Module):
@@ -60,6 +66,22 @@ class NetOutput(tuple):
     s_p = property(lambda self: self[1])
     q = property(lambda self: self[2])
     s_q = property(lambda self: self[3])
+
+
+class MixtureOutput(tuple):
+    """(p (N,K,2), s_p (N,K), q (N,K,2), s_q (N,K), logits (N,K)) in normalized units, K = model.modes;
+    any leading dims (e.g. (T, N) for T MC-dropout samples) come before the mode dim."""
+
+    __slots__ = ()
+
+    def __new__(cls, p, s_p, q, s_q, logits):
+        return super().__new__(cls, (p, s_p, q, s_q, logits))
+
+    p = property(lambda self: self[0])
+    s_p = property(lambda self: self[1])
+    q = property(lambda self: self[2])
+    s_q = property(lambda self: self[3])
+    logits = property(lambda self: self[4])
 
 
 def _conv_bn(cin, cout, k, stride, dims=2, circular=False):
@@ -182,7 +204,8 @@ class ScanEncoder(nn.Module):
 
 
 class FusionLocNet(nn.Module):
-    """The network. ``forward(image, scan, mask=None) -> NetOutput`` (normalized units).
+    """The network. ``forward(image, scan, mask=None) -> NetOutput`` (K = 1) or ``MixtureOutput`` (K > 1)
+    (normalized units).
 
     Shapes: image (N, 3, h, w) float (see data.preprocess_images) or None in 'scan' mode;
     scan (N, 2, B) float (data.preprocess_scans) or None in 'image' mode.
@@ -201,8 +224,11 @@ class FusionLocNet(nn.Module):
         self.norm = nn.LayerNorm(d)
         self.z_dim = self.num_tokens * d
         self.dropout = MaskedDropout(mp.dropout_p)
-        self.pos_head = self._mlp(self.z_dim, mp.head_hidden, 3)
-        self.ori_head = self._mlp(self.z_dim, mp.head_hidden, 3)
+        self.modes = int(mp.modes)
+        self.pos_head = self._mlp(self.z_dim, mp.head_hidden, 3 * self.modes)
+        self.ori_head = self._mlp(self.z_dim, mp.head_hidden, 3 * self.modes)
+        if self.modes > 1:  # registered only for K > 1: a K = 1 state dict keeps its keys
+            self.weight_head = self._mlp(self.z_dim, mp.head_hidden, self.modes)
 
     @staticmethod
     def _mlp(cin, hidden, cout):
@@ -224,12 +250,33 @@ class FusionLocNet(nn.Module):
         a, _ = self.attn(t, t, t, need_weights=False)
         return self.norm(t + a).flatten(1)
 
-    def heads(self, z: torch.Tensor) -> NetOutput:
-        """Regression branches on (dropped-out) z (..., z_dim) → NetOutput with leading dims kept."""
+    def heads(self, z: torch.Tensor) -> NetOutput | MixtureOutput:
+        """Regression branches on (dropped-out) z (..., z_dim) → NetOutput (K = 1) or MixtureOutput (K > 1)
+        with the leading dims kept."""
+        if z.shape[-1] != self.z_dim:
+            raise InputError(f"heads: z expected (..., {self.z_dim}), got {tuple(z.shape)}")
         lo, hi = self.params.log_var_min, self.params.log_var_max
         hp = self.pos_head(z)
         hq = self.ori_head(z)
+        if self.modes > 1:
+            k = self.modes
+            hp = hp.unflatten(-1, (k, 3))
+            hq = hq.unflatten(-1, (k, 3))
+            return MixtureOutput(hp[..., :2], hp[..., 2].clamp(lo, hi), hq[..., :2], hq[..., 2].clamp(lo, hi),
+                                 self.weight_head(z))
         return NetOutput(hp[..., :2], hp[..., 2].clamp(lo, hi), hq[..., :2], hq[..., 2].clamp(lo, hi))
 
-    def forward(self, image, scan, mask: torch.Tensor | None = None) -> NetOutput:
+    @torch.no_grad()
+    def set_mode_means(self, centres: torch.Tensor) -> None:
+        """Start mode k's position at ``centres[k]`` (K, 2) (normalized units): the output bias of the
+        position branch (the collapse guard's spread-out start, docs/network_modes.md). K > 1 only."""
+        if self.modes == 1:
+            raise InputError("set_mode_means: the network has one mode")
+        c = torch.as_tensor(centres, dtype=torch.float32)
+        if tuple(c.shape) != (self.modes, 2):
+            raise InputError(f"set_mode_means: centres expected ({self.modes}, 2), got {tuple(c.shape)}")
+        bias = self.pos_head[-1].bias.view(self.modes, 3)
+        bias[:, :2] = c
+
+    def forward(self, image, scan, mask: torch.Tensor | None = None) -> NetOutput | MixtureOutput:
         return self.heads(self.dropout(self.encode(image, scan), mask))

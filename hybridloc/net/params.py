@@ -17,6 +17,7 @@ from hybridloc.errors import ConfigError
 __all__ = ["ModelParams", "TrainParams", "NetParams", "load_net_params", "params_hash"]
 
 MODES = ("fusion", "scan", "image")
+MAX_MODES = 16  # mixture modes of the pose head (model.modes)
 
 
 @dataclass
@@ -38,6 +39,9 @@ class ModelParams:
         dropout_p: MC-dropout probability on the attention output (the only dropout).
         head_hidden: hidden widths of each regression branch (MLP).
         log_var_min, log_var_max: clamp range of s = log sigma^2 in normalized units.
+        modes: K, the number of mixture modes of the pose head (docs/network_modes.md). K = 1 is the
+            seed paper's single-pose network, parameter for parameter; K > 1 adds a mixture-weight
+            branch and K (x, y, s_p) / (cos θ, sin θ, s_q) outputs per branch, in fixed output slots.
     """
 
     mode: str = "fusion"
@@ -54,6 +58,7 @@ class ModelParams:
     head_hidden: tuple = (128,)
     log_var_min: float = -10.0
     log_var_max: float = 6.0
+    modes: int = 1
 
     def __post_init__(self):
         if self.mode not in MODES:
@@ -67,6 +72,8 @@ class ModelParams:
                               f"({self.attention_heads})")
         if isinstance(self.scan_pool, bool) or not isinstance(self.scan_pool, int) or self.scan_pool < 1:
             raise ConfigError(f"model.scan_pool must be an integer >= 1, got {self.scan_pool!r}")
+        if isinstance(self.modes, bool) or not isinstance(self.modes, int) or not 1 <= self.modes <= MAX_MODES:
+            raise ConfigError(f"model.modes must be an integer in [1, {MAX_MODES}], got {self.modes!r}")
         if self.scan_kernel % 2 != 1:
             raise ConfigError(f"model.scan_kernel must be odd, got {self.scan_kernel}")
         if not self.log_var_min < self.log_var_max:
@@ -102,7 +109,11 @@ class TrainParams:
             off (a warning says so).
         map_clearance_m: the rendered poses keep at least this distance from obstacles (m).
         map_max_people: up to this many person-sized occluders in each rendered scan.
-        select_by: which epoch becomes best.pt: 'val_loss' (the paper's loss on validation, dropout off) or
+        mode_entropy_weight: λ of the collapse guard of a mixture head (K > 1; ignored for K = 1): the loss
+            is the mixture NLL − λ·H(π̄), H(π̄) the entropy (nats) of the batch-mean mixture weights, so every
+            mode keeps a share of the frames (docs/network_modes.md). 0 = off.
+        select_by: which epoch becomes best.pt: 'val_loss' (the paper's loss on validation, dropout off; the
+            mixture NLL for K > 1) or
             'val_aurc' (area under the validation risk–coverage curve of position error ranked by the
             aleatoric σ_p², in m: rewards accuracy and a useful ranking, what the gate needs).
         num_threads: torch threads per process.
@@ -125,6 +136,7 @@ class TrainParams:
     map_clearance_m: float = 0.2
     map_max_people: int = 3
     select_by: str = "val_loss"
+    mode_entropy_weight: float = 0.05
     num_threads: int = 2
     time_budget_min: float = 0.0
 
@@ -143,6 +155,8 @@ class TrainParams:
             raise ConfigError(f"train.map_share must be in [0, 4], got {self.map_share}")
         if self.map_clearance_m < 0 or self.map_max_people < 0:
             raise ConfigError("train.map_clearance_m and train.map_max_people must be >= 0")
+        if not 0 <= self.mode_entropy_weight <= 10:
+            raise ConfigError(f"train.mode_entropy_weight must be in [0, 10], got {self.mode_entropy_weight}")
         if self.frame_stride < 1:
             raise ConfigError("train.frame_stride must be >= 1")
 
@@ -167,7 +181,7 @@ ARCH_VERSION = 2  # bump when the network code changes shape for the same ModelP
 
 # fields added after ARCH_VERSION 2 with the default that keeps the old network: left out of the hash
 # at that default, so earlier checkpoints still load
-_LATER_FIELDS = {"scan_pool": 1}
+_LATER_FIELDS = {"scan_pool": 1, "modes": 1}
 
 
 def params_hash(model: ModelParams) -> str:
