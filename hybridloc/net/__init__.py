@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["Predictor", "Prediction", "Gate"]
+__all__ = ["Predictor", "Prediction", "ModePrediction", "Gate"]
 
-_WHERE = {"Predictor": "hybridloc.net.predictor", "Prediction": "hybridloc.net.predictor",
+_WHERE = {"Predictor": "hybridloc.net.predictor", "Prediction": "hybridloc.net.prediction",
+          "ModePrediction": "hybridloc.net.prediction",
           "Gate": "hybridloc.net.gate"}
 
 

@@ -20,7 +20,7 @@ from hybridloc.errors import CheckpointError, ConfigError
 from hybridloc.io_utils import atomic_path
 from hybridloc.net.params import NetParams, params_hash
 
-__all__ = ["FORMAT", "save_checkpoint", "load_checkpoint", "read_run_config"]
+__all__ = ["FORMAT", "save_checkpoint", "load_checkpoint", "read_run_config", "checkpoint_modes"]
 
 FORMAT = "hybridloc-net-v1"
 
@@ -49,12 +49,25 @@ def load_checkpoint(path, expect: NetParams | None = None) -> dict:
         if k not in ckpt:
             raise CheckpointError(f"{path}: checkpoint lacks '{k}'")
     if expect is not None and ckpt["model_hash"] != params_hash(expect.model):
+        k_ckpt, k_cfg = checkpoint_modes(ckpt), int(expect.model.modes)
+        if k_ckpt != k_cfg:
+            raise CheckpointError(
+                f"{path}: checkpoint has K = {k_ckpt} mixture mode{'s' if k_ckpt != 1 else ''} (model.modes), the "
+                f"configuration asks for K = {k_cfg}; load it with model.modes: {k_ckpt} or train a K = {k_cfg} run")
         raise CheckpointError(
             f"{path}: checkpoint was trained with another model configuration "
             f"(hash {ckpt['model_hash']}, config gives {params_hash(expect.model)}; "
             f"checkpoint mode/encoder: {ckpt['net_params']['model'].get('mode')}/"
             f"{ckpt['net_params']['model'].get('image_encoder')})")
     return ckpt
+
+
+def checkpoint_modes(ckpt: dict) -> int:
+    """K (model.modes) a checkpoint was trained with (1 for checkpoints older than the field)."""
+    try:
+        return int(ckpt["net_params"]["model"].get("modes", 1))
+    except (KeyError, TypeError, AttributeError, ValueError):
+        return 1
 
 
 def read_run_config(run_dir) -> NetParams:

@@ -13,18 +13,26 @@ Units of a :class:`Prediction`:
   that the heading is barely known and u_q underestimates var(θ) (a uniform heading has
   var(θ) = π²/3 ≈ 3.29 but E‖δq‖² = 2).
 
+A mixture network (``model.modes`` K > 1, docs/network_modes.md) gives these per mode
+(:class:`~hybridloc.net.prediction.ModePrediction` in ``Prediction.modes``, each mode's moments over the
+T samples of its own output slot, weight = mean of its softmax weight over the T samples); the
+top-level fields of a :class:`Prediction` are those of the top-weight mode.
+
 The gate (:class:`hybridloc.net.gate.Gate`, RUN/gate.json) is separate: the predictor only predicts.
 
 Bad input raises InputError: an image that is not (H, W, 3) uint8 with the camera's H × W, a missing
 image for a fusion/image model, a scan with the wrong beam count or a non-numeric dtype, a scan with no
 valid beam for a scan-only model. NaN / ±inf / out-of-interval ranges are "no return" (documented
 conversion, they feed the validity channel). An image given to a scan-only model is ignored.
+Weights that give a non-finite pose raise InputError (K = 1; for K > 1 when no mode of a frame has a
+finite pose). A K > 1 frame with some non-finite modes or NaN weights is passed through as it is (the
+top mode is chosen among the finite ones, :func:`~hybridloc.net.prediction.select_top`): the hybrid
+flags it.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -32,28 +40,17 @@ import torch
 
 from hybridloc.errors import CheckpointError, HybridlocError, InputError
 from hybridloc.geometry import wrap_angle
-from hybridloc.net.checkpoint import load_checkpoint, read_run_config
+from hybridloc.net.checkpoint import checkpoint_modes, load_checkpoint, read_run_config
 from hybridloc.net.data import PoseNormalizer, image_tensor, resize_images, scan_tensor
-from hybridloc.net.mc_dropout import draw_masks, mc_moments, sample_cached
+from hybridloc.net.mc_dropout import draw_masks, mc_mixture_moments, mc_moments, sample_cached
 from hybridloc.net.model import FusionLocNet
 from hybridloc.net.params import NetParams
+from hybridloc.net.prediction import UNCERTAINTY_FIELDS, ModePrediction, Prediction, select_top
 from hybridloc.sensors import CameraSpec, LidarSpec, valid_returns
 
-__all__ = ["Prediction", "Predictor"]
+__all__ = ["Prediction", "ModePrediction", "Predictor"]
 
-
-@dataclass
-class Prediction:
-    """One network output (see the module docstring for units)."""
-
-    pose: np.ndarray
-    u_p: float
-    u_q: float
-    u_p_epistemic: float
-    u_p_aleatoric: float
-    u_q_epistemic: float
-    u_q_aleatoric: float
-    heading_var_rad2: float
+_U_KEYS = ("u_p", "u_q", "u_p_epistemic", "u_p_aleatoric", "u_q_epistemic", "u_q_aleatoric")
 
 
 class Predictor:
@@ -84,6 +81,11 @@ class Predictor:
     def mode(self) -> str:
         return self.params.model.mode
 
+    @property
+    def modes(self) -> int:
+        """K, the number of mixture modes of the network."""
+        return int(self.params.model.modes)
+
     @classmethod
     def load(cls, run_dir, mc_samples: int = 32, seed: int = 0, checkpoint: str = "best") -> Predictor:
         """Load RUN/config.yaml + RUN/<checkpoint>.pt (falls back to last.pt when best.pt is missing).
@@ -106,6 +108,9 @@ class Predictor:
 
         if params is None:
             params = load_params(NetParams, ckpt["net_params"], where)
+        if checkpoint_modes(ckpt) != params.model.modes:
+            raise CheckpointError(f"{where}: checkpoint has K = {checkpoint_modes(ckpt)} mixture modes (model.modes), "
+                                  f"the configuration asks for K = {params.model.modes}")
         model = FusionLocNet(params.model)
         try:
             model.load_state_dict(ckpt["state_dict"], strict=True)
@@ -171,14 +176,18 @@ class Predictor:
         a = self.predict_arrays(images, ranges, batch_size, progress)
         out = []
         for i in range(a["pose"].shape[0]):
-            out.append(Prediction(a["pose"][i].copy(), *(float(a[k][i]) for k in (
-                "u_p", "u_q", "u_p_epistemic", "u_p_aleatoric", "u_q_epistemic", "u_q_aleatoric",
-                "heading_var_rad2"))))
+            modes = tuple(ModePrediction(a["mode_pose"][i, k].copy(), *(float(a[f"mode_{f}"][i, k])
+                                                                         for f in UNCERTAINTY_FIELDS),
+                                         weight=float(a["mode_weight"][i, k])) for k in range(self.modes))
+            out.append(Prediction(a["pose"][i].copy(), *(float(a[k][i]) for k in UNCERTAINTY_FIELDS), modes=modes,
+                                  top_mode=int(a["top_mode"][i])))
         return out
 
     def predict_arrays(self, images, ranges, batch_size: int = 64, progress: bool = False,
                        resized: bool = False) -> dict:
-        """Like predict_batch but returns arrays: pose (N, 3), u_p … heading_var_rad2 (N,).
+        """Like predict_batch but returns arrays: pose (N, 3), u_p … heading_var_rad2 (N,) of the top mode, and
+        every mode: mode_pose (N, K, 3), mode_u_p … mode_heading_var_rad2 (N, K), mode_weight (N, K),
+        top_mode (N,) int (the slot the top fields copy).
 
         ``resized=True`` accepts images already resized to the model input (as data.load_split gives).
         """
@@ -192,10 +201,10 @@ class Predictor:
                                  f"uint8, got {imgs.shape} {imgs.dtype}")
         else:
             imgs = self._check_images(images, n)
-        keys = ("u_p", "u_q", "u_p_epistemic", "u_p_aleatoric", "u_q_epistemic", "u_q_aleatoric")
-        res = {k: np.empty(n) for k in keys}
-        pose = np.empty((n, 3))
-        s2 = self.normalizer.scale ** 2
+        k = self.modes
+        res = {f"mode_{f}": np.empty((n, k)) for f in _U_KEYS}
+        res["mode_pose"] = np.empty((n, k, 3))
+        res["mode_weight"] = np.ones((n, k))
         it = range(0, n, batch_size)
         if progress:
             from tqdm import tqdm
@@ -211,19 +220,33 @@ class Predictor:
                 img_t = image_tensor(torch.from_numpy(np.ascontiguousarray(chunk)))
             scan_t = scan_tensor(torch.from_numpy(r[i0:i1]), self.lidar.range_min_m, self.lidar.range_max_m)
             masks = draw_masks(self.model, self.mc_samples, i1 - i0, self.generator)
-            o = sample_cached(self.model, img_t, scan_t, masks)
-            m = mc_moments(*o)
-            pose[i0:i1, :2] = self.normalizer.denormalize(m["p_star"].numpy())
-            q = m["q_star"].numpy()
-            pose[i0:i1, 2] = wrap_angle(np.arctan2(q[:, 1], q[:, 0]))
-            for k in keys:
-                v = m[k].numpy()
-                res[k][i0:i1] = v * s2 if k.startswith("u_p") else v
-        if not np.all(np.isfinite(pose)):
+            self._store_moments(sample_cached(self.model, img_t, scan_t, masks), res, slice(i0, i1))
+        res["mode_heading_var_rad2"] = res["mode_u_q"].copy()
+        finite = np.all(np.isfinite(res["mode_pose"]), axis=2)
+        if not np.all(finite.any(axis=1) if k > 1 else finite):
             raise InputError("network produced a non-finite pose (corrupt weights or input)")
-        res["pose"] = pose
-        res["heading_var_rad2"] = res["u_q"].copy()
+        top = np.zeros(n, dtype=np.int64) if k == 1 else select_top(res["mode_pose"], res["mode_weight"])
+        res["top_mode"] = top
+        rows = np.arange(n)
+        res["pose"] = res["mode_pose"][rows, top]
+        for f in UNCERTAINTY_FIELDS:
+            res[f] = res[f"mode_{f}"][rows, top]
         return res
+
+    def _store_moments(self, o, res: dict, sl: slice) -> None:
+        """Moments of one batch's T samples (NetOutput or MixtureOutput) into the mode arrays of ``res``."""
+        s2 = self.normalizer.scale ** 2
+        if len(o) == 4:  # K = 1: the paper's moments, one mode of weight 1
+            m = {key: v.unsqueeze(1) for key, v in mc_moments(*o).items()}
+        else:
+            m = mc_mixture_moments(*o)
+            res["mode_weight"][sl] = m["weight"].numpy()
+        res["mode_pose"][sl, :, :2] = self.normalizer.denormalize(m["p_star"].numpy())
+        q = m["q_star"].numpy()
+        res["mode_pose"][sl, :, 2] = wrap_angle(np.arctan2(q[..., 1], q[..., 0]))
+        for key in _U_KEYS:
+            v = m[key].numpy()
+            res[f"mode_{key}"][sl] = v * s2 if key.startswith("u_p") else v
 
     def __repr__(self):
         return (f"Predictor(mode={self.mode!r}, T={self.mc_samples}, beams={self.lidar.num_beams}, "
