@@ -16,8 +16,12 @@ For K = 1, π = 1 and L_mix is the paper's L term for term; :func:`mixture_nll` 
 :func:`heteroscedastic_loss` itself, so K = 1 training is the paper's, bit for bit. Warm-up for
 K > 1 is winner-takes-all: each frame trains only its closest mode (½‖p − p̂_k‖² + ½‖q − q̂_k‖², the
 K = 1 warm-up term) and the weights learn which mode that was (cross-entropy); K = 1 gives L_warm.
-The collapse guard (:func:`usage_entropy`) is the entropy of the batch-mean weights, subtracted with
-weight λ = ``train.mode_entropy_weight`` by :func:`pose_loss`.
+
+Collapse guards (:func:`pose_loss`, docs/network_modes.md): after warm-up, β = ``train.mode_wta_weight``
+× −ℓ_k* of each frame's closest mode k* (:func:`winner_takes_all_loss` with the log-variances) is added,
+so every mode keeps learning its own frames with the paper's loss however small its responsibility;
+optionally λ = ``train.mode_entropy_weight`` × :func:`usage_entropy` (entropy of the batch-mean weights)
+is subtracted.
 """
 
 from __future__ import annotations
@@ -86,13 +90,20 @@ def mixture_nll_per_frame(p_hat, s_p, q_hat, s_q, logits, p, q) -> torch.Tensor:
     return -torch.logsumexp(F.log_softmax(logits, dim=-1) + ll, dim=-1)
 
 
-def winner_takes_all_loss(p_hat, q_hat, logits, p, q) -> torch.Tensor:
-    """Warm-up loss of a mixture (scalar): mean over frames of ½‖p − p̂_k*‖² + ½‖q − q̂_k*‖² for the closest
-    mode k*, plus the cross-entropy of the weights (logits (N, K)) to k*. p_hat, q_hat (N, K, 2); p, q (N, 2)."""
-    _check_mixture("winner_takes_all_loss", p_hat, None, q_hat, None, logits, p, q)
+def winner_takes_all_loss(p_hat, q_hat, logits, p, q, cross_entropy: bool = True, s_p=None,
+                          s_q=None) -> torch.Tensor:
+    """Winner-takes-all loss of a mixture (scalar). Each frame picks its closest mode k* (smallest
+    ½‖p − p̂_k‖² + ½‖q − q̂_k‖²) and trains only that mode: on that squared distance (warm-up), or, given the
+    log-variances s_p, s_q (N, K), on the paper's per-mode loss −ℓ_k* (:func:`mode_log_likelihoods`). Plus
+    (``cross_entropy``) the cross-entropy of the weights (logits (N, K)) to k*.
+    p_hat, q_hat (N, K, 2); p, q (N, 2)."""
+    _check_mixture("winner_takes_all_loss", p_hat, s_p, q_hat, s_q, logits, p, q)
     e = 0.5 * ((p[:, None] - p_hat) ** 2).sum(-1) + 0.5 * ((q[:, None] - q_hat) ** 2).sum(-1)  # N, K
     best = e.detach().argmin(-1)
-    return e.gather(1, best[:, None]).mean() + F.cross_entropy(logits, best)
+    if s_p is not None and s_q is not None:
+        e = -mode_log_likelihoods(p_hat, s_p, q_hat, s_q, p, q)
+    loss = e.gather(1, best[:, None]).mean()
+    return loss + F.cross_entropy(logits, best) if cross_entropy else loss
 
 
 def mixture_nll(p_hat, s_p, q_hat, s_q, logits, p, q, use_variance: bool = True) -> torch.Tensor:
@@ -116,13 +127,18 @@ def usage_entropy(logits) -> torch.Tensor:
     return -(pbar * torch.log(pbar.clamp_min(1e-12))).sum()
 
 
-def pose_loss(out, p, q, use_variance: bool = True, entropy_weight: float = 0.0) -> torch.Tensor:
+def pose_loss(out, p, q, use_variance: bool = True, entropy_weight: float = 0.0,
+              wta_weight: float = 0.0) -> torch.Tensor:
     """Training loss of a model output: the paper's loss for a :class:`~hybridloc.net.model.NetOutput`
-    (K = 1), the mixture NLL − ``entropy_weight`` · :func:`usage_entropy` for a ``MixtureOutput``.
-    p (N, 2) normalized positions, q (N, 2) [cos θ, sin θ]."""
+    (K = 1); for a ``MixtureOutput`` the mixture NLL − ``entropy_weight`` · :func:`usage_entropy`, plus after
+    warm-up ``wta_weight`` × the closest mode's paper loss −ℓ_k* (:func:`winner_takes_all_loss`, no
+    cross-entropy). p (N, 2) normalized positions, q (N, 2) [cos θ, sin θ]."""
     if len(out) == 4:
         return heteroscedastic_loss(out[0], out[1], out[2], out[3], p, q, use_variance=use_variance)
     loss = mixture_nll(*out, p, q, use_variance=use_variance)
     if entropy_weight > 0:
         loss = loss - entropy_weight * usage_entropy(out[4])
+    if use_variance and wta_weight > 0:
+        loss = loss + wta_weight * winner_takes_all_loss(out[0], out[2], out[4], p, q, cross_entropy=False,
+                                                         s_p=out[1], s_q=out[3])
     return loss

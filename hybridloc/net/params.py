@@ -109,9 +109,13 @@ class TrainParams:
             off (a warning says so).
         map_clearance_m: the rendered poses keep at least this distance from obstacles (m).
         map_max_people: up to this many person-sized occluders in each rendered scan.
-        mode_entropy_weight: λ of the collapse guard of a mixture head (K > 1; ignored for K = 1): the loss
-            is the mixture NLL − λ·H(π̄), H(π̄) the entropy (nats) of the batch-mean mixture weights, so every
-            mode keeps a share of the frames (docs/network_modes.md). 0 = off.
+        mode_wta_weight: β of the collapse guard of a mixture head (K > 1, after warm-up; ignored for K = 1):
+            β × the paper's per-mode loss −ℓ_k* of each frame's closest mode k* is added to the mixture NLL,
+            so every mode keeps training on the frames nearest to it and none drifts off them to sit
+            between two places (docs/network_modes.md). 0 = off.
+        mode_entropy_weight: λ of an optional second guard (K > 1): λ × the entropy (nats) of the batch-mean
+            mixture weights is subtracted from the loss, so every mode keeps a share of the frames. 0 = off
+            (the default: on the toy bimodal test it changed nothing once the first guard was on).
         select_by: which epoch becomes best.pt: 'val_loss' (the paper's loss on validation, dropout off; the
             mixture NLL for K > 1) or
             'val_aurc' (area under the validation risk–coverage curve of position error ranked by the
@@ -136,7 +140,8 @@ class TrainParams:
     map_clearance_m: float = 0.2
     map_max_people: int = 3
     select_by: str = "val_loss"
-    mode_entropy_weight: float = 0.05
+    mode_wta_weight: float = 1.0
+    mode_entropy_weight: float = 0.0
     num_threads: int = 2
     time_budget_min: float = 0.0
 
@@ -155,8 +160,9 @@ class TrainParams:
             raise ConfigError(f"train.map_share must be in [0, 4], got {self.map_share}")
         if self.map_clearance_m < 0 or self.map_max_people < 0:
             raise ConfigError("train.map_clearance_m and train.map_max_people must be >= 0")
-        if not 0 <= self.mode_entropy_weight <= 10:
-            raise ConfigError(f"train.mode_entropy_weight must be in [0, 10], got {self.mode_entropy_weight}")
+        for name in ("mode_wta_weight", "mode_entropy_weight"):
+            if not 0 <= getattr(self, name) <= 10:
+                raise ConfigError(f"train.{name} must be in [0, 10], got {getattr(self, name)}")
         if self.frame_stride < 1:
             raise ConfigError("train.frame_stride must be >= 1")
 

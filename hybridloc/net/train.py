@@ -4,7 +4,12 @@
 which a notebook or a test can call on in-memory :class:`FrameArrays`.
 
 - Pose normalization is fitted on the training split and stored in each checkpoint.
-- Epochs < ``warmup_epochs`` use the loss without variance terms; later epochs the paper's loss.
+- Epochs < ``warmup_epochs`` use the loss without variance terms; later epochs the paper's loss. A
+  mixture head (``model.modes`` K > 1) trains on the mixture NLL (winner-takes-all in warm-up) plus
+  ``train.mode_wta_weight`` × the closest mode's paper loss, with its mode means started at the K-means
+  centres of the training positions (:func:`init_mode_means`; :mod:`hybridloc.net.losses`).
+- RUN/train_log.csv: the columns of :mod:`hybridloc.net.validation` (for K > 1 also best-of-K error,
+  weight entropies and the spread of the mode means: the collapse measures).
 - Every epoch: RUN/last.pt (with optimizer and RNG state) and RUN/train_log.csv; RUN/best.pt when the
   validation criterion improves (``select_by``: the paper's loss with dropout off, or the area under
   the risk–coverage curve of position error ranked by σ_p²); warm-up epochs only count when every
@@ -36,7 +41,6 @@ from hybridloc.net.data import (
     FrameArrays,
     PoseNormalizer,
     augment_batch,
-    image_tensor,
     load_split,
     map_scan_batch,
     pose_targets,
@@ -45,15 +49,16 @@ from hybridloc.net.data import (
     scan_tensor,
 )
 from hybridloc.net.gate import fit_gate_file
-from hybridloc.net.losses import heteroscedastic_loss
+from hybridloc.net.losses import pose_loss
+from hybridloc.net.mixture import kmeans_centres
 from hybridloc.net.model import FusionLocNet
 from hybridloc.net.params import NetParams, params_hash
+from hybridloc.net.validation import VALIDATION_FIELDS, batch_tensors, evaluate_loss
 
-__all__ = ["train", "train_arrays", "build_model"]
+__all__ = ["train", "train_arrays", "build_model", "evaluate_loss", "init_mode_means"]
 
 log = logging.getLogger(__name__)
-_LOG_FIELDS = ["epoch", "train_loss", "val_loss", "val_pos_err_m", "val_ori_err_deg", "val_aurc_m", "lr",
-               "use_variance", "seconds"]
+_LOG_FIELDS = ["epoch", "train_loss", *VALIDATION_FIELDS, "lr", "use_variance", "seconds"]
 
 
 def build_model(params: NetParams, seed: int) -> FusionLocNet:
@@ -61,6 +66,16 @@ def build_model(params: NetParams, seed: int) -> FusionLocNet:
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(int(seed))
         return FusionLocNet(params.model)
+
+
+def init_mode_means(model: FusionLocNet, poses, norm: PoseNormalizer) -> np.ndarray:
+    """Collapse guard of a mixture head: start mode k's position at centre k of the K-means of the training
+    positions poses (N, 3) (m), normalized with ``norm``; returns the centres (K, 2) in m. K = 1: nothing."""
+    if model.modes == 1:
+        return np.asarray(poses, dtype=np.float64)[:0, :2]
+    c = kmeans_centres(norm.normalize(np.asarray(poses)[:, :2]), model.modes)
+    model.set_mode_means(torch.from_numpy(c).float())
+    return norm.denormalize(c)
 
 
 def _dist():
@@ -72,40 +87,6 @@ def _dist():
     if not dist.is_initialized():
         dist.init_process_group("gloo")
     return dist.get_world_size(), dist.get_rank()
-
-
-def _batch(arr: FrameArrays, idx, norm, mode):
-    img = image_tensor(torch.from_numpy(arr.images[idx])) if mode != "scan" else None
-    rng = torch.from_numpy(np.asarray(arr.ranges[idx], dtype=np.float32))
-    p, q = pose_targets(arr.poses[idx], norm)
-    return img, rng, p, q
-
-
-@torch.no_grad()
-def evaluate_loss(model: FusionLocNet, arr: FrameArrays, norm: PoseNormalizer, batch_size: int = 128) -> dict:
-    """Validation: paper loss, mean position error (m), mean orientation error (deg); eval mode, no dropout."""
-    was = model.training
-    model.eval()
-    tot, n, pe, oe = 0.0, 0, 0.0, 0.0
-    errs, sps = [], []
-    lid = arr.lidar
-    for i0 in range(0, len(arr), batch_size):
-        idx = np.arange(i0, min(len(arr), i0 + batch_size))
-        img, rng, p, q = _batch(arr, idx, norm, model.mode)
-        o = model(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m))
-        tot += float(heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q)) * len(idx)
-        n += len(idx)
-        e = (o.p - p).norm(dim=1) * norm.scale
-        pe += float(e.sum())
-        errs.append(e.numpy())
-        sps.append(o.s_p.numpy())
-        dth = torch.atan2(o.q[:, 1], o.q[:, 0]) - torch.atan2(q[:, 1], q[:, 0])
-        oe += float(torch.rad2deg(torch.atan2(torch.sin(dth), torch.cos(dth)).abs()).sum())
-    model.train(was)
-    from hybridloc.stats import aurc
-
-    a = aurc(np.concatenate(sps), np.concatenate(errs))["aurc"]
-    return {"val_loss": tot / n, "val_pos_err_m": pe / n, "val_ori_err_deg": oe / n, "val_aurc_m": a}
 
 
 def _write_log(out: Path, history: list[dict]) -> None:
@@ -165,12 +146,16 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
         log.warning("no validation frames; validating on the training split")
     norm = PoseNormalizer.fit(train_arr.poses)
     model = build_model(params, seed)
+    init_mode_means(model, train_arr.poses, norm)  # K > 1 only (no draw from any generator)
     opt = torch.optim.AdamW(model.parameters(), lr=tp.lr, weight_decay=tp.weight_decay)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=tp.lr * 0.05)
     gen = torch.Generator().manual_seed(int(seed) * 1000003 + 17)
     start_epoch, best, best_epoch, history = 0, math.inf, -1, []
     if resume and (out / "last.pt").is_file():
         prev = read_run_config(out)
+        if prev.model.modes != mp.modes:
+            raise CheckpointError(f"{out}: --resume with K = {mp.modes} mixture modes, the run's config.yaml has "
+                                  f"K = {prev.model.modes}")
         if params_hash(prev.model) != params_hash(mp):
             raise CheckpointError(f"{out}: --resume with another model configuration than the run's config.yaml")
         ck = load_checkpoint(out / "last.pt", expect=params)
@@ -220,7 +205,7 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
         for b in it:
             idx = np.sort(perm[b * tp.batch_size:(b + 1) * tp.batch_size]) if len(perm) >= tp.batch_size \
                 else np.sort(perm)
-            img, rng, p, q = _batch(train_arr, idx, norm, mp.mode)
+            img, rng, p, q = batch_tensors(train_arr, idx, norm, mp.mode)
             if n_map > 0:
                 m_img, m_rng, m_p, m_q = _map_samples(grid, n_map, train_arr, norm, tp, mp.mode, img, gen)
                 img = None if img is None else torch.cat([img, m_img])
@@ -230,7 +215,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             img, rng = augment_batch(img, rng, tp, gen)
             mask = model.dropout.sample_mask((rng.shape[0], model.z_dim), gen)  # dropout from our generator
             o = ddp(img, scan_tensor(rng, lid.range_min_m, lid.range_max_m), mask)
-            loss = heteroscedastic_loss(o.p, o.s_p, o.q, o.s_q, p, q, use_variance=use_var)
+            loss = pose_loss(o, p, q, use_variance=use_var, entropy_weight=tp.mode_entropy_weight,
+                             wta_weight=tp.mode_wta_weight)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
@@ -262,8 +248,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             if progress:
                 print(f"epoch {epoch + 1}/{tp.epochs}: train_loss {row['train_loss']:.4f} val_loss "
                       f"{v['val_loss']:.4f} val_pos {v['val_pos_err_m']:.3f} m val_ori "
-                      f"{v['val_ori_err_deg']:.2f} deg val_aurc {v['val_aurc_m']:.3f} m ({row['seconds']:.0f} s)",
-                      flush=True)
+                      f"{v['val_ori_err_deg']:.2f} deg val_aurc {v['val_aurc_m']:.3f} m{_mixture_note(v, mp.modes)} "
+                      f"({row['seconds']:.0f} s)", flush=True)
         if tp.time_budget_min > 0 and time.monotonic() - t_start > tp.time_budget_min * 60:
             log.warning("time budget of %.1f min reached after epoch %d", tp.time_budget_min, epoch)
             break
@@ -279,6 +265,13 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
         dist.barrier()
     return {"epochs_run": epoch + 1, "best_epoch": best_epoch, "best_val_loss": best,
             "seconds": time.monotonic() - t_start, "history": history}
+
+
+def _mixture_note(v: dict, k: int) -> str:
+    if k == 1:
+        return ""
+    return (f" best-of-{k} {v['val_best_of_k_err_m']:.3f} m H(w) {v['val_weight_entropy']:.2f} "
+            f"H(w_bar) {v['val_usage_entropy']:.2f} spread {v['val_mode_spread_m']:.2f} m")
 
 
 def fit_gate_on(run_dir, val_arr: FrameArrays, mc_samples: int = 32, seed: int = 0) -> Path:

@@ -116,3 +116,19 @@ def test_mixture_shapes_are_checked(which, shape, match):
         mixture_nll(*args)
     with pytest.raises(InputError, match="usage_entropy"):
         usage_entropy(torch.zeros(0, 2))
+
+
+def test_wta_guard_adds_the_closest_modes_paper_loss():
+    """pose_loss(wta_weight=β) = mixture NLL + β·(−ℓ_k*), k* the closest mode (here mode 0: −ℓ_0 = 0.5), after
+    warm-up only; the closest mode trains with the paper's loss whatever its weight."""
+    p_hat, s_p, q_hat, s_q, logits, p, q = _k2_literal()
+    out = MixtureOutput(p_hat, s_p, q_hat, s_q, logits)
+    nll = float(mixture_nll(*out, p, q))
+    assert float(pose_loss(out, p, q, wta_weight=2.0)) == pytest.approx(nll + 2.0 * 0.5, rel=1e-12)
+    warm = float(mixture_nll(*out, p, q, use_variance=False))
+    assert float(pose_loss(out, p, q, use_variance=False, wta_weight=2.0)) == pytest.approx(warm, rel=1e-12)
+    s = s_q.clone().requires_grad_(True)
+    lg = torch.tensor([[0.0, 30.0]], dtype=torch.float64)  # mode 0 has weight ~1e-13: no NLL gradient
+    winner_takes_all_loss(p_hat, q_hat, lg, p, q, cross_entropy=False, s_p=s_p, s_q=s).backward()
+    # d/ds_q,0 [½ e^{-s}·0 + ½ s] = ½; the other mode gets nothing
+    assert float(s.grad[0, 0]) == pytest.approx(0.5) and float(s.grad[0, 1]) == 0
