@@ -6,8 +6,9 @@ from __future__ import annotations
 def register(sub) -> None:
     p = sub.add_parser("export", help="export a trained run to ONNX (MC-dropout heads intact)",
                        description="Export RUN/best.pt to ONNX. Inputs: image, scan (preprocessed) and dropout "
-                                   "keep-masks (T, N, Z); outputs the T samples of p, s_p, q, s_q. See "
-                                   "hybridloc.net.export for the exact layout.")
+                                   "keep-masks (T, N, Z); outputs the T samples of p, s_p, q, s_q (per mode, plus "
+                                   "the mixture logits, for a K > 1 network). See hybridloc.net.export for the exact "
+                                   "layout.")
     p.add_argument("--run", required=True, help="trained run folder")
     p.add_argument("--out", required=True, help="output .onnx file")
     p.add_argument("--opset", type=int, default=17)

@@ -15,6 +15,12 @@ Outputs (normalized units, leading dims (T, N)): ``p`` (T, N, 2), ``s_p`` (T, N)
 ``s_q`` (T, N). :func:`hybridloc.net.mc_dropout.mc_moments` turns them into pose*, u_p, u_q; the
 position scale and centre are stored as metadata properties ``position_scale`` and
 ``position_center_x/_y`` of the ONNX model (pose = p · scale + centre, u_p · scale²).
+
+A mixture network (K = ``model.modes`` > 1) keeps all its modes: ``p`` (T, N, K, 2), ``s_p`` (T, N, K),
+``q`` (T, N, K, 2), ``s_q`` (T, N, K) and a fifth output ``logits`` (T, N, K) (mode k = output slot k
+in every sample); :func:`hybridloc.net.mc_dropout.mc_mixture_moments` turns them into per-mode
+moments and weights. The metadata property ``modes`` holds K (absent from files exported before it:
+K = 1). A K = 1 network exports the same graph as before.
 """
 
 from __future__ import annotations
@@ -36,6 +42,11 @@ class MCDropoutGraph(nn.Module):
     def __init__(self, model: FusionLocNet):
         super().__init__()
         self.model = model.eval()
+        self.eval()
+
+    def output_names(self) -> list[str]:
+        """Names of the graph outputs: p, s_p, q, s_q (and logits for K > 1)."""
+        return ["p", "s_p", "q", "s_q"] + (["logits"] if self.model.modes > 1 else [])
 
     def forward(self, *inputs):
         *x, masks = inputs
@@ -43,8 +54,7 @@ class MCDropoutGraph(nn.Module):
         scan = x.pop(0) if self.model.scan_encoder is not None else None
         z = self.model.encode(image, scan)
         zz = z.unsqueeze(0).expand(masks.shape[0], -1, -1)
-        o = self.model.heads(self.model.dropout(zz, masks))
-        return o.p, o.s_p, o.q, o.s_q
+        return tuple(self.model.heads(self.model.dropout(zz, masks)))
 
 
 def example_inputs(predictor, n: int = 2, t: int = 4, generator: torch.Generator | None = None) -> tuple:
@@ -83,7 +93,7 @@ def export_onnx(run_dir, out, opset: int = 17) -> Path:
             from torch.export import Dim
 
             shapes = {"inputs": tuple([None] * (len(ins) - 1) + [{0: Dim("T", min=1, max=4096)}])}
-            torch.onnx.export(graph, ins, str(tmp), input_names=names, output_names=["p", "s_p", "q", "s_q"],
+            torch.onnx.export(graph, ins, str(tmp), input_names=names, output_names=graph.output_names(),
                               dynamic_shapes=shapes, opset_version=opset, dynamo=True, verbose=False)
         except Exception as e:  # torch's exporter raises many types; name the run
             raise CheckpointError(f"{run_dir}: ONNX export failed ({type(e).__name__}: {e})") from None
@@ -91,7 +101,7 @@ def export_onnx(run_dir, out, opset: int = 17) -> Path:
         meta = {"hybridloc_mode": pred.mode, "position_scale": repr(pred.normalizer.scale),
                 "position_center_x": repr(float(pred.normalizer.mean[0])),
                 "position_center_y": repr(float(pred.normalizer.mean[1])),
-                "dropout_p": repr(pred.model.dropout.p), "z_dim": str(pred.model.z_dim),
+                "dropout_p": repr(pred.model.dropout.p), "z_dim": str(pred.model.z_dim), "modes": str(pred.modes),
                 "range_min_m": repr(pred.lidar.range_min_m), "range_max_m": repr(pred.lidar.range_max_m)}
         for k, v in meta.items():
             p = m.metadata_props.add()
