@@ -1,9 +1,10 @@
 """What ``hybridloc evaluate`` runs: the seed paper's evaluation of a trained run (Table 2, Fig. 5, Fig. 6,
 uncertainty quality) written to a report folder.
 
-Writes to ``out``: ``metrics.json`` (keys in docs/metrics.md; non-finite numbers as ``null``),
-``report.md``, ``fig6_uncertainty_vs_error.png``, ``risk_coverage.png`` and
-``fig5_trajectory_<k>_<sequence>.png`` per sequence (at most ``max_trajectories``).
+Writes to ``out``: ``metrics.json`` (keys in docs/metrics.md and, under ``modes``, docs/network_modes.md;
+non-finite numbers as ``null``), ``report.md``, ``fig6_uncertainty_vs_error.png``, ``risk_coverage.png``,
+``fig5_trajectory_<k>_<sequence>.png`` per sequence (at most ``max_trajectories``) and
+``modes_on_map.png`` (the mixture's modes over the map at the most aliased frames, 70 % gate).
 """
 
 from __future__ import annotations
@@ -81,9 +82,54 @@ def _fig5(res, th: dict, si: int, name: str):
     return fig
 
 
+def _accepted_modes(res, percentile: int = 70):
+    """(N, K) bool: modes accepted by the gate the mode metrics used, at ``percentile`` (or the strictest)."""
+    from hybridloc.net.gate import Gate
+
+    th = res.thresholds[res.modes["protocol"]]
+    p = percentile if percentile in th else min(th)
+    tp, tq = th[p]
+    md = res.modes
+    return Gate(tp, tq, int(p), md["weight_floor"]).accept_mode_arrays(md["mode_u_p"], md["mode_u_q"],
+                                                                        md["mode_weight"]), p
+
+
+def _fig_modes(res, grid, n: int = 6, margin_m: float = 3.0):
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from hybridloc.eval import plots_net as P
+    from hybridloc.eval.network import aliased_frames
+
+    md = res.modes
+    acc, p = _accepted_modes(res)
+    frames, why = aliased_frames(md["mode_pose"], acc, res.pos_err, n)
+    cols = 3
+    rows = max(1, -(-len(frames) // cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 4.2 * rows), squeeze=False)
+    for ax in axes.flat[len(frames):]:
+        ax.axis("off")
+    for ax, i in zip(axes.flat, frames):
+        mp = md["mode_pose"][i]
+        r = 2 * np.sqrt(np.maximum(md["mode_u_p"][i], 0.0))
+        P.plot_modes_on_map(ax, grid, res.gt[i], mp, r, md["mode_weight"][i], acc[i],
+                            f"frame {i} ({res.names[res.seq[i]]}): top error {res.pos_err[i]:.2f} m, "
+                            f"{int(acc[i].sum())} accepted ({p}%)")
+        pts = np.vstack([res.gt[i, :2][None], mp[np.all(np.isfinite(mp), axis=1), :2]])
+        lo, hi = pts.min(0) - margin_m, pts.max(0) + margin_m
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+    what = ("the frames where accepted modes lie farthest apart" if why == "mode disagreement"
+            else "the frames of largest top-mode error (no two accepted modes apart)")
+    fig.suptitle(f"mixture modes (K = {md['mode_pose'].shape[1]}) at {what}; green accepted, red rejected; "
+                 "circles: 2σ = 2 sqrt(u_p)", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
 def write_figures(res, out, max_trajectories: int = 4) -> list[str]:
-    """Fig. 6 (uncertainty vs error), the risk-coverage curves and Fig. 5 (trajectories per threshold)
-    into ``out``; returns the file names."""
+    """Fig. 6 (uncertainty vs error), the risk-coverage curves, Fig. 5 (trajectories per threshold) and the
+    modes over the map into ``out``; returns the file names."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -108,6 +154,16 @@ def write_figures(res, out, max_trajectories: int = 4) -> list[str]:
         save_png(fig, out / fn)
         plt.close(fig)
         files.append(fn)
+    if res.modes is not None and len(res.pos_err):
+        grid = None
+        if res.map_path is not None:
+            from hybridloc.grid import load_map
+
+            grid = load_map(res.map_path)
+        fig = _fig_modes(res, grid)
+        save_png(fig, out / "modes_on_map.png")
+        plt.close(fig)
+        files.append("modes_on_map.png")
     return files
 
 

@@ -13,6 +13,9 @@ def register(sub) -> None:
     p.add_argument("--epochs", type=int, default=None, help="override train.epochs")
     p.add_argument("--seed", type=int, default=0, help="seed of weights, batches, augmentation and dropout")
     p.add_argument("--mode", choices=["fusion", "scan", "image"], default=None, help="override model.mode")
+    p.add_argument("--modes", type=int, default=None, metavar="K",
+                   help="override model.modes: K mixture modes of the pose head (1 = the paper's single pose; "
+                        "docs/network_modes.md)")
     p.add_argument("--time-budget-min", type=float, default=None,
                    help="stop after the epoch that crosses this many minutes (0 = no limit)")
     p.add_argument("--threads", type=int, default=None, help="torch threads per process (default from config)")
@@ -53,6 +56,8 @@ def cmd_train(args) -> int:
     params = dataclasses.replace(params, train=dataclasses.replace(params.train, **tr))
     if args.mode:
         params = dataclasses.replace(params, model=dataclasses.replace(params.model, mode=args.mode))
+    if args.modes is not None:
+        params = dataclasses.replace(params, model=dataclasses.replace(params.model, modes=args.modes))
     res = train(args.data, params, args.out, seed=args.seed, resume=args.resume, progress=not args.quiet)
     if os.environ.get("RANK", "0") != "0":
         return 0

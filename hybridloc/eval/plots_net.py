@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from hybridloc.eval.plots import plot_map
+
 # paper's Fig. 6 colours: kept at 70 % (red), 70–80 % (orange), 80–90 % (green), rejected at 90 % (blue)
 BAND_COLOURS = ("tab:red", "tab:orange", "tab:green", "tab:blue")
 BAND_LABELS = ("<= 70 % th.", "70-80 % th.", "80-90 % th.", "> 90 % th.")
@@ -71,4 +73,39 @@ def plot_train_curves(ax, epochs, train_loss, val_loss):
     ax.set_xlabel("epoch")
     ax.set_ylabel("loss")
     ax.legend(fontsize=7)
+    return ax
+
+
+def plot_modes_on_map(ax, grid, gt_pose, mode_pose, radius_m, weight, accepted, title: str = "",
+                      arrow_m: float = 0.6):
+    """The K modes of one frame over the map: the truth (black star and heading), each mode's mean (dot,
+    size by weight, green if accepted by the gate, red if not), its 2σ circle (radius_m, m) and heading.
+
+    Args: grid an OccupancyGrid or None (no map drawn); gt_pose (3,); mode_pose (K, 3); radius_m, weight (K,);
+    accepted (K,) bool.
+    """
+    from matplotlib.patches import Circle
+
+    if grid is not None:
+        plot_map(ax, grid)
+    mp, r, w, acc = np.asarray(mode_pose), np.asarray(radius_m), np.asarray(weight), np.asarray(accepted, bool)
+    for k in range(mp.shape[0]):
+        if not np.all(np.isfinite(mp[k])):
+            continue
+        c = "tab:green" if acc[k] else "tab:red"
+        wk = float(w[k]) if np.isfinite(w[k]) else 0.0
+        if np.isfinite(r[k]):
+            ax.add_patch(Circle((mp[k, 0], mp[k, 1]), float(r[k]), fill=False, color=c, lw=1.0, alpha=0.8))
+        ax.scatter([mp[k, 0]], [mp[k, 1]], s=20 + 180 * wk, c=c, alpha=0.8, zorder=3, linewidths=0)
+        ax.plot([mp[k, 0], mp[k, 0] + arrow_m * np.cos(mp[k, 2])], [mp[k, 1], mp[k, 1] + arrow_m * np.sin(mp[k, 2])],
+                color=c, lw=1.0)
+        ax.annotate(f"{k}: {wk:.2f}", (mp[k, 0], mp[k, 1]), xytext=(4, 4), textcoords="offset points", fontsize=7,
+                    color=c)
+    g = np.asarray(gt_pose)
+    ax.scatter([g[0]], [g[1]], marker="*", s=120, c="k", zorder=4, label="truth")
+    ax.plot([g[0], g[0] + arrow_m * np.cos(g[2])], [g[1], g[1] + arrow_m * np.sin(g[2])], color="k", lw=1.2)
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=8)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
     return ax

@@ -24,9 +24,40 @@ def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
     assert set(t) == {"100", "90", "80", "70"} and t["100"]["count"] == 20
     assert t["100"]["mean"] >= 0 and t["70"]["count"] <= 20 and t["100"]["rmse"] >= t["100"]["mean"]
     assert m["table2"]["test_percentile"]["position"]["70"]["count"] == 14  # u <= 70th percentile of 20 values
-    for f in ("report.md", "fig6_uncertainty_vs_error.png", "risk_coverage.png", "fig5_trajectory_00_te0.png"):
+    for f in ("report.md", "fig6_uncertainty_vs_error.png", "risk_coverage.png", "fig5_trajectory_00_te0.png",
+              "modes_on_map.png"):
         assert (rep / f).is_file(), f
     assert "Table 2" in (rep / "report.md").read_text()
+    mm = m["modes"]
+    assert mm["K"] == 1 and mm["protocol"] == "val_fit" and mm["best_of_k_position"]["mean"] == t["100"]["mean"]
+    assert mm["gate"]["70"]["gated_frames"] == m["table2"]["val_fit"]["joint_position"]["70"]["count"]
+
+
+def test_train_and_evaluate_a_mixture(room_dataset, tmp_path, tiny_params):
+    """K = 2 through the commands (train --modes 2): the report has the modes section and figure, Table 2 is
+    on the top mode, the gate file has the weight floor."""
+    import yaml
+
+    from hybridloc.config import params_to_dict
+
+    data = room_dataset(16)
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=2))}))
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet", "--modes", "2"]) == 0
+    assert yaml.safe_load((run / "config.yaml").read_text())["model"]["modes"] == 2
+    assert json.loads((run / "gate.json").read_text())["weight_floor"] == 0.1
+    rep = tmp_path / "rep"
+    assert main(["evaluate", "--run", str(run), "--data", str(data), "--out", str(rep), "--mc-samples", "4",
+                 "--quiet"]) == 0
+    m = json.loads((rep / "metrics.json").read_text())
+    mm = m["modes"]
+    assert m["modes_k"] == 2 and mm["K"] == 2 and mm["weight_floor"] == 0.1
+    assert mm["best_of_k_position"]["mean"] <= m["table2"]["val_fit"]["position"]["100"]["mean"]
+    for p in ("100", "90", "80", "70"):
+        hist = mm["gate"][p]["accepted_modes_histogram"]
+        assert sum(hist.values()) == 16 and set(hist) == {"0", "1", "2"}
+    assert (rep / "modes_on_map.png").is_file() and "## Mixture modes (K = 2" in (rep / "report.md").read_text()
 
 
 def test_train_set_override_and_bad_override(room_dataset, tmp_path, tiny_params, capsys):
