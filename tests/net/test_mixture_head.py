@@ -118,3 +118,17 @@ def test_cached_equals_naive_sampling_for_k3(tiny_params, room_arrays, mode):
     assert float((cached.p[0] - cached.p[1]).abs().max()) > 1e-5  # samples differ: dropout acts on every slot
     with pytest.raises(InputError, match="masks expected"):
         sample_cached(model, img, scan, masks[0])
+
+
+def test_small_k4_config_is_small_with_four_modes():
+    from hybridloc.schema import load_config
+
+    small, k4 = load_config("configs/net/small.yaml").net, load_config("configs/net/small_k4.yaml").net
+    assert k4.model == dataclasses.replace(small.model, modes=4)
+    assert k4.train == dataclasses.replace(small.train, mode_wta_weight=1.0, mode_entropy_weight=0.0)
+    m = FusionLocNet(dataclasses.replace(k4.model, image_width_px=64, image_height_px=48)).eval()
+    with torch.no_grad():
+        o = m(torch.zeros(2, 3, 48, 64), torch.zeros(2, 2, 1150))
+    assert o.p.shape == (2, 4, 2) and o.logits.shape == (2, 4)
+    extra = sum(t.numel() for t in m.parameters()) - sum(t.numel() for t in FusionLocNet(small.model).parameters())
+    assert 0 < extra < 0.05 * sum(t.numel() for t in m.parameters())  # the heads are a small part of the network

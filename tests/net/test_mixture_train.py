@@ -39,8 +39,8 @@ def _params(**train_kw):
                      train=TrainParams(**tk), name="toy")
 
 
-SEED = 4  # a seed on which the plain mixture NLL collapses (measured on seeds 0-7: 5 of 8 with the mode-mean
-# start alone, 4 of 8 without it; 0 of 8 with the default guard, mode_wta_weight = 1)
+SEED = 4  # a seed on which the mixture NLL collapses without the guard (seeds 0-7 collapse: 4 of 8 with neither
+# the mode-mean start nor the guard, 6 of 8 with the start alone, 0 of 8 with both: docs/network_modes.md)
 
 
 def test_two_modes_fit_a_bimodal_target(tmp_path):
