@@ -1,7 +1,9 @@
 """The uncertainty-aware FusionLoc network (the only package that imports torch).
 
-``from hybridloc.net import Predictor, Prediction, Gate``; training in :mod:`hybridloc.net.train`.
-The torch-free parts (:mod:`~hybridloc.net.params`, :mod:`~hybridloc.net.gate`) import without torch:
+``from hybridloc.net import Predictor, Prediction, ModePrediction, Gate``; training in :mod:`hybridloc.net.train`;
+the mixture of K poses (``model.modes``) in docs/network_modes.md.
+The torch-free parts (:mod:`~hybridloc.net.params`, :mod:`~hybridloc.net.gate`, :mod:`~hybridloc.net.prediction`,
+:mod:`~hybridloc.net.mixture`) import without torch:
 the names below are loaded on first use.
 """
 

@@ -249,7 +249,8 @@ class Predictor:
             res[f"mode_{key}"][sl] = v * s2 if key.startswith("u_p") else v
 
     def __repr__(self):
-        return (f"Predictor(mode={self.mode!r}, T={self.mc_samples}, beams={self.lidar.num_beams}, "
+        k = f", K={self.modes}" if self.modes > 1 else ""
+        return (f"Predictor(mode={self.mode!r}{k}, T={self.mc_samples}, beams={self.lidar.num_beams}, "
                 f"scale={self.normalizer.scale:.3f} m)")
 
 
