@@ -48,13 +48,15 @@ class StepOut:
 
 
 class PredictionCache:
-    """Network predictions per (sequence index, frame index), plus the gate's verdicts."""
+    """Network predictions per (sequence index, frame index), plus the gate's verdicts (accepted or not, and
+    which modes of a mixture network: ``modes``, None where not recorded)."""
 
-    def __init__(self, preds: dict, accepted: dict, mode: str, lidar):
+    def __init__(self, preds: dict, accepted: dict, mode: str, lidar, modes: dict | None = None):
         self.preds = preds
         self.accepted = accepted
         self.mode = mode
         self.lidar = lidar
+        self.modes = modes or {}
 
     @classmethod
     def build(cls, predictor, gate, sequences, refs, batch: int = 64, progress: bool = True) -> PredictionCache:
@@ -62,7 +64,7 @@ class PredictionCache:
         from tqdm import tqdm
 
         keys = sorted({(int(s), int(i)) for s, i in refs})
-        preds, acc = {}, {}
+        preds, acc, modes = {}, {}, {}
         it = range(0, len(keys), batch)
         for b in tqdm(it, desc="network", unit="batch", disable=not progress, leave=False):
             chunk = keys[b:b + batch]
@@ -73,13 +75,15 @@ class PredictionCache:
             for k, p in zip(chunk, predictor.predict_batch(imgs, ranges)):
                 preds[k] = p
                 acc[k] = bool(gate.accept(p)) if gate is not None else True
-        return cls(preds, acc, predictor.mode, predictor.lidar)
+                if gate is not None and len(getattr(p, "modes", ())) > 1:
+                    modes[k] = gate.accepted_modes(p)
+        return cls(preds, acc, predictor.mode, predictor.lidar, modes)
 
     def output(self, ref):
         """The :class:`hybridloc.hybrid.NetworkOutput` of frame ``ref`` = (sequence index, frame index)."""
         from hybridloc.hybrid import NetworkOutput
 
-        return NetworkOutput(self.preds[ref], self.accepted[ref])
+        return NetworkOutput(self.preds[ref], self.accepted[ref], self.modes.get(ref))
 
 
 class _MCLMethod:

@@ -130,15 +130,19 @@ class HybridLocalizer:
         return cls(grid, predictor, gate, lidar, cfg.mcl, cfg.hybrid, np.random.default_rng(seed))
 
     # ------------------------------------------------------------------ public API
-    def initialize(self, pose, cov, reason: str = "init: given pose") -> None:
-        """(Re-)initialize the particles as a Gaussian (mean (3,), cov (3, 3)), clipped to free space."""
+    def initialize(self, pose, cov, reason: str = "init: given pose", mixture=None) -> None:
+        """(Re-)initialize the particles as a Gaussian (mean (3,), cov (3, 3)), clipped to free space; with
+        ``mixture`` = (means, covs, weights) over several Gaussians instead (``pose`` is then the record's)."""
         pose = np.asarray(pose, dtype=np.float64)
         cov = np.asarray(cov, dtype=np.float64)
         if pose.shape != (3,) or not np.all(np.isfinite(pose)):
             raise InputError(f"initialize: pose must be 3 finite numbers, got {pose}")
         if cov.shape != (3, 3) or not np.all(np.isfinite(cov)):
             raise InputError(f"initialize: cov must be a finite 3x3 matrix, got shape {cov.shape}")
-        self.mcl.init_gaussian(pose, cov, n=self.params.init.particles)  # also resets the lost detector
+        if mixture is None:
+            self.mcl.init_gaussian(pose, cov, n=self.params.init.particles)  # also resets the lost detector
+        else:
+            self.mcl.init_gaussian_mixture(*mixture, n=self.params.init.particles)
         self.status_machine.reinitialized()
         self.reason = reason
         self._moves_left = self.params.move.steps
@@ -183,13 +187,13 @@ class HybridLocalizer:
                 if odom is not None:
                     self.mcl.predict(odom)  # keeps the odometry reference current
                 return self._uninitialized_estimate(net, flags, timings, stamp)
-            self._initialize_from(net.prediction)
-        net_cov = None if net is None else self._network_cov(net.prediction)
+            self._initialize_from(net)
+        comps = None if net is None else self._components(net)
         t1 = time.perf_counter()
-        est = self._filter(scan, odom, net, net_cov, timings)
+        est = self._filter(scan, odom, net, comps, timings)
         timings["filter_ms"] = (time.perf_counter() - t1) * 1e3
         t1 = time.perf_counter()
-        est = self._check_lost(est, net, net_cov, scan, flags)
+        est = self._check_lost(est, net, comps, scan, flags)
         self._last_est, self._last_est_odom = est, None if odom is None else odom.copy()
         timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
         timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
@@ -227,39 +231,52 @@ class HybridLocalizer:
         if not is_finite_prediction(pred):
             flags.append("bad_network_output")  # a non-finite pose or uncertainty: dropped this step
             return None
-        use_gate = self.params.gate.enabled and self.gate is not None
-        return NetworkOutput(pred, bool(self.gate.accept(pred)) if use_gate else True)
+        if not (self.params.gate.enabled and self.gate is not None):
+            return NetworkOutput(pred, True)
+        modes = self.gate.accepted_modes(pred) if hasattr(self.gate, "accepted_modes") else None
+        return NetworkOutput(pred, bool(self.gate.accept(pred)), modes)
 
     def _checked(self, net: NetworkOutput | None, flags) -> NetworkOutput | None:
         if net is not None and not is_finite_prediction(net.prediction):
             flags.append("bad_network_output")
             return None
-        if net is not None and not self.params.gate.enabled and not net.accepted:
-            return NetworkOutput(net.prediction, True)  # the no-gate ablation accepts every output
+        if net is not None and not self.params.gate.enabled and (not net.accepted or net.modes is not None):
+            return NetworkOutput(net.prediction, True)  # the no-gate ablation accepts every output, every mode
         return net
 
-    def _initialize_from(self, pred) -> None:
-        ip = self.params.init
-        cov = prediction_covariance(pred, ip.inflation, ip.pos_std_floor_m, ip.yaw_std_floor_rad)
-        self.initialize(pred.pose, cov, reason=f"init: first accepted network pose (u_p={pred.u_p:.3g} m2)")
+    def _initialize_from(self, net: NetworkOutput) -> None:
+        """Spread the particles over the accepted network output (over its accepted modes, by weight)."""
+        ip, pred = self.params.init, net.prediction
+        parts = net.components()
+        covs = [prediction_covariance(m, ip.inflation, ip.pos_std_floor_m, ip.yaw_std_floor_rad) for m, _ in parts]
+        reason = f"init: first accepted network pose (u_p={pred.u_p:.3g} m2)"
+        if len(parts) == 1:
+            self.initialize(pred.pose, covs[0], reason=reason)
+            return
+        self.initialize(pred.pose, covs[0], reason=f"{reason[:-1]}, {len(parts)} modes)",
+                        mixture=([np.asarray(m.pose, np.float64) for m, _ in parts], covs, [w for _, w in parts]))
 
-    def _network_cov(self, pred) -> np.ndarray:
-        """Σ of the network measurement, the mixture proposal and the disagreement test."""
+    def _components(self, net: NetworkOutput) -> list:
+        """[(pose (3,), Σ (3, 3), weight)] of the network measurement, the mixture proposal, the disagreement
+        test and the switch check: the top mode alone, or a mixture network's accepted modes."""
         n = self.params.network
-        return prediction_covariance(pred, 1.0, n.pos_std_floor_m, n.yaw_std_floor_rad) * n.cov_inflation
+        return [(np.asarray(m.pose, dtype=np.float64),
+                 prediction_covariance(m, 1.0, n.pos_std_floor_m, n.yaw_std_floor_rad) * n.cov_inflation, w)
+                for m, w in net.components()]
 
-    def _filter(self, scan, odom, net, net_cov, timings) -> Estimate:
+    def _filter(self, scan, odom, net, comps, timings) -> Estimate:
         """Motion update, mixture proposal, scan update, network measurement, resampling; resample-move."""
         proposal = measurement = None
         if net is not None:
             tracking = self.status == "tracking"
-            phi = injection_fraction(self.params.injection, net.accepted, tracking, net.pose, net_cov,
-                                     self._last_est, self.lost.params.disagree_mahalanobis)
+            phi = injection_fraction(self.params.injection, net.accepted, tracking, comps, self._last_est,
+                                     self.lost.params.disagree_mahalanobis)
             if phi > 0:
-                proposal = partial(self.proposal.apply, self.mcl, net.pose, net_cov, phi)
+                proposal = partial(self.proposal.apply, self.mcl, comps, phi)
             if net.accepted and self.params.network.enabled:
-                measurement = partial(heavy_tailed_loglik, mean=net.pose, cov=net_cov,
-                                      eps=self.params.network.outlier_eps, log_uniform=self.log_uniform)
+                measurement = partial(heavy_tailed_loglik, mean=comps[0][0], cov=comps[0][1],
+                                      eps=self.params.network.outlier_eps, log_uniform=self.log_uniform,
+                                      comps=comps if len(comps) > 1 else None)
         if scan is None:
             if odom is not None:
                 self.mcl.predict(odom)
@@ -289,13 +306,14 @@ class HybridLocalizer:
         carried = compose(self._last_est.pose, relative(self._last_est_odom, odom))
         return math.hypot(est.pose[0] - carried[0], est.pose[1] - carried[1]) > self.params.move.jump_m
 
-    def _check_lost(self, est: Estimate, net, net_cov, scan, flags) -> Estimate:
-        """Feed the lost detector, run the switch check, update the status."""
+    def _check_lost(self, est: Estimate, net, comps, scan, flags) -> Estimate:
+        """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check,
+        update the status."""
         self.status_machine.count_step()
         suspect_fit = scan is not None and self.lost.low_fit
         accepted = net is not None and net.accepted
         if accepted:
-            self.lost.observe_network(mahalanobis(net.pose, net_cov, est.pose, est.cov))
+            self.lost.observe_network(min(mahalanobis(m, c, est.pose, est.cov) for m, c, _ in comps))
         suspect = suspect_fit or self.lost.disagreeing
         if scan is not None and scan.valid.any() and self._odom is not None:
             why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
@@ -303,8 +321,7 @@ class HybridLocalizer:
             e = lf.endpoints(scan, self.lidar.mount_pose)
             fits = partial(lf.mean_log_likelihood_endpoints, endpoints_m=e)
             propose = suspect and accepted
-            s = self.switch.check(fits, est.pose, est.fit, self._odom, net.pose if propose else None, net_cov,
-                                  why, flags)
+            s = self.switch.check(fits, est.pose, est.fit, self._odom, comps if propose else None, why, flags)
             if s is not None:
                 sp, h = self.params.switch, s.hypothesis
                 self.initialize(h.pose, np.diag([sp.pos_std_m**2, sp.pos_std_m**2, sp.yaw_std_rad**2]),

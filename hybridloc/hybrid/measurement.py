@@ -15,7 +15,8 @@ import numpy as np
 
 from hybridloc.geometry import angle_diff
 
-__all__ = ["NetworkOutput", "prediction_covariance", "gauss_logpdf", "heavy_tailed_loglik", "is_finite_prediction"]
+__all__ = ["NetworkOutput", "prediction_covariance", "gauss_logpdf", "heavy_tailed_loglik", "is_finite_prediction",
+           "mixture_logpdf"]
 
 #: Smallest standard deviation (m, rad) of a prediction covariance: keeps it invertible.
 MIN_STD = 1e-3
@@ -27,23 +28,47 @@ class NetworkOutput:
 
     Attributes:
         prediction: a :class:`hybridloc.net.Prediction` (or any object with ``pose`` (3,), ``u_p`` (m²),
-            ``u_q`` and ``heading_var_rad2`` (rad²)).
-        accepted: whether the gate accepted it.
+            ``u_q`` and ``heading_var_rad2`` (rad²); a mixture network's also has ``modes``, each with those
+            fields and a ``weight``).
+        accepted: whether the gate accepted it (at least one mode).
+        modes: the accepted modes' indices into ``prediction.modes`` (the gate's
+            :meth:`~hybridloc.net.gate.Gate.accepted_modes`), or None: the top mode alone (a one-mode network).
     """
 
     prediction: object
     accepted: bool
+    modes: tuple[int, ...] | None = None
 
     @property
     def pose(self) -> np.ndarray:
-        """(3,) the network's pose* (m, m, rad)."""
+        """(3,) the network's pose* (m, m, rad): the top mode's."""
         return np.asarray(self.prediction.pose, dtype=np.float64)
+
+    def components(self) -> list[tuple[object, float]]:
+        """The (mode, weight) pairs the localizer uses, weights renormalized to sum 1: the accepted modes of a
+        mixture network (all its modes when it has no accepted one, for a proposal), else the top mode alone.
+        A mode has ``pose``, ``u_p`` and ``heading_var_rad2`` like a Prediction."""
+        all_modes = getattr(self.prediction, "modes", ())
+        if len(all_modes) <= 1:
+            return [(self.prediction, 1.0)]
+        idx = list(self.modes) if self.modes else list(range(len(all_modes)))
+        w = np.array([all_modes[k].weight for k in idx], dtype=np.float64)
+        w = w / w.sum() if w.sum() > 0 else np.full(len(idx), 1.0 / len(idx))
+        return [(all_modes[k], float(wk)) for k, wk in zip(idx, w)]
+
+
+def _finite(m) -> bool:
+    return bool(np.all(np.isfinite(m.pose)) and math.isfinite(m.u_p) and math.isfinite(m.u_q)
+                and math.isfinite(m.heading_var_rad2))
 
 
 def is_finite_prediction(pred) -> bool:
-    """True when the pose, u_p, u_q and the heading variance of ``pred`` are all finite."""
-    return bool(np.all(np.isfinite(pred.pose)) and math.isfinite(pred.u_p) and math.isfinite(pred.u_q)
-                and math.isfinite(pred.heading_var_rad2))
+    """True when the pose, u_p, u_q and the heading variance of ``pred`` are all finite, and, for a mixture
+    network, every mode's too and its weights (NaN weights make the whole output unusable)."""
+    modes = getattr(pred, "modes", ())
+    if len(modes) > 1 and not all(_finite(m) and math.isfinite(m.weight) and m.weight >= 0 for m in modes):
+        return False
+    return _finite(pred)
 
 
 def prediction_covariance(pred, inflation: float = 1.0, pos_floor_m: float = 0.0,
@@ -69,13 +94,26 @@ def gauss_logpdf(poses: np.ndarray, mean: np.ndarray, cov: np.ndarray) -> np.nda
     return -0.5 * (m + logdet + 3.0 * math.log(2.0 * math.pi))
 
 
-def heavy_tailed_loglik(poses: np.ndarray, mean, cov: np.ndarray, eps: float, log_uniform: float) -> np.ndarray:
-    """log((1 - ε) N(x; mean, cov) + ε U(x)) for poses (N, 3): (N,).
+def mixture_logpdf(poses: np.ndarray, comps) -> np.ndarray:
+    """log Σ_k w_k N(poses; mean_k, cov_k) for poses (N, 3) and components [(mean (3,), cov (3, 3), w_k)]: (N,).
+    One component gives exactly :func:`gauss_logpdf`."""
+    if len(comps) == 1:
+        return gauss_logpdf(poses, np.asarray(comps[0][0], dtype=np.float64), comps[0][1])
+    terms = np.stack([math.log(w) + gauss_logpdf(poses, np.asarray(m, dtype=np.float64), c) for m, c, w in comps
+                      if w > 0])
+    return np.logaddexp.reduce(terms, axis=0)
+
+
+def heavy_tailed_loglik(poses: np.ndarray, mean, cov: np.ndarray, eps: float, log_uniform: float,
+                        comps=None) -> np.ndarray:
+    """log((1 - ε) N(x; mean, cov) + ε U(x)) for poses (N, 3): (N,); with ``comps`` [(mean, cov, weight)] the
+    Gaussian is their mixture Σ_k w_k N(x; mean_k, cov_k) (``mean`` and ``cov`` then unused).
 
     U is the uniform density over the map's free space and headings, ``log_uniform`` its log
     (1 / (free area · 2π)); far from the network pose the penalty is bounded by ε U.
     """
-    lg = gauss_logpdf(poses, np.asarray(mean, dtype=np.float64), cov)
+    lg = (gauss_logpdf(poses, np.asarray(mean, dtype=np.float64), cov) if comps is None
+          else mixture_logpdf(poses, comps))
     if eps <= 0:
         return lg
     return np.logaddexp(math.log1p(-eps) + lg, math.log(eps) + log_uniform)

@@ -21,7 +21,7 @@ import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff, wrap_angle
-from hybridloc.hybrid.measurement import gauss_logpdf
+from hybridloc.hybrid.measurement import mixture_logpdf
 from hybridloc.hybrid.params import InjectionParams
 from hybridloc.mcl.lost import mahalanobis
 
@@ -100,21 +100,23 @@ def log_kde_se2_reference(x, ref, ref_logw, h) -> np.ndarray:
     return np.logaddexp.reduce(terms, axis=1) - np.log(h).sum() - 1.5 * math.log(2.0 * math.pi)
 
 
-def injection_fraction(params: InjectionParams, accepted: bool, tracking: bool, net_pose, net_cov, last_est,
+def injection_fraction(params: InjectionParams, accepted: bool, tracking: bool, comps, last_est,
                        disagree_mahalanobis: float) -> float:
-    """φ for this network output: ``fraction`` if the gate accepted it, else ``rejected_fraction``; 0 while
-    tracking when the network pose agrees with the last estimate (Mahalanobis within
-    ``disagree_mahalanobis`` and within ``agree_dist_m``): its particles are already in the cloud."""
+    """φ for this network output with components [(pose (3,), cov (3, 3), weight)]: ``fraction`` if the gate
+    accepted it, else ``rejected_fraction``; 0 while tracking when every component agrees with the last
+    estimate (Mahalanobis within ``disagree_mahalanobis`` and within ``agree_dist_m``): its particles are
+    already in the cloud."""
     phi = params.fraction if accepted else params.rejected_fraction
     if (phi > 0 and not params.when_agreeing and tracking and last_est is not None
-            and mahalanobis(net_pose, net_cov, last_est.pose, last_est.cov) <= disagree_mahalanobis
-            and math.dist(net_pose[:2], last_est.pose[:2]) <= params.agree_dist_m):
+            and all(mahalanobis(m, c, last_est.pose, last_est.cov) <= disagree_mahalanobis
+                    and math.dist(m[:2], last_est.pose[:2]) <= params.agree_dist_m for m, c, _ in comps)):
         return 0.0
     return phi
 
 
 class MixtureProposal:
-    """Replaces φ N particles of an MCL with draws from N(mean, cov) and corrects all weights.
+    """Replaces φ N particles of an MCL with draws from the network's distribution q (one Gaussian, or a
+    mixture Σ_k w_k N(mean_k, cov_k) over a mixture network's modes) and corrects all weights.
 
     Args:
         params: :class:`~hybridloc.hybrid.params.InjectionParams`.
@@ -137,21 +139,32 @@ class MixtureProposal:
         kde = log_kde_se2(np.ascontiguousarray(x), np.ascontiguousarray(ref), np.ascontiguousarray(w), h)
         return np.logaddexp(math.log1p(-p.kidnap_prior) + kde, math.log(p.kidnap_prior) + self.log_uniform)
 
-    def apply(self, mcl, mean: np.ndarray, cov: np.ndarray, phi: float) -> None:
-        """Propose into ``mcl`` (a :class:`~hybridloc.mcl.MonteCarloLocalizer`) from N(mean (3,), cov (3, 3))."""
+    def draw(self, comps, m: int) -> np.ndarray:
+        """m poses (m, 3) from the components [(mean (3,), cov (3, 3), weight)] (counts ~ multinomial)."""
+        if len(comps) == 1:
+            new = self.rng.multivariate_normal(comps[0][0], comps[0][1], size=m)
+        else:
+            counts = self.rng.multinomial(m, np.array([w for _, _, w in comps]))
+            new = np.vstack([self.rng.multivariate_normal(mu, c, size=k) for (mu, c, _), k in zip(comps, counts)
+                             if k > 0])
+        new[:, 2] = wrap_angle(new[:, 2])
+        return new
+
+    def apply(self, mcl, comps, phi: float) -> None:
+        """Propose into ``mcl`` (a :class:`~hybridloc.mcl.MonteCarloLocalizer`) from the components
+        [(mean (3,), cov (3, 3), weight)] of q."""
         n = mcl.n
         m = max(1, int(round(phi * n)))
         poses, logw = mcl.poses, mcl.log_weights
         k = min(n, self.params.kde_subsample)
         idx = self.rng.choice(n, size=k, replace=False) if n > k else np.arange(n)
         ref, ref_w = poses[idx].copy(), logw[idx].copy()  # π from a subsample of the predicted particles
-        new = self.rng.multivariate_normal(mean, cov, size=m)
-        new[:, 2] = wrap_angle(new[:, 2])
+        new = self.draw(comps, m)
         replace_idx = self.rng.choice(n, size=m, replace=False)
         all_poses = poses.copy()
         all_poses[replace_idx] = new
         inside = self.grid.is_free(all_poses[:, :2])
-        lq = gauss_logpdf(all_poses, mean, cov)
+        lq = mixture_logpdf(all_poses, comps)
         near = lq > lq.max() - NEAR_NATS
         near[replace_idx] = True
         corr = np.full(n, -math.log1p(-phi))

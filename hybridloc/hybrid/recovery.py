@@ -72,7 +72,7 @@ class SwitchCheck:
         """Drop the pending hypothesis (after a (re-)initialization)."""
         self.pending = None
 
-    def check(self, fits: Callable, est_pose, est_fit: float, odom, net_pose=None, net_cov=None,
+    def check(self, fits: Callable, est_pose, est_fit: float, odom, comps=None,
               why: str | None = None, flags: list | None = None) -> Switch | None:
         """One frame of the check.
 
@@ -80,8 +80,9 @@ class SwitchCheck:
             fits: ``fits(poses (M, 3)) -> (M,)`` scan fit of this frame's scan at poses.
             est_pose, est_fit: the estimate (3,) and its scan fit.
             odom: (3,) this frame's odometry.
-            net_pose, net_cov: the accepted network pose (3,) and its covariance (3, 3) when the estimate is
-                suspect (None: no new hypothesis is proposed this frame).
+            comps: the accepted network components [(pose (3,), cov (3, 3), weight)] (one for a one-mode
+                network, one per accepted mode of a mixture) when the estimate is suspect (None: no new
+                hypothesis is proposed this frame). Each component's hypothesis is refined on its own.
             why: what made the estimate suspect (for the reason text).
             flags: ``network_hypothesis_rejected`` is appended when a hypothesis loses.
 
@@ -93,8 +94,8 @@ class SwitchCheck:
         if self.pending is not None and not self._confirm(fits, cur, odom):
             self.pending = None
             flags.append("network_hypothesis_rejected")
-        if self.pending is None and net_pose is not None:
-            cur = self._propose(fits, est_pose, cur, odom, net_pose, net_cov, why, flags)
+        if self.pending is None and comps:
+            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags)
         if self.pending is not None and self.pending.confirmations >= self.params.confirmations:
             h, self.pending = self.pending, None
             return Switch(h, float(fits(h.pose[None])[0]), cur)
@@ -114,15 +115,22 @@ class SwitchCheck:
             return True
         return False
 
-    def _propose(self, fits, est_pose, cur: float, odom, net_pose, net_cov, why, flags) -> float:
-        """Draw and refine candidates around the network pose; returns the (possibly refined) estimate fit."""
+    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags) -> float:
+        """Draw and refine candidates around each component's pose (``candidates`` split over the components);
+        the best refined hypothesis is compared with the estimate. Returns the (possibly refined) estimate fit."""
         p = self.params
-        cand = self.rng.multivariate_normal(net_pose, net_cov, size=p.candidates)
-        cand[:, 2] = wrap_angle(cand[:, 2])
-        cand = cand[self.free(cand[:, :2])]
-        if not len(cand):
+        share = p.candidates if len(comps) == 1 else max(p.candidates // len(comps), MIN_DRAWS)
+        best, best_fit = None, -np.inf
+        for mean, cov, _ in comps:
+            cand = self.rng.multivariate_normal(mean, cov, size=share)
+            cand[:, 2] = wrap_angle(cand[:, 2])
+            cand = cand[self.free(cand[:, :2])]
+            if len(cand):
+                b, f = self.best_candidate(cand, fits)
+                if f > best_fit:
+                    best, best_fit = b, f
+        if best is None:
             return cur
-        best, best_fit = self.best_candidate(cand, fits)
         if best_fit > cur + p.margin and p.refine_rounds > 0:
             near = self.jitter_free(np.tile(est_pose, (max(p.candidates // 4, MIN_DRAWS), 1)),
                                     np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))

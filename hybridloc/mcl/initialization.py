@@ -6,7 +6,8 @@ import numpy as np
 
 from hybridloc.errors import InputError, MapError
 
-__all__ = ["floats", "particle_count", "gaussian_free_poses", "uniform_free_poses", "particles_in"]
+__all__ = ["floats", "particle_count", "gaussian_free_poses", "mixture_free_poses", "uniform_free_poses",
+           "particles_in"]
 
 
 def floats(x, name: str) -> np.ndarray:
@@ -55,6 +56,19 @@ def gaussian_free_poses(grid, rng: np.random.Generator, mean, cov, n: int, redra
         good = np.nonzero(ok)[0]
         poses[bad] = poses[rng.choice(good, size=bad.size)]
     return poses
+
+
+def mixture_free_poses(grid, rng: np.random.Generator, means, covs, weights, n: int) -> np.ndarray:
+    """n poses (n, 3) over Gaussians (means (K, 3), covs (K, 3, 3)): each gets its share n·w_k / Σ w (largest-
+    remainder rounding, no draw) of :func:`gaussian_free_poses`."""
+    w = floats(weights, "init_gaussian_mixture: weights")
+    if w.ndim != 1 or w.shape[0] != len(means) or w.shape[0] != len(covs) or not np.all(w >= 0) or not w.sum() > 0:
+        raise InputError(f"init_gaussian_mixture: need K means, K covs and K weights >= 0 with a positive sum; "
+                         f"got {len(means)}, {len(covs)}, {w.shape}")
+    raw = n * w / w.sum()
+    counts = np.floor(raw).astype(int)
+    counts[np.argsort(-(raw - counts), kind="stable")[: n - counts.sum()]] += 1
+    return np.vstack([gaussian_free_poses(grid, rng, m, c, int(k)) for m, c, k in zip(means, covs, counts) if k > 0])
 
 
 def uniform_free_poses(grid, rng: np.random.Generator, n: int, clearance_m: float) -> np.ndarray:

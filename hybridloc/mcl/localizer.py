@@ -4,16 +4,10 @@ KLD sampling, augmented-MCL injection and the heaviest-cluster estimate.
 Filter step (``update``): propagate -> reweight -> normalize -> maybe resample -> estimate, run when
 the odometry has moved more than ``update_min_d_m`` / ``update_min_a_rad`` since the last filter
 step (as amcl; the first scan after an initialization always runs). Between filter steps the
-reported pose is the last estimate moved by the odometry since then. The parts it composes live in
-their own modules: :mod:`~hybridloc.mcl.odometry` (odometry bookkeeping), :mod:`~hybridloc.mcl.motion`,
-:mod:`~hybridloc.mcl.likelihood`, :mod:`~hybridloc.mcl.resampling`, :mod:`~hybridloc.mcl.kld`,
-:mod:`~hybridloc.mcl.augmented`, :mod:`~hybridloc.mcl.cluster`, :mod:`~hybridloc.mcl.lost` and
-:mod:`~hybridloc.mcl.move`.
-
-Conditions that do not raise are reported in ``Estimate.flags`` (listed in :mod:`hybridloc.mcl.estimate`).
-
-Particles always stay inside the map bounds: after every motion update x and y are clipped to the
-map rectangle (particles that walk into walls are left to the scan update to discount).
+reported pose is the last estimate moved by the odometry since then. Each part it composes has its own
+module in :mod:`hybridloc.mcl`. Conditions that do not raise are reported in ``Estimate.flags`` (see
+:mod:`hybridloc.mcl.estimate`). Particles always stay inside the map bounds: after every motion update x
+and y are clipped to the map rectangle (particles that walk into walls are left to the scan update).
 """
 
 from __future__ import annotations
@@ -26,10 +20,10 @@ import numpy as np
 from hybridloc.errors import InputError
 from hybridloc.geometry import compose, wrap_angle
 from hybridloc.grid import OccupancyGrid
+from hybridloc.mcl import initialization as initial
 from hybridloc.mcl.augmented import AugmentedTracker
 from hybridloc.mcl.cluster import heaviest_cluster
 from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
-from hybridloc.mcl.initialization import floats, gaussian_free_poses, particle_count, particles_in, uniform_free_poses
 from hybridloc.mcl.likelihood import LikelihoodField
 from hybridloc.mcl.lost import LostDetector
 from hybridloc.mcl.motion import sample_odometry_motion
@@ -124,7 +118,7 @@ class MonteCarloLocalizer:
 
     # ------------------------------------------------------------------ initialization
     def _n(self, n) -> int:
-        return particle_count(self.params.n_particles if n is None else n)
+        return initial.particle_count(self.params.n_particles if n is None else n)
 
     def _set(self, poses: np.ndarray, log_w: np.ndarray | None, reason: str) -> None:
         self._poses = np.ascontiguousarray(poses, dtype=np.float64)
@@ -144,13 +138,20 @@ class MonteCarloLocalizer:
         Draws that fall outside free space are redrawn (up to 20 rounds), then replaced by copies
         of accepted draws; if none is free, they are kept, clipped to the map bounds.
         """
-        poses = gaussian_free_poses(self.grid, self.rng, mean, cov, self._n(n))
+        poses = initial.gaussian_free_poses(self.grid, self.rng, mean, cov, self._n(n))
+        poses[:, :2] = np.clip(poses[:, :2], self._lo, self._hi)
+        self._set(poses, None, "init_gaussian")
+
+    def init_gaussian_mixture(self, means, covs, weights, n: int | None = None) -> None:
+        """Spread n particles over Gaussians (means (K, 3), covs (K, 3, 3)) in proportion to ``weights`` (K,)
+        (:func:`~hybridloc.mcl.initialization.mixture_free_poses`), clipped to the map bounds."""
+        poses = initial.mixture_free_poses(self.grid, self.rng, means, covs, weights, self._n(n))
         poses[:, :2] = np.clip(poses[:, :2], self._lo, self._hi)
         self._set(poses, None, "init_gaussian")
 
     def init_uniform(self, n: int | None = None) -> None:
         """Global localization: n particles uniform over free space (area-uniform, θ uniform)."""
-        self._set(uniform_free_poses(self.grid, self.rng, self._n(n), self.params.init_clearance_m), None,
+        self._set(initial.uniform_free_poses(self.grid, self.rng, self._n(n), self.params.init_clearance_m), None,
                   "init_uniform")
 
     def propose(self, poses, log_weights) -> None:
@@ -162,7 +163,7 @@ class MonteCarloLocalizer:
         """
         if log_weights is None:
             raise InputError("propose: log_weights (N,) are required")
-        p, lw = particles_in(poses, log_weights, "propose", n=self.n)
+        p, lw = initial.particles_in(poses, log_weights, "propose", n=self.n)
         np.clip(p[:, :2], self._lo, self._hi, out=p[:, :2])
         p[:, 2] = wrap_angle(p[:, 2])
         self._poses, self._log_w = p, lw
@@ -176,7 +177,7 @@ class MonteCarloLocalizer:
         With ``replace=True`` they become the set (default: uniform weights). Poses are clipped to
         the map bounds. The particle count returns to the target at the next resampling.
         """
-        p, lw = particles_in(poses, log_weights, "inject")
+        p, lw = initial.particles_in(poses, log_weights, "inject")
         p[:, :2] = np.clip(p[:, :2], self._lo, self._hi)
         if replace or not self.initialized:
             self._set(p, lw, "inject")
@@ -240,7 +241,7 @@ class MonteCarloLocalizer:
 
     def reweight(self, log_lik) -> None:
         """Extra measurement update: log-weights += log_lik (N,) (e.g. the network pose), normalize."""
-        ll = floats(log_lik, "reweight: log_lik")
+        ll = initial.floats(log_lik, "reweight: log_lik")
         if ll.shape != (self.n,):
             raise InputError(f"reweight: log_lik must have shape ({self.n},), got {ll.shape}")
         if np.isnan(ll).any():
@@ -290,7 +291,7 @@ class MonteCarloLocalizer:
         poses, self._injected = resample_set(
             self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, self.params.n_particles,
             self.params.kld if self.params.kld.enabled else None, self.inject_probability(),
-            lambda k: uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m))
+            lambda k: initial.uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m))
         if self._injected:
             self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
         self._poses = np.ascontiguousarray(poses)
@@ -312,10 +313,9 @@ class MonteCarloLocalizer:
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
-        lf = self._last_endpoints[0] if self._last_endpoints is not None else (
-            self.field_for(self.lidar.range_max_m) if self.lidar is not None else None)
-        threshold = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)
-        self.lost.observe_fit(self._fit, threshold, same_step=same_step)
+        lf = self._last_endpoints[0] if self._last_endpoints is not None else None  # no scan yet: no fit to judge
+        self.lost.observe_fit(self._fit, -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction),
+                              same_step=same_step)
         if self.lost.low_fit:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:

@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 from hybridhelp import LIDAR
 
 from hybridloc.grid import load_map
@@ -41,7 +42,7 @@ def test_mixture_proposal_divides_out_the_proposal(lab_map_path):
         mcl = MonteCarloLocalizer(grid, MCLParams(n_particles=4000), rng, lidar=LIDAR)
         mcl.init_gaussian(prior_mean, cov)
         before = mcl.poses.copy()
-        MixtureProposal(params, grid, log_u, rng).apply(mcl, net_mean, cov, 0.5)
+        MixtureProposal(params, grid, log_u, rng).apply(mcl, [(net_mean, cov, 1.0)], 0.5)
         w = np.exp(mcl.log_weights)
         shifts_corrected.append(np.sum(w * mcl.poses[:, 0]) / w.sum() - prior_mean[0])
         shifts_naive.append(mcl.poses[:, 0].mean() - before[:, 0].mean())  # equal weights, as als_ros
@@ -54,8 +55,28 @@ def test_injection_policy():
     cov = np.diag([0.5, 0.5, 0.1])
     est = Estimate(np.array([0.0, 0.0, 0.0]), np.diag([0.01, 0.01, 0.01]), "tracking", 100, 100.0, 0.0)
     near, far = np.array([0.3, 0.0, 0.0]), np.array([1.5, 0.0, 0.0])  # Mahalanobis 0.42 and 2.1: both agree
-    assert injection_fraction(p, True, True, near, cov, est, 4.0) == 0.0  # particles already there
-    assert injection_fraction(p, True, True, far, cov, est, 4.0) == 0.05  # agrees, but 1.5 m away
-    assert injection_fraction(p, False, False, near, cov, est, 4.0) == 0.02  # not tracking: rejected fraction
-    assert injection_fraction(p, True, True, near, cov, None, 4.0) == 0.05  # no estimate yet
-    assert injection_fraction(p, True, True, np.array([4.0, 0, 0]), cov, est, 4.0) == 0.05  # disagrees
+    assert injection_fraction(p, True, True, [(near, cov, 1.0)], est, 4.0) == 0.0  # particles already there
+    assert injection_fraction(p, True, True, [(far, cov, 1.0)], est, 4.0) == 0.05  # agrees, but 1.5 m away
+    assert injection_fraction(p, False, False, [(near, cov, 1.0)], est, 4.0) == 0.02  # not tracking: rejected fraction
+    assert injection_fraction(p, True, True, [(near, cov, 1.0)], None, 4.0) == 0.05  # no estimate yet
+    assert injection_fraction(p, True, True, [(np.array([4.0, 0, 0]), cov, 1.0)], est, 4.0) == 0.05  # disagrees
+
+
+def test_injection_policy_with_several_modes():
+    """A mixture output is skipped only when every accepted mode agrees with the estimate."""
+    p = InjectionParams(fraction=0.05, agree_dist_m=1.0)
+    cov = np.diag([0.5, 0.5, 0.1])
+    est = Estimate(np.array([0.0, 0.0, 0.0]), np.diag([0.01, 0.01, 0.01]), "tracking", 100, 100.0, 0.0)
+    near, other = np.array([0.3, 0.0, 0.0]), np.array([0.0, 4.0, 0.0])
+    assert injection_fraction(p, True, True, [(near, cov, 0.7), (near * 0.5, cov, 0.3)], est, 4.0) == 0.0
+    assert injection_fraction(p, True, True, [(near, cov, 0.7), (other, cov, 0.3)], est, 4.0) == 0.05
+
+
+def test_mixture_draws_follow_the_weights(lab_map_path):
+    grid = load_map(lab_map_path)
+    prop = MixtureProposal(InjectionParams(), grid, -5.0, np.random.default_rng(4))
+    a, b = np.array([1.0, 1.0, 0.0]), np.array([4.0, 3.0, 1.0])
+    cov = np.diag([0.01, 0.01, 0.001])
+    x = prop.draw([(a, cov, 0.75), (b, cov, 0.25)], 4000)
+    near_b = np.hypot(*(x[:, :2] - b[:2]).T) < 0.5
+    assert near_b.mean() == pytest.approx(0.25, abs=0.03) and np.all(np.hypot(*(x[~near_b, :2] - a[:2]).T) < 0.7)

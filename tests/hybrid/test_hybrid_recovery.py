@@ -46,7 +46,7 @@ def test_hypothesis_must_beat_the_estimate_and_be_confirmed(lab_map_path):
     off = gt[0] + np.array([1.0, 0.5, 0.0])
     fits0 = _fits(grid, scans[0])
     flags: list[str] = []
-    assert check.check(fits0, off, float(fits0(off[None])[0]), gt[0], gt[0], cov, "scan fit", flags) is None
+    assert check.check(fits0, off, float(fits0(off[None])[0]), gt[0], [(gt[0], cov, 1.0)], "scan fit", flags) is None
     assert isinstance(check.pending, Hypothesis) and check.pending.confirmations == 1 and not flags
     fits1 = _fits(grid, scans[1])
     off1 = gt[1] + np.array([1.0, 0.5, 0.0])
@@ -56,5 +56,18 @@ def test_hypothesis_must_beat_the_estimate_and_be_confirmed(lab_map_path):
     assert check.pending is None
     # the estimate at the truth, the network 1 m off: rejected
     flags = []
-    assert check.check(fits0, gt[0], float(fits0(gt[0][None])[0]), gt[0], off, cov, "scan fit", flags) is None
+    assert check.check(fits0, gt[0], float(fits0(gt[0][None])[0]), gt[0], [(off, cov, 1.0)], "scan fit", flags) is None
     assert flags == ["network_hypothesis_rejected"] and check.pending is None
+
+
+def test_each_mode_is_refined_and_the_best_is_proposed(lab_map_path):
+    """Two modes, one 1 m off the truth and the (lighter) other at the truth: the hypothesis is the truth's."""
+    grid = load_map(lab_map_path)
+    gt = path(2)
+    fits = _fits(grid, scans_along(grid, gt)[0])
+    cov = np.diag([0.05**2, 0.05**2, 0.02**2])
+    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(2))
+    off = gt[0] + np.array([1.0, 0.5, 0.0])
+    far = gt[0] + np.array([2.0, -0.5, 0.3])
+    s = check.check(fits, far, float(fits(far[None])[0]), gt[0], [(off, cov, 0.8), (gt[0], cov, 0.2)], "scan fit")
+    assert s is not None and np.hypot(*(s.hypothesis.pose[:2] - gt[0, :2])) < 0.1
