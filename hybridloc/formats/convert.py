@@ -5,7 +5,9 @@
   the ground truth (gmapping-corrected logs), otherwise there is none.
 * :func:`bag_frames`: one frame per LaserScan; odometry interpolated at the scan stamps
   (:func:`hybridloc.geometry.poses_at`); images (if the bag has an image topic) are the nearest
-  within ``image_tolerance_s`` (frames without one are dropped).
+  within ``image_tolerance_s`` (frames without one are dropped). Scans whose beam count or start
+  angle varies keep each message's ``angle_min`` (``LogFrames.angle_min``, a version-2 sequence)
+  and are padded to the largest beam count with NaN (no return).
 * :func:`write_frames` writes such :class:`LogFrames` as a sequence; :func:`import_log` does all of it.
 
 Joining a bag with a corrected log (dense ground truth for every scan) is a dataset builder, not a
@@ -36,6 +38,7 @@ class LogFrames:
         times: (F,) stamps (s), non-decreasing; ranges: (F, B) float32 (m); odom: (F, 3) odometry poses.
         gt: (F, 3) ground-truth poses or None; images: (F, H, W, 3) uint8 RGB or None.
         lidar: the LidarSpec; camera: the CameraSpec (with images) or None; meta: provenance for the header.
+        angle_min: (F,) angle of beam 0 of each frame (rad), or None (every frame the LidarSpec's).
     """
 
     times: np.ndarray
@@ -46,6 +49,7 @@ class LogFrames:
     camera: CameraSpec | None = None
     images: np.ndarray | None = None
     meta: dict = field(default_factory=dict)
+    angle_min: np.ndarray | None = None
 
 
 def is_bag(path) -> bool:
@@ -110,7 +114,10 @@ def bag_frames(log_path, scan_topic: str | None = None, odom_topic: str | None =
         bag.odom_stamps, bag.odom_poses = bag.tf[("odom", "base_link")]
     t, r = bag.scan_stamps, bag.ranges
     o = poses_at(bag.odom_stamps, bag.odom_poses, t)
-    frames = LogFrames(t, r, o, None, bag.lidar, meta={"source": "real", "bag": str(log_path)})
+    frames = LogFrames(t, r, o, None, bag.lidar, meta={"source": "real", "bag": str(log_path)},
+                       angle_min=bag.scan_angle_min)
+    if bag.scan_num_beams is not None:
+        frames.meta["beams_per_scan"] = sorted(int(b) for b in set(bag.scan_num_beams.tolist()))
     if bag.images is None:
         return frames
     j = np.clip(np.searchsorted(bag.image_stamps, t), 1, max(1, bag.image_stamps.size - 1))
@@ -121,6 +128,8 @@ def bag_frames(log_path, scan_topic: str | None = None, odom_topic: str | None =
     if not keep.any():
         raise LogFormatError(f"{log_path}: no image within {image_tolerance_s} s of any scan")
     frames.times, frames.ranges, frames.odom = t[keep], r[keep], o[keep]
+    if frames.angle_min is not None:
+        frames.angle_min = frames.angle_min[keep]
     frames.images = bag.images[best[keep]]
     h, w = frames.images.shape[1:3]
     frames.camera = CameraSpec(width_px=w, height_px=h,
@@ -143,7 +152,7 @@ def write_frames(out_path, frames: LogFrames, map_yaml=None, progress: bool = Fa
             it = tqdm(it, desc=f"write {Path(out_path).name}", unit="frame")
         for i in it:
             w.append(f.times[i], f.ranges[i], f.odom[i], None if f.gt is None else f.gt[i],
-                     None if f.images is None else f.images[i])
+                     None if f.images is None else f.images[i], None if f.angle_min is None else f.angle_min[i])
     return read_sequence(out_path)
 
 

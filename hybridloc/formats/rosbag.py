@@ -6,7 +6,12 @@ Reads ``sensor_msgs/LaserScan``, ``nav_msgs/Odometry``, ``sensor_msgs/Image``,
 
 * scans: ``scan_stamps (N,)`` s, ``ranges (N, B)`` float32 m, and a :class:`~hybridloc.sensors.LidarSpec`
   built from the first message (``angle_min``, ``angle_increment``, ``range_min``, ``range_max``;
-  the mount pose comes from a static ``base_link -> <laser frame>`` transform if there is one);
+  the mount pose comes from a static ``base_link -> <laser frame>`` transform if there is one).
+  Messages are read one by one: where their beam count or ``angle_min`` varies (e.g. an
+  interlaced SICK: 181 beams from −90°, then 180 beams from −89.75°, −89.5°, −89.25°), B is the
+  largest count, shorter scans are padded with NaN (no return), ``scan_angle_min (N,)`` holds
+  each message's ``angle_min`` and ``scan_num_beams (N,)`` its beam count; a varying
+  ``angle_increment``, ``range_min`` or ``range_max`` is refused;
 * odometry: ``odom_stamps (M,)``, ``odom_poses (M, 3)`` (x, y, yaw of the pose in the odom frame);
 * images: ``image_stamps (K,)``, ``images (K, H, W, 3)`` uint8 RGB (mono and BGR(A) are converted);
 * tf: ``{(parent, child): (stamps (T,), poses (T, 3))}`` (2D projection of each transform).
@@ -49,6 +54,8 @@ class BagData:
     scan_frame: str = ""
     scan_stamps: np.ndarray = field(default_factory=lambda: np.zeros(0))
     ranges: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), np.float32))
+    scan_angle_min: np.ndarray | None = None
+    scan_num_beams: np.ndarray | None = None
     odom_frame: str = ""
     odom_child_frame: str = ""
     odom_stamps: np.ndarray = field(default_factory=lambda: np.zeros(0))
@@ -139,7 +146,7 @@ def read_bag(path, scan_topic: str | None = None, odom_topic: str | None = None,
         it = _pick(conns, (IMAGE_T, CIMAGE_T), image_topic, "image", path)
         tf_topics = {c.topic for c in conns if c.msgtype == TF_T} if read_tf else set()
         wanted = [c for c in conns if c.topic in {st, ot, it} | tf_topics]
-        scans, sst, odo, ost, imgs, ist = [], [], [], [], [], []
+        scans, sst, odo, ost, imgs, ist, geo = [], [], [], [], [], [], []
         tf: dict = {}
         tfs: dict = {}
         first_scan = None
@@ -160,12 +167,11 @@ def read_bag(path, scan_topic: str | None = None, odom_topic: str | None = None,
                 except Exception as e:
                     raise LogFormatError(f"{where}: cannot be decoded ({type(e).__name__}: {e})") from None
                 if con.topic == st:
-                    r = np.asarray(msg.ranges, dtype=np.float32)
                     if first_scan is None:
                         first_scan = msg
-                    elif r.shape[0] != scans[0].shape[0]:
-                        raise LogFormatError(f"{where}: {r.shape[0]} beams, earlier messages had {scans[0].shape[0]}")
-                    scans.append(r)
+                    _check_geometry(msg, first_scan, where)
+                    scans.append(np.asarray(msg.ranges, dtype=np.float32))
+                    geo.append(float(msg.angle_min))
                     sst.append(_stamp(msg, ts_ns))
                 elif con.topic == ot:
                     p = msg.pose.pose
@@ -208,14 +214,24 @@ def read_bag(path, scan_topic: str | None = None, odom_topic: str | None = None,
         rmax = float(first_scan.range_max)
         if not (math.isfinite(rmax) and rmax > rmin >= 0):
             raise LogFormatError(f"{path}: topic {st}: bad range_min/range_max {rmin}, {rmax}")
+        counts = np.array([r.shape[0] for r in scans], dtype=np.int64)
+        if counts.min() == 0:
+            raise LogFormatError(f"{path}: topic {st} message {int(np.argmin(counts))}: a scan with no beams")
         try:
-            out.lidar = LidarSpec(num_beams=len(scans[0]), angle_min_rad=float(first_scan.angle_min),
+            out.lidar = LidarSpec(num_beams=int(counts.max()), angle_min_rad=float(first_scan.angle_min),
                                   angle_increment_rad=float(first_scan.angle_increment), range_min_m=rmin,
                                   range_max_m=rmax, mount_pose=mount, rate_hz=_rate(sst))
         except HybridlocError as e:
             raise LogFormatError(f"{path}: topic {st}: {e}") from None
         out.scan_stamps = np.asarray(sst)
-        out.ranges = np.stack(scans)
+        a0 = np.asarray(geo, dtype=np.float64)
+        if np.all(counts == counts[0]) and np.all(a0 == a0[0]):
+            out.ranges = np.stack(scans)
+        else:
+            out.ranges = np.full((counts.size, int(counts.max())), np.nan, dtype=np.float32)
+            for k, r in enumerate(scans):
+                out.ranges[k, : r.shape[0]] = r
+            out.scan_angle_min, out.scan_num_beams = a0, counts
     if ost:
         out.odom_stamps, out.odom_poses = np.asarray(ost), np.asarray(odo, dtype=np.float64)
     if ist:
@@ -223,6 +239,15 @@ def read_bag(path, scan_topic: str | None = None, odom_topic: str | None = None,
     out.tf = {k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in tf.items()}
     out.tf_static = {k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in tfs.items()}
     return out
+
+
+def _check_geometry(msg, first, where: str) -> None:
+    """LogFormatError unless ``msg`` has the angle increment and range limits of the first scan."""
+    for name in ("angle_increment", "range_min", "range_max"):
+        a, b = float(getattr(msg, name)), float(getattr(first, name))
+        if not abs(a - b) <= 1e-9 * max(1.0, abs(b)):
+            raise LogFormatError(f"{where}: {name} {a:.7g} differs from the first scan's {b:.7g} (only the beam count "
+                                 "and angle_min may vary from scan to scan)")
 
 
 def _rate(stamps) -> float:
@@ -238,7 +263,8 @@ def write_bag(path, data: BagData, ros_version: int = 1, scan_topic: str = "/sca
               odom_tf: bool = True) -> Path:
     """Write ``data`` as a ROS 1 bag file or a ROS 2 bag folder (the twin of :func:`read_bag`).
 
-    Scans, odometry (and, with ``odom_tf``, the matching ``odom -> base_link`` on ``/tf``), images
+    Scans (with ``scan_angle_min`` / ``scan_num_beams``, each message its own start angle and beam
+    count), odometry (and, with ``odom_tf``, the matching ``odom -> base_link`` on ``/tf``), images
     (raw ``rgb8`` or JPEG ``CompressedImage``) and the lidar mount as ``/tf_static``. The path must
     not exist yet (rosbags refuses to overwrite). The bag is written inside a hidden
     ``.<name>.*.partial`` folder beside ``path`` and renamed into place when complete, so a killed
@@ -303,12 +329,15 @@ def write_bag(path, data: BagData, ros_version: int = 1, scan_topic: str = "/sca
         frame = data.scan_frame or "laser"
         msgs.append((ns(float(data.scan_stamps[0])), "/tf_static",
                      tfmsg(float(data.scan_stamps[0]), "base_link", frame, L.mount_pose)))
-        for s, r in zip(data.scan_stamps, data.ranges):
-            m = T[SCAN_T](header=header(float(s), frame), angle_min=L.angle_min_rad,
-                          angle_max=L.angle_min_rad + L.angle_increment_rad * (L.num_beams - 1),
+        n = data.ranges.shape[0]
+        a0s = np.full(n, L.angle_min_rad) if data.scan_angle_min is None else data.scan_angle_min
+        nbs = np.full(n, L.num_beams) if data.scan_num_beams is None else data.scan_num_beams
+        for s, r, a0, nb in zip(data.scan_stamps, data.ranges, a0s, nbs):
+            m = T[SCAN_T](header=header(float(s), frame), angle_min=float(a0),
+                          angle_max=float(a0) + L.angle_increment_rad * (int(nb) - 1),
                           angle_increment=L.angle_increment_rad, time_increment=0.0, scan_time=0.0,
                           range_min=L.range_min_m, range_max=L.range_max_m,
-                          ranges=np.asarray(r, np.float32), intensities=np.zeros(0, np.float32))
+                          ranges=np.asarray(r[: int(nb)], np.float32), intensities=np.zeros(0, np.float32))
             msgs.append((ns(float(s)), scan_topic, m))
     P, PC = T["geometry_msgs/msg/Pose"], T["geometry_msgs/msg/PoseWithCovariance"]
     V3 = T["geometry_msgs/msg/Vector3"]

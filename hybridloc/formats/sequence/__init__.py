@@ -9,6 +9,7 @@ On-disk layout (documented in ``docs/sequence_format.md``)::
       odom.npy                (F, 3)     float64  cumulative odometry pose (x, y, theta) in the odom frame
       gt.npy                  (F, 3)     float64  ground-truth pose in the map frame   [optional]
       images.npy              (F, H, W, 3) uint8  RGB camera frames                    [optional]
+      angle_min.npy           (F,)       float64  angle of beam 0 per frame (rad)      [optional, version 2]
 
 Every array is a plain NumPy ``.npy`` file (format 1.0), so the reader memory-maps it and frames
 stream lazily. The header lists each array's file, dtype, shape, byte size and CRC-32, so a
@@ -29,6 +30,7 @@ from hybridloc.formats.sequence.dataset import Dataset, write_dataset_split
 from hybridloc.formats.sequence.header import (
     FORMAT_NAME,
     FORMAT_VERSION,
+    FORMAT_VERSIONS,
     HEADER_NAME,
     SPLIT_NAME,
     SPLITS,
@@ -42,6 +44,7 @@ from hybridloc.formats.sequence.writer import SequenceWriter, write_sequence
 __all__ = [
     "FORMAT_NAME",
     "FORMAT_VERSION",
+    "FORMAT_VERSIONS",
     "HEADER_NAME",
     "SPLIT_NAME",
     "SPLITS",

@@ -13,11 +13,15 @@ import numpy as np
 from hybridloc.errors import InputError
 from hybridloc.sensors import Scan
 
-__all__ = ["FORMAT_NAME", "FORMAT_VERSION", "HEADER_NAME", "SPLIT_NAME", "SPLITS", "Frame", "yaml_safe",
-           "is_sequence_dir"]
+__all__ = ["FORMAT_NAME", "FORMAT_VERSION", "FORMAT_VERSIONS", "HEADER_NAME", "SPLIT_NAME", "SPLITS", "Frame",
+           "yaml_safe", "is_sequence_dir"]
 
 FORMAT_NAME = "hybridloc-sequence"
+#: Version of a sequence without per-frame beam geometry (what every writer wrote before version 2).
 FORMAT_VERSION = 1
+#: Versions this reader knows: 2 adds the optional per-frame ``angle_min`` array (a header of a
+#: sequence without it still says 1, so older readers read it; one with it says 2, so they refuse it).
+FORMAT_VERSIONS = (1, 2)
 HEADER_NAME = "sequence.yaml"
 SPLIT_NAME = "split.yaml"
 SPLITS = ("train", "val", "test")
@@ -30,7 +34,8 @@ class Frame:
     Attributes:
         index: frame number in the sequence (0-based).
         t: time stamp (s).
-        scan: the LiDAR scan (ranges float32 (B,), geometry from the sequence's LidarSpec).
+        scan: the LiDAR scan (ranges float32 (B,), geometry from the sequence's LidarSpec; its
+            ``angle_min`` is the frame's own where the sequence stores one per frame).
         image: (H, W, 3) uint8 RGB, or None when the sequence has no camera.
         odom: (3,) float64 cumulative odometry pose (x, y, theta) in the odometry frame.
         gt: (3,) float64 ground-truth pose in the map frame, or None when unknown.

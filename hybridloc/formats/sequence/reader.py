@@ -11,7 +11,7 @@ import numpy as np
 import yaml
 
 from hybridloc.errors import HybridlocError, InputError, SequenceError
-from hybridloc.formats.sequence.header import FORMAT_NAME, FORMAT_VERSION, HEADER_NAME, Frame
+from hybridloc.formats.sequence.header import FORMAT_NAME, FORMAT_VERSIONS, HEADER_NAME, Frame
 from hybridloc.sensors import CameraSpec, LidarSpec, Scan
 
 __all__ = ["SequenceReader", "read_sequence"]
@@ -27,6 +27,8 @@ class SequenceReader:
         meta: the free-form metadata dict.
         times (F,), odom (F, 3), gt (F, 3) or None, ranges (F, B) float32, images (F, H, W, 3) uint8 or None:
             read-only memory maps.
+        angle_min: (F,) float64 angle of beam 0 of each frame (rad), or None where every frame uses
+            ``lidar.angle_min_rad`` (a version-1 sequence).
 
     Raises:
         SequenceError (naming the path) if the directory is missing, was not completely written,
@@ -54,9 +56,11 @@ class SequenceReader:
             raise SequenceError(f"{hp}: unreadable sequence header ({type(e).__name__})") from None
         if not isinstance(h, dict) or h.get("format") != FORMAT_NAME:
             raise SequenceError(f"{hp}: not a {FORMAT_NAME} header")
-        if h.get("version") != FORMAT_VERSION:
+        if h.get("version") not in FORMAT_VERSIONS:
             raise SequenceError(f"{hp}: unsupported format version {h.get('version')!r} "
-                                f"(this reader knows {FORMAT_VERSION})")
+                                f"(this reader knows {', '.join(map(str, FORMAT_VERSIONS))})")
+        if bool(h.get("angle_min_per_frame")) != (h.get("version") == 2):
+            raise SequenceError(f"{hp}: a version-2 header and angle_min_per_frame: true go together")
         try:
             self.num_frames = int(h["num_frames"])
             self.lidar = LidarSpec.from_dict(h["lidar"])
@@ -75,6 +79,8 @@ class SequenceReader:
             expect["gt"] = ((F, 3), "<f8")
         if self.camera is not None:
             expect["images"] = ((F, *self.camera.shape), "|u1")
+        if h.get("angle_min_per_frame"):
+            expect["angle_min"] = ((F,), "<f8")
         missing = sorted(set(expect) - set(arrays))
         if missing:
             raise SequenceError(f"{hp}: header lists no array(s) {missing}")
@@ -87,6 +93,7 @@ class SequenceReader:
         self.odom = loaded["odom"]
         self.gt = loaded.get("gt")
         self.images = loaded.get("images")
+        self.angle_min = loaded.get("angle_min")
 
     def _open(self, name: str, meta: dict, shape: tuple, dtype: str) -> np.ndarray:
         if not isinstance(meta, dict):
@@ -129,6 +136,8 @@ class SequenceReader:
             raise IndexError(f"{self.path}: frame {i} out of range (0..{F - 1})")
         t = float(self.times[j])
         scan = Scan.from_spec(np.array(self.ranges[j]), self.lidar, stamp=t)
+        if self.angle_min is not None:
+            scan.angle_min = float(self.angle_min[j])
         return Frame(
             index=j,
             t=t,
@@ -145,7 +154,7 @@ class SequenceReader:
     def verify(self) -> None:
         """Recompute every array's CRC-32 and compare with the header (reads all data); SequenceError if not."""
         names = {"times": self.times, "ranges": self.ranges, "odom": self.odom, "gt": self.gt,
-                 "images": self.images}
+                 "images": self.images, "angle_min": self.angle_min}
         for name, a in names.items():
             if a is None:
                 continue

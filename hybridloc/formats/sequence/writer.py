@@ -17,7 +17,7 @@ import numpy as np
 import yaml
 
 from hybridloc.errors import InputError, SequenceError
-from hybridloc.formats.sequence.header import FORMAT_NAME, FORMAT_VERSION, HEADER_NAME, yaml_safe
+from hybridloc.formats.sequence.header import FORMAT_NAME, FORMAT_VERSION, FORMAT_VERSIONS, HEADER_NAME, yaml_safe
 from hybridloc.io_utils import atomic_dir, atomic_write_text
 from hybridloc.sensors import CameraSpec, LidarSpec
 
@@ -94,6 +94,11 @@ class SequenceWriter:
             for ...:
                 w.append(t, ranges, odom, gt=gt, image=image)
 
+    A sensor whose beam 0 moves from scan to scan (e.g. an interlaced SICK, whose start angle
+    steps by a quarter degree) passes ``angle_min=`` to every ``append``: the sequence then stores
+    ``angle_min.npy`` (F,) and says version 2; shorter scans are padded to B beams with NaN (no
+    return) by the caller.
+
     The sequence appears at ``path`` only when the block exits without an exception (an existing
     sequence at ``path`` is replaced then). On an exception, or if the process is killed, nothing
     readable is left at ``path``.
@@ -123,6 +128,7 @@ class SequenceWriter:
         self._tmp: Path | None = None
         self._streams: dict[str, _ArrayStream] = {}
         self._has_gt: bool | None = None
+        self._has_angle: bool | None = None
         self._last_t = -math.inf
         self.n = 0
 
@@ -163,7 +169,7 @@ class SequenceWriter:
         if self._ctx is None:
             raise SequenceError(f"{self.path}: SequenceWriter used outside its 'with' block")
 
-    def append(self, t: float, ranges, odom, gt=None, image=None) -> None:
+    def append(self, t: float, ranges, odom, gt=None, image=None, angle_min=None) -> None:
         """Append one frame.
 
         Args:
@@ -172,6 +178,8 @@ class SequenceWriter:
             odom: (3,) cumulative odometry pose.
             gt: (3,) ground-truth pose or None; either every frame has one or none has.
             image: (H, W, 3) uint8 RGB matching the camera; required iff the sequence has a camera.
+            angle_min: angle of this frame's beam 0 (rad) or None (the LidarSpec's); either every
+                frame has one or none has.
         """
         self._check_open()
         where = f"{self.path}: frame {self.n}"
@@ -193,6 +201,16 @@ class SequenceWriter:
             raise InputError(f"{where}: gt given for some frames but not others")
         if gt is not None:
             g = self._pose(gt, f"{where}: gt")
+        a0 = None
+        if (angle_min is not None) != bool(self._has_angle) and self._has_angle is not None:
+            raise InputError(f"{where}: angle_min given for some frames but not others")
+        if angle_min is not None:
+            try:
+                a0 = float(angle_min)
+            except (TypeError, ValueError):
+                raise InputError(f"{where}: angle_min must be a number, got {angle_min!r}") from None
+            if not math.isfinite(a0):
+                raise InputError(f"{where}: angle_min must be finite, got {a0}")
         img = None
         if self.camera is not None:
             if image is None:
@@ -206,6 +224,10 @@ class SequenceWriter:
             self._has_gt = g is not None
             if g is not None:
                 self._streams["gt"] = _ArrayStream(self._tmp / "gt.npy", np.float64, (3,))
+        if self._has_angle is None:
+            self._has_angle = a0 is not None
+            if a0 is not None:
+                self._streams["angle_min"] = _ArrayStream(self._tmp / "angle_min.npy", np.float64, ())
         self._streams["times"].write(np.array([t]))
         self._streams["ranges"].write(r.reshape(1, -1))
         self._streams["odom"].write(o.reshape(1, 3))
@@ -213,19 +235,22 @@ class SequenceWriter:
             self._streams["gt"].write(g.reshape(1, 3))
         if img is not None:
             self._streams["images"].write(img[None])
+        if a0 is not None:
+            self._streams["angle_min"].write(np.array([a0]))
         self._last_t = t
         self.n += 1
 
-    def extend(self, times, ranges, odom, gt=None, images=None) -> None:
-        """Append F frames at once: times (F,), ranges (F, B), odom (F, 3), gt (F, 3), images (F, H, W, 3)."""
+    def extend(self, times, ranges, odom, gt=None, images=None, angle_min=None) -> None:
+        """Append F frames at once: times (F,), ranges (F, B), odom (F, 3), gt (F, 3), images (F, H, W, 3),
+        angle_min (F,)."""
         ts = np.asarray(times, dtype=np.float64).reshape(-1)
         F = ts.shape[0]
-        for name, a in (("ranges", ranges), ("odom", odom), ("gt", gt), ("images", images)):
+        for name, a in (("ranges", ranges), ("odom", odom), ("gt", gt), ("images", images), ("angle_min", angle_min)):
             if a is not None and len(a) != F:
                 raise InputError(f"{self.path}: extend: {name} has {len(a)} rows but times has {F}")
         for i in range(F):
             self.append(ts[i], ranges[i], odom[i], None if gt is None else gt[i],
-                        None if images is None else images[i])
+                        None if images is None else images[i], None if angle_min is None else angle_min[i])
 
     @staticmethod
     def _pose(p, where: str) -> np.ndarray:
@@ -245,13 +270,14 @@ class SequenceWriter:
         arrays = {name: s.finish() for name, s in self._streams.items()}
         header = {
             "format": FORMAT_NAME,
-            "version": FORMAT_VERSION,
+            "version": FORMAT_VERSIONS[-1] if self._has_angle else FORMAT_VERSION,
             "name": self.path.name,
             "num_frames": int(self.n),
             "lidar": yaml_safe(self.lidar.to_dict(), "lidar"),
             "camera": None if self.camera is None else yaml_safe(self.camera.to_dict(), "camera"),
             "map": self.map_rel,
             "has_gt": bool(self._has_gt),
+            **({"angle_min_per_frame": True} if self._has_angle else {}),
             "arrays": arrays,
             "meta": self.meta,
         }
@@ -260,8 +286,8 @@ class SequenceWriter:
 
 
 def write_sequence(path, lidar: LidarSpec, camera: CameraSpec | None, map_yaml, times, ranges, odom,
-                   gt=None, images=None, meta: dict | None = None) -> Path:
+                   gt=None, images=None, meta: dict | None = None, angle_min=None) -> Path:
     """Write a whole sequence from arrays (see :class:`SequenceWriter`); returns ``path``."""
     with SequenceWriter(path, lidar, camera, map_yaml, meta) as w:
-        w.extend(times, ranges, odom, gt, images)
+        w.extend(times, ranges, odom, gt, images, angle_min)
     return Path(path)
