@@ -39,6 +39,7 @@ class RealLog:
         gt_inside: (N,) bool, false for scans extrapolated beyond the first/last key frame.
         key_idx: (K,) indices of the key (corrected) scans, sorted; key_poses: (K, 3) their corrected poses.
         lidar: the LidarSpec used; meta: provenance for the sequence header.
+        angle_min: (N,) angle of beam 0 of each scan (rad) where it varies (ranges padded with NaN), or None.
     """
 
     stamps: np.ndarray
@@ -50,6 +51,7 @@ class RealLog:
     key_poses: np.ndarray
     lidar: LidarSpec
     meta: dict = field(default_factory=dict)
+    angle_min: np.ndarray | None = None
 
 
 def build_intel(bag_path, corrected_log_path, angle_increment_rad: float | None = None,
@@ -110,12 +112,13 @@ def build_intel(bag_path, corrected_log_path, angle_increment_rad: float | None 
 
 
 def intel_frames(rl: RealLog, keyframes_only: bool = False) -> LogFrames:
-    """The frames of a joined log: every scan with its dense ground truth, or with ``keyframes_only``
-    only the key scans with their corrected poses (``meta`` records which)."""
+    """The frames of a joined log (Intel's, or one from relations): every scan with its dense ground
+    truth, or with ``keyframes_only`` only the key scans with their corrected poses (``meta`` records which)."""
     sel = rl.key_idx if keyframes_only else np.arange(rl.stamps.shape[0])
     g = rl.key_poses if keyframes_only else rl.gt[sel]
     meta = dict(rl.meta, keyframes_only=bool(keyframes_only))
-    return LogFrames(rl.stamps[sel], rl.ranges[sel], rl.odom[sel], g, rl.lidar, meta=meta)
+    a0 = None if rl.angle_min is None else rl.angle_min[sel]
+    return LogFrames(rl.stamps[sel], rl.ranges[sel], rl.odom[sel], g, rl.lidar, meta=meta, angle_min=a0)
 
 
 def import_intel(bag_path, corrected_log_path, out_path, keyframes_only: bool = False, map_yaml=None,
