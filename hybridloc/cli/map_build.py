@@ -1,4 +1,6 @@
-"""``hybridloc map build``: occupancy map from a sequence's ground-truth poses (log-odds ray casting).
+"""``hybridloc map build``: occupancy map from a sequence's ground-truth poses (log-odds ray casting);
+a sequence with per-frame start angles (version 2) has them folded into the poses
+(:func:`hybridloc.formats.sequence.fold_angle_offsets`).
 
 Not a top-level command: :mod:`hybridloc.cli.map` adds it to the ``map`` command through
 :func:`register_build` (this module has no ``register``, so ``hybridloc.cli.main`` skips it).
@@ -24,7 +26,7 @@ def cmd_build(args) -> int:
     import numpy as np
 
     from hybridloc.errors import InputError, SequenceError
-    from hybridloc.formats.sequence import read_sequence
+    from hybridloc.formats.sequence import fold_angle_offsets, read_sequence
     from hybridloc.mapping import MapBuildParams, build_map
 
     seq = read_sequence(args.sequence)
@@ -35,7 +37,10 @@ def cmd_build(args) -> int:
     params = MapBuildParams(resolution_m=args.resolution, max_usable_range_m=args.max_usable_range,
                             min_hits=args.min_hits)
     sl = slice(None, None, args.every)
-    grid = build_map(np.asarray(seq.gt[sl]), np.asarray(seq.ranges[sl]), seq.lidar, params, progress=True)
+    poses = np.asarray(seq.gt[sl])
+    if seq.angle_min is not None:  # version 2: each scan's own start angle, folded into its pose
+        poses = fold_angle_offsets(poses, seq.angle_min[sl], seq.lidar)
+    grid = build_map(poses, np.asarray(seq.ranges[sl]), seq.lidar, params, progress=True)
     grid.save(args.out)
     info = grid.info()
     print(f"{args.out}: {info['width_cells']} x {info['height_cells']} cells at {info['resolution_m']} m, "

@@ -38,7 +38,7 @@ from hybridloc.formats.sequence.header import (
     is_sequence_dir,
     yaml_safe,
 )
-from hybridloc.formats.sequence.reader import SequenceReader, read_sequence
+from hybridloc.formats.sequence.reader import SequenceReader, fold_angle_offsets, read_sequence
 from hybridloc.formats.sequence.writer import SequenceWriter, write_sequence
 
 __all__ = [
@@ -52,6 +52,7 @@ __all__ = [
     "SequenceWriter",
     "SequenceReader",
     "read_sequence",
+    "fold_angle_offsets",
     "write_sequence",
     "is_sequence_dir",
     "Dataset",

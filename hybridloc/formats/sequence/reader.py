@@ -12,9 +12,10 @@ import yaml
 
 from hybridloc.errors import HybridlocError, InputError, SequenceError
 from hybridloc.formats.sequence.header import FORMAT_NAME, FORMAT_VERSIONS, HEADER_NAME, Frame
+from hybridloc.geometry import as_poses, compose, inverse
 from hybridloc.sensors import CameraSpec, LidarSpec, Scan
 
-__all__ = ["SequenceReader", "read_sequence"]
+__all__ = ["SequenceReader", "read_sequence", "fold_angle_offsets"]
 
 
 class SequenceReader:
@@ -177,3 +178,21 @@ class SequenceReader:
 def read_sequence(path) -> SequenceReader:
     """Same as ``SequenceReader(path)``."""
     return SequenceReader(path)
+
+
+def fold_angle_offsets(poses, angle_min, lidar: LidarSpec) -> np.ndarray:
+    """Robot poses (F, 3) at which a scan with ``lidar.angle_min_rad`` equals each frame's scan.
+
+    A frame whose beam 0 is at ``angle_min[i]`` (version-2 sequences) is the same set of rays as a
+    scan with the LidarSpec's start angle from a sensor turned by δ = angle_min[i] − angle_min_rad:
+    p' = p ⊕ m_δ ⊕ ⊖m with m the mount pose and m_δ = m turned by δ. Tools that take one LidarSpec
+    for all scans (map building, ray casting) then see every beam at its own angle.
+
+    Args:
+        poses: (F, 3) robot poses; angle_min: (F,) per-frame start angles (rad); lidar: the sequence's spec.
+    """
+    p = as_poses(poses).reshape(-1, 3)
+    d = np.asarray(angle_min, dtype=np.float64).reshape(-1) - lidar.angle_min_rad
+    m = np.asarray(lidar.mount_pose, dtype=np.float64)
+    md = np.column_stack([np.full_like(d, m[0]), np.full_like(d, m[1]), m[2] + d])
+    return compose(compose(p, md), inverse(m))
