@@ -161,6 +161,7 @@ def solve_scipy(g: PoseGraph, init, sigmas, kernel: str = "cauchy", k=1.0, max_i
         raise InputError(f"solve_scipy: sigmas must be ({E}, 3) and positive, got {sig.shape}")
     if N < 2:
         return x0.copy(), {"cost": 0.0, "iterations": 0, "converged": True}
+
     def cost_of(x):
         w = edge_errors(g, x) / sig
         return 0.5 * float(np.sum(_rho(np.sum(w * w, axis=1), kernel, k)[0]))

@@ -1,6 +1,6 @@
 """Slow: ground truth from relations on the full real logs in ../shared/data (figures of docs/real_data.md).
 
-Run by hand: ``pytest -m slow tests/datasets/test_reallogs_slow.py`` (about 7 minutes on two cores).
+Run by hand: ``pytest -m slow tests/datasets/test_reallogs_slow.py`` (about 9 minutes on two shared cores).
 """
 
 from pathlib import Path
