@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hybridloc.datasets.graphsolve import solve_gtsam, spanning_tree_init
+from hybridloc.datasets.graphsolve import have_gtsam, solve_gtsam, spanning_tree_init
 from hybridloc.datasets.groundtruth import dense_ground_truth
 from hybridloc.datasets.holdout import holdout_error, solve_relations
 from hybridloc.datasets.intel import RealLog, intel_frames
@@ -68,10 +68,13 @@ def build_from_relations(bag_path, relations_path, tolerance_s: float = 0.001, m
 
     Raises:
         LogFormatError naming the file: not a bag, no odometry, relations matching no scan, a
-        graph that falls apart (the cut-off stamps listed).
+        graph that falls apart (the cut-off stamps listed); ConfigError for an unknown solver or
+        ``"gtsam"`` without GTSAM installed.
     """
     if solver not in SOLVERS:
         raise ConfigError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    if solver == "gtsam" and not have_gtsam():
+        raise ConfigError("solver 'gtsam' needs the optional gtsam package: pip install 'hybridloc[gtsam]'")
     bag_path = existing_log(bag_path)
     if not is_bag(bag_path):
         raise LogFormatError(f"{bag_path}: not a ROS bag; ground truth from relations reads a raw bag")

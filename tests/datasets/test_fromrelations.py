@@ -96,3 +96,13 @@ def test_not_a_bag(tmp_path, files):
     log.write_text("FLASER 1 1.0 0 0 0 0 0 0 1.0 h 1.0\n")
     with pytest.raises(LogFormatError, match=r"x\.log: not a ROS bag"):
         build_from_relations(log, rel)
+
+
+def test_gtsam_solver_without_gtsam_is_a_clear_error(files, monkeypatch):
+    import sys
+
+    from hybridloc.errors import ConfigError
+
+    monkeypatch.setitem(sys.modules, "gtsam", None)  # as if the optional package were not installed
+    with pytest.raises(ConfigError, match=r"needs the optional gtsam package: pip install 'hybridloc\[gtsam\]'"):
+        build_from_relations(*files, solver="gtsam")
