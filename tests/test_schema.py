@@ -26,12 +26,12 @@ def test_every_shipped_config_loads():
 def test_round_trip_and_defaults(tmp_path):
     import yaml
 
-    cfg = load_config(resource_path("configs", "hybrid/intel.yaml"))
+    cfg = load_config(resource_path("configs", "mcl/amcl.yaml"))
     f = tmp_path / "again.yaml"
     f.write_text(yaml.safe_dump(config_to_dict(cfg)))
     again = load_config(f)
-    assert again.mcl == cfg.mcl and again.hybrid == cfg.hybrid and again.amcl is None
-    assert again.amcl_params().kld.enabled and again.amcl_params().augmented.enabled  # derived from mcl
+    assert again.mcl == cfg.mcl and again.hybrid == cfg.hybrid and again.amcl == cfg.amcl
+    assert load_config({"mcl": {}}).amcl_params().kld.enabled  # no amcl section: derived from mcl
     assert set(config_to_dict(cfg)) <= set(SECTIONS)
 
 

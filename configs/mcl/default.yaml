@@ -12,15 +12,19 @@ mcl:
     update_min_a_rad: 0.05
     noise_step_m: 0.25     # the alphas describe steps up to this; beyond, the errors add up like a random walk
     noise_step_rad: 0.25
+    outlier_fraction: 0.05 # heavy tail: 5 % of the particles get 5x the spread (odometry's gross errors)
+    outlier_scale: 5.0
     max_step_d_m: 5.0      # a longer odometry step is a jump (a spike or a reset): not applied, flagged.
                            # Every turn is applied (a robot may turn around between two stored scans).
   likelihood:        # likelihood field, PR table 6.3, log domain
-    z_hit: 0.95
-    z_rand: 0.05
+    z_hit: 0.95            # share of beams ending on a mapped obstacle
+    z_rand: 0.05           # share the map does not explain (people, clutter, map changes)
+    random_term: distance  # z_rand spread over 2 x max_distance: the same floor for every sensor range
     sigma_hit_m: 0.2
     max_distance_m: 2.0
-    max_beams: 60
+    max_beams: 180        # with the tempering below, more beams add accuracy, not confidence
     beam_weight: 1.0
+    correlation_length_m: 0.75   # scan tempered by its effective number of independent beams
     parallel_min_evals: 2000000   # smaller scan updates run single-threaded
   resampling:
     method: systematic     # systematic | stratified | residual | multinomial

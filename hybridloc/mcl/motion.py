@@ -9,9 +9,13 @@ particle gets independently perturbed copies with standard deviations
 
 (the variance form that ROS amcl uses), where a squared term x² stands for |x|·min(|x|, step) with
 ``noise_step_m`` / ``noise_step_rad`` (:func:`motion_noise_std`): the book's model for short steps,
-errors adding up independently over longer ones. As in amcl, rot1 is taken as 0 for translations under
-1 cm (the heading of a tiny displacement is noise), and a backward motion uses the smaller of
-|rot1| and |π - rot1| in the noise terms so that reversing is not treated as a half turn.
+errors adding up independently over longer ones. The noise is heavy-tailed: a share ``outlier_fraction``
+of the particles (drawn anew each step) gets ``outlier_scale`` times the spread, a contaminated
+Gaussian for the odometry's gross errors (slip, a log whose odometry reports forward motion while the
+robot backs up, as FR079 does for metres), so that a few particles stay where the robot really went.
+As in amcl, rot1 is taken as 0 for translations under 1 cm (the heading of a tiny displacement is
+noise), and a backward motion uses the smaller of |rot1| and |π - rot1| in the noise terms so that
+reversing is not treated as a half turn.
 """
 
 from __future__ import annotations
@@ -79,6 +83,8 @@ def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: Motio
         z = rng.standard_normal(out=normals)
     else:
         z = rng.standard_normal((3, n))
+    if params.outlier_fraction > 0:  # the robust part: these particles do not trust the odometry much
+        z[:, rng.random(n) < params.outlier_fraction] *= params.outlier_scale
     return _apply_motion(np.ascontiguousarray(poses, dtype=np.float64), z, rot1, trans, rot2, s_r1, s_t, s_r2)
 
 

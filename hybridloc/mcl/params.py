@@ -55,6 +55,8 @@ class MotionParams:
             PR table 5.6 becomes |x|·min(|x|, step)). The noise then stays sane when scans are far apart
             (a log that stores a scan every metre) without changing it where steps are short.
             ``inf`` is the book's model.
+        outlier_fraction / outlier_scale: the share of particles (drawn anew each step) whose noise is
+            ``outlier_scale`` times wider: the odometry's gross errors (0 = the book's Gaussian).
         update_min_d_m: travelled distance that triggers a filter update (amcl ``update_min_d``).
         update_min_a_rad: rotation that triggers a filter update (amcl ``update_min_a``).
         max_step_d_m: an odometry step translating more than this (m) between two consecutive odometry
@@ -70,6 +72,8 @@ class MotionParams:
     alpha4: float = 0.2
     noise_step_m: float = 0.25
     noise_step_rad: float = 0.25
+    outlier_fraction: float = 0.05
+    outlier_scale: float = 5.0
     update_min_d_m: float = 0.05
     update_min_a_rad: float = 0.05
     max_step_d_m: float = 5.0
@@ -79,6 +83,8 @@ class MotionParams:
                        "motion")
         _check(self.noise_step_m > 0 and self.noise_step_rad > 0, "motion.noise_step_m/noise_step_rad",
                "must be > 0 (inf: the book's model)")
+        _check(0 <= self.outlier_fraction < 1 and self.outlier_scale >= 1, "motion.outlier_fraction/outlier_scale",
+               "need 0 <= outlier_fraction < 1 and outlier_scale >= 1")
         _check(self.max_step_d_m > 0, "motion.max_step_d_m", "must be > 0")
 
 
@@ -107,7 +113,9 @@ class LikelihoodFieldParams:
             whose endpoints lie closer than this (m) to their neighbour's measure nearly the same thing
             (the same wall, the same map error), so a scan counts as N_eff = 1 + Σ min(1, gap / length)
             beams over its K used ones, and each beam's log-likelihood is weighted by min(1, N_eff / K).
-            More beams then add accuracy, not confidence. 0 = every beam independent (the book).
+            More beams then add accuracy, not confidence. 0 = every beam independent (the book). 0.75 m is
+            where the range residuals of neighbouring beams stop being correlated on the Intel log
+            (``hybridloc calibrate``; the simulator's independent noise gives a few cm).
         parallel_min_evals: scan updates with fewer than this many particle × beam evaluations run
             the single-threaded kernel (0 = always multi-threaded).
     """
@@ -117,9 +125,9 @@ class LikelihoodFieldParams:
     random_term: str = "distance"
     sigma_hit_m: float = 0.2
     max_distance_m: float = 2.0
-    max_beams: int = 60
+    max_beams: int = 180
     beam_weight: float = 1.0
-    correlation_length_m: float = 0.0
+    correlation_length_m: float = 0.75
     parallel_min_evals: int = 2_000_000
 
     def __post_init__(self):

@@ -10,7 +10,7 @@ from hybridhelp import LIDAR, localizer, path, pred, scans_along
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.hybrid import HybridLocalizer, HybridParams, InjectionParams, MoveParams, NetworkOutput
-from hybridloc.mcl import LikelihoodFieldParams, MCLParams, mahalanobis
+from hybridloc.mcl import LikelihoodFieldParams, MCLParams, MotionParams, mahalanobis
 
 
 def test_tracking_without_network_and_hostile_inputs(lab_map_path):
@@ -105,9 +105,10 @@ def test_broad_network_pose_metres_away_is_injected_even_when_mahalanobis_agrees
     gt = np.array([[2.0 + 0.02 * k, 1.0, 0.0] for k in range(100)])
     scans = scans_along(grid, gt)
     outputs = [NetworkOutput(pred(g, u_p=2.0, u_q=0.05), True) for g in gt]
-    # the book's uniform term (z_rand / range_max), as when the rule was measured: a deep floor separates
-    # the look-alike from the truth by the one extra alcove
-    mcl = MCLParams(n_particles=1000, likelihood=LikelihoodFieldParams(random_term="range"))
+    # the scan model as when the rule was measured (the book's uniform term z_rand / range_max, 60 independent
+    # beams, Gaussian motion noise): a deep floor separates the look-alike from the truth by the one extra alcove
+    mcl = MCLParams(n_particles=1000, motion=MotionParams(outlier_fraction=0.0),
+                    likelihood=LikelihoodFieldParams(random_term="range", max_beams=60, correlation_length_m=0.0))
     found = {}
     for dist in (1.0, math.inf):
         found[dist] = 0

@@ -36,7 +36,7 @@ def test_noiseless_motion_moves_each_particle_in_its_frame():
 
 
 def test_translation_noise_statistics():
-    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0, noise_step_m=math.inf)
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0, noise_step_m=math.inf, outlier_fraction=0.0)
     poses = np.zeros((200_000, 3))
     out = sample_odometry_motion(poses, [0, 0, 0], [2, 0, 0], p, np.random.default_rng(1))
     # the book's model: trans ~ N(2, (sqrt(0.04) * 2)^2) = N(2, 0.4^2); no rotation noise
@@ -44,7 +44,7 @@ def test_translation_noise_statistics():
     assert out[:, 0].std() == pytest.approx(0.4, rel=0.01)
     np.testing.assert_allclose(out[:, 1:], 0.0, atol=1e-12)
     # beyond noise_step_m = 0.25 the variance grows linearly: 0.04 * 2 * 0.25 = 0.02
-    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0, noise_step_m=0.25)
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.04, alpha4=0.0, noise_step_m=0.25, outlier_fraction=0.0)
     out = sample_odometry_motion(poses, [0, 0, 0], [2, 0, 0], p, np.random.default_rng(1))
     assert out[:, 0].std() == pytest.approx(math.sqrt(0.02), rel=0.01)
 
@@ -65,7 +65,7 @@ def test_motion_noise_is_rate_invariant_beyond_the_noise_step():
 
 
 def test_rotation_noise_statistics_and_backward_motion_is_not_a_half_turn():
-    p = MotionParams(alpha1=0.01, alpha2=0.0, alpha3=0.0, alpha4=0.0, noise_step_rad=math.inf)
+    p = MotionParams(alpha1=0.01, alpha2=0.0, alpha3=0.0, alpha4=0.0, noise_step_rad=math.inf, outlier_fraction=0.0)
     poses = np.zeros((100_000, 3))
     out = sample_odometry_motion(poses, [0, 0, 0], [-1, 0, 0], p, np.random.default_rng(2))
     # reversing 1 m: rot1 = pi but its noise uses min(|rot1|, |pi - rot1|) = 0 -> no heading noise
@@ -162,3 +162,13 @@ def test_motion_kernel_equals_numpy_reference():
         d = np.angle(np.exp(1j * (got[:, 2] - ref[:, 2])))
         assert np.abs(d).max() < 1e-12 and np.all((got[:, 2] > -np.pi) & (got[:, 2] <= np.pi))
     assert apply_motion(poses[:0], z[:, :0], 0.1, 0.1, 0.1, 0.1, 0.1, 0.1).shape == (0, 3)
+
+
+def test_heavy_tailed_motion_noise():
+    """5 % of the particles get 5x the spread: the translation noise is a contaminated Gaussian."""
+    p = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.01, alpha4=0.0, noise_step_m=math.inf, outlier_fraction=0.05,
+                     outlier_scale=5.0)
+    out = sample_odometry_motion(np.zeros((200_000, 3)), [0, 0, 0], [1, 0, 0], p, np.random.default_rng(4))
+    e = out[:, 0] - 1.0  # sigma 0.1 m; 5 % at 0.5 m
+    assert np.mean(np.abs(e) > 0.4) == pytest.approx(0.05 * 0.423, abs=0.002)  # P(|N(0, 0.5)| > 0.4) = 0.42
+    assert np.std(e) == pytest.approx(math.sqrt(0.95 * 0.01 + 0.05 * 0.25), rel=0.02)
