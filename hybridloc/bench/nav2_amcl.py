@@ -179,15 +179,18 @@ class Nav2AMCL:
             ctypes.CDLL(None).srand48(ctypes.c_long(int(self.seed)))
         self._odom_step, self._pose_step = None, m.copy()
 
-    def _scan(self, ranges):
+    def _scan(self, ranges, angle_min=None):
         r = nav2_ranges(ranges, self.lidar.range_min_m, self.lidar.range_max_m)
         if r.shape[0] != self.bearings.shape[0]:
             raise InputError(f"nav2 AMCL: scan has {r.shape[0]} beams, the sensor {self.bearings.shape[0]}")
-        return self._amcl.create_laser_scan_from_list(np.stack([r, self.bearings], 1).tolist(),
-                                                      float(self.lidar.range_max_m))
+        b = self.bearings
+        if angle_min is not None:  # this scan's own start angle (version-2 sequences)
+            b = b + (float(angle_min) - self.lidar.angle_min_rad)
+        return self._amcl.create_laser_scan_from_list(np.stack([r, b], 1).tolist(), float(self.lidar.range_max_m))
 
-    def update(self, odom, ranges) -> tuple[np.ndarray, bool]:
-        """One scan: (pose (3,), whether a filter step ran). odom (3,) cumulative odometry, ranges (B,) m."""
+    def update(self, odom, ranges, angle_min=None) -> tuple[np.ndarray, bool]:
+        """One scan: (pose (3,), whether a filter step ran). odom (3,) cumulative odometry, ranges (B,) m,
+        angle_min: this scan's beam-0 angle (rad) where it differs from the sensor's, else None."""
         if self._pose_step is None:
             raise InputError("nav2 AMCL: call init_pose first")
         o = np.asarray(odom, dtype=np.float64).reshape(3)
@@ -198,7 +201,7 @@ class Nav2AMCL:
             due = nav2_update_due(d, self.params.update_min_d, self.params.update_min_a)
         if not due:
             return compose(self._pose_step, relative(self._odom_step, o)), False
-        scan = self._scan(ranges)
+        scan = self._scan(ranges, angle_min)
         v = self._amcl.Vector3D(*o.tolist())
         t0 = time.perf_counter()
         self.filter.update(scan, v)
@@ -210,7 +213,7 @@ class Nav2AMCL:
         return self._pose_step.copy(), True
 
 
-def _run_here(grid, lidar, odom, ranges, start, start_cov, params, seed, progress, desc):
+def _run_here(grid, lidar, odom, ranges, start, start_cov, params, seed, progress, desc, angle_min=None):
     from tqdm import tqdm
 
     f = Nav2AMCL(grid, lidar, params, seed)
@@ -220,7 +223,7 @@ def _run_here(grid, lidar, odom, ranges, start, start_cov, params, seed, progres
     wall, bound = np.zeros(n), np.zeros(n)
     for i in tqdm(range(n), desc=desc, unit="scan", mininterval=2.0, disable=not progress, leave=False):
         t0, b0 = time.perf_counter(), f.update_s
-        est[i], _ = f.update(odom[i], ranges[i])
+        est[i], _ = f.update(odom[i], ranges[i], None if angle_min is None else angle_min[i])
         wall[i], bound[i] = time.perf_counter() - t0, f.update_s - b0
     return {"est": est, "update_s": float(bound[1:].sum()), "call_s": float(wall[1:].sum()), "steps": f.steps,
             "max_beams": f.max_beams}
@@ -237,8 +240,9 @@ def _child(conn, args):
 
 def run_nav2(grid, lidar, odom, ranges, start, start_cov, params: Nav2Params | None = None, seed: int = 0,
              progress: bool = True, desc: str = "nav2 amcl", isolate: bool = True,
-             timeout_s: float | None = None) -> dict:
-    """Run nav2's AMCL over a whole sequence: odom (N, 3), ranges (N, B), start (3,), start_cov (3, 3).
+             timeout_s: float | None = None, angle_min=None) -> dict:
+    """Run nav2's AMCL over a whole sequence: odom (N, 3), ranges (N, B), start (3,), start_cov (3, 3),
+    angle_min (N,) per-scan beam-0 angles (rad) or None (the sensor's).
 
     Returns ``{"est": (N, 3), "update_s": s in the bindings' update calls, "call_s": s in the adapter's
     per-scan calls (with the gating and the scan conversion), both without the first scan, "steps": filter
@@ -248,7 +252,8 @@ def run_nav2(grid, lidar, odom, ranges, start, start_cov, params: Nav2Params | N
     import_amcl()
     params = params or Nav2Params()
     args = (grid, lidar, np.asarray(odom, np.float64), np.asarray(ranges), np.asarray(start, np.float64),
-            np.asarray(start_cov, np.float64), params, seed, progress, desc)
+            np.asarray(start_cov, np.float64), params, seed, progress, desc,
+            None if angle_min is None else np.asarray(angle_min, np.float64))
     if not isolate or "fork" not in mp.get_all_start_methods():
         return _run_here(*args)
     ctx = mp.get_context("fork")

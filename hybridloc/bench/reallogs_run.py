@@ -35,13 +35,18 @@ class PreparedLog:
     map_path: Path
 
 
+def _angles(seq, idx):
+    """Per-scan beam-0 angles (K,) of a version-2 sequence at ``idx``, else None."""
+    return None if seq.angle_min is None else np.asarray(seq.angle_min)[idx]
+
+
 def _nav2_row(prep, idx, particles, seed, progress, desc, nav2_kld):
     from hybridloc.bench.nav2_amcl import Nav2Params, nav2_cov, run_nav2
 
     s = prep.seq
     p = Nav2Params().with_particles(particles, fixed=not nav2_kld)
     r = run_nav2(prep.grid, s.lidar, s.odom[idx], s.ranges[idx], s.gt[idx[0]], nav2_cov(START_STD), p, seed,
-                 progress, desc)
+                 progress, desc, angle_min=_angles(s, idx))
     r["particles"] = f"{p.min_particles}-{p.max_particles}" if nav2_kld else p.max_particles
     return r
 
@@ -82,7 +87,7 @@ def benchmark_log(prep: PreparedLog, params, amcl_params, particles: int, method
                     r = _nav2_row(prep, idx, particles, seed, progress, desc, nav2_kld)
                 else:
                     r = track(m, prep.grid, s.lidar, times[idx], s.odom[idx], s.ranges[idx], gt[idx[0]],
-                                      params, amcl_params, seed, progress, desc)
+                              params, amcl_params, seed, progress, desc, angle_min=_angles(s, idx))
                     r["particles"] = round(r["particles_mean"])
             except Nav2Missing as e:
                 say(f"  {prep.name} {rate} nav2: skipped: {e}")

@@ -14,7 +14,9 @@ def register_build(msub) -> None:
     b = msub.add_parser("build", help="build a map_server map from a sequence by log-odds ray casting from gt poses")
     b.add_argument("--sequence", required=True, help="hybridloc sequence with ground truth")
     b.add_argument("--resolution", type=float, default=0.05, help="cell size in metres (default 0.05)")
-    b.add_argument("--out", required=True, help="map YAML to write (the PGM goes beside it)")
+    b.add_argument("--out", required=True, help="map YAML to write (the image goes beside it)")
+    b.add_argument("--image-format", choices=("pgm", "png"), default="pgm",
+                   help="image beside the YAML: pgm (default) or png (lossless, far smaller for large sparse maps)")
     b.add_argument("--max-usable-range", type=float, default=30.0,
                    help="longer returns only clear free space (m, default 30)")
     b.add_argument("--every", type=int, default=1, help="use every N-th frame (default 1)")
@@ -41,7 +43,9 @@ def cmd_build(args) -> int:
     if seq.angle_min is not None:  # version 2: each scan's own start angle, folded into its pose
         poses = fold_angle_offsets(poses, seq.angle_min[sl], seq.lidar)
     grid = build_map(poses, np.asarray(seq.ranges[sl]), seq.lidar, params, progress=True)
-    grid.save(args.out)
+    from pathlib import Path
+
+    grid.save(args.out, f"{Path(args.out).stem}.{args.image_format}")
     info = grid.info()
     print(f"{args.out}: {info['width_cells']} x {info['height_cells']} cells at {info['resolution_m']} m, "
           f"free {info['free_area_m2']:.1f} m2, occupied {info['occupied_area_m2']:.1f} m2, "

@@ -64,9 +64,10 @@ def dead_reckoning(odom, start) -> np.ndarray:
 
 
 def track(method: str, grid, lidar, times, odom, ranges, start, params, amcl_params=None, seed: int = 0,
-          progress: bool = True, desc: str = "") -> dict:
+          progress: bool = True, desc: str = "", angle_min=None) -> dict:
     """Run hybridloc's ``mcl`` or ``amcl`` method from a known start over a sequence: times (N,), odom
-    (N, 3), ranges (N, B); ``start`` (3,) is spread by :data:`START_STD`.
+    (N, 3), ranges (N, B), angle_min (N,) per-scan beam-0 angles (rad) or None (the lidar's); ``start``
+    (3,) is spread by :data:`START_STD`.
 
     Returns ``{"est": (N, 3), "fit": (N,) scan fits, "status": (N,) str, "update_s": s in step calls after
     the first scan, "steps": filter steps, "particles_mean": mean particle count after each filter step,
@@ -83,6 +84,8 @@ def track(method: str, grid, lidar, times, odom, ranges, start, params, amcl_par
     est, fit, status, spent, steps, counts = np.zeros((n, 3)), np.zeros(n), [], 0.0, 0, []
     for i in tqdm(range(n), desc=desc or method, unit="scan", mininterval=2.0, disable=not progress, leave=False):
         scan = Scan.from_spec(np.asarray(ranges[i]), lidar, stamp=float(times[i]))
+        if angle_min is not None:
+            scan.angle_min = float(angle_min[i])
         o = np.asarray(odom[i], dtype=np.float64)
         t0 = time.perf_counter()
         out = m.step(None, None, scan, o, float(times[i]))

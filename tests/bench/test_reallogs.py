@@ -220,3 +220,41 @@ def test_intel_nav2_defaults_track_the_whole_log(tmp_path):
                  Nav2Params(), seed=0, progress=False, timeout_s=900)
     e = np.hypot(*(r["est"] - s.gt)[:, :2].T)
     assert np.median(e) < 0.08 and e.max() < 0.5
+
+
+def _turned_scans(offset_rad: float):
+    """The loop's scans with every beam turned by ``offset_rad`` (a sensor whose beam 0 sits there)."""
+    path = loop_path()
+    g = room(0.1)
+    a0 = np.full(len(path), LIDAR.angle_min_rad + offset_rad)
+    ranges = g.raycast_poses(path, LIDAR.angles + offset_rad, RMAX)
+    return g, path, relative(np.repeat(path[:1], len(path), 0), path), ranges, a0
+
+
+def _heading_bias(est, path):
+    d = est[40:, 2] - path[40:, 2]
+    return float(np.mean(np.arctan2(np.sin(d), np.cos(d))))
+
+
+def test_hybridloc_track_reads_each_scans_start_angle():
+    from hybridloc.eval.tracking import track as hl_track
+    from hybridloc.mcl import MCLParams
+
+    g, path, odom, ranges, a0 = _turned_scans(0.1)
+    t = np.arange(len(path)) * 0.1
+    args = ("mcl", g, LIDAR, t, odom, ranges, path[0], MCLParams(n_particles=300))
+    right = hl_track(*args, seed=1, progress=False, angle_min=a0)["est"]
+    wrong = hl_track(*args, seed=1, progress=False)["est"]  # beams read 0.1 rad off: the heading follows
+    assert abs(_heading_bias(right, path)) < 0.02
+    assert abs(_heading_bias(wrong, path) - 0.1) < 0.03
+
+
+@needs_amcl
+def test_nav2_reads_each_scans_start_angle():
+    g, path, odom, ranges, a0 = _turned_scans(0.1)
+    p = Nav2Params(update_min_d=0.0, update_min_a=0.0).with_particles(500)
+    kw = dict(seed=3, progress=False, timeout_s=60)
+    right = run_nav2(g, LIDAR, odom, ranges, path[0], nav2_cov([0.1, 0.1, 0.05]), p, angle_min=a0, **kw)["est"]
+    wrong = run_nav2(g, LIDAR, odom, ranges, path[0], nav2_cov([0.1, 0.1, 0.05]), p, **kw)["est"]
+    assert abs(_heading_bias(right, path)) < 0.02
+    assert abs(_heading_bias(wrong, path) - 0.1) < 0.03

@@ -26,3 +26,19 @@ def test_alternating_start_angles_draw_the_same_wall(tmp_path):
     occ = np.argwhere(g.occupied_mask)
     x = g.origin[0] + (occ[:, 1] + 0.5) * g.resolution
     assert occ.shape[0] == 16 and np.all(np.abs(x - 15.0) <= 0.05)  # 16 points on one wall, not two
+
+
+def test_png_image_format_gives_the_same_cells(tmp_path):
+    from hybridloc.sensors import LidarSpec
+
+    lidar = LidarSpec(num_beams=8, angle_min_rad=-0.5, angle_increment_rad=0.1, range_min_m=0.1, range_max_m=20.0)
+    ranges = np.full((5, 8), 4.0, np.float32)
+    gt = np.column_stack([np.linspace(0, 1, 5), np.zeros(5), np.zeros(5)])
+    seq = write_sequence(tmp_path / "s", lidar, None, None, np.arange(5.0), ranges, gt, gt)
+    for fmt in ("pgm", "png"):
+        assert main(["map", "build", "--sequence", str(seq), "--out", str(tmp_path / fmt / "m.yaml"),
+                     "--image-format", fmt]) == 0
+    assert (tmp_path / "png" / "m.png").is_file() and not (tmp_path / "png" / "m.pgm").exists()
+    a, b = load_map(tmp_path / "pgm" / "m.yaml"), load_map(tmp_path / "png" / "m.yaml")
+    assert a.occupied_mask.sum() > 0
+    assert np.array_equal(a.occupied_mask, b.occupied_mask) and np.array_equal(a.free_mask, b.free_mask)
