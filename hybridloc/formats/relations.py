@@ -24,13 +24,13 @@ the trajectory or the nearer bracketing stamp is more than ``tolerance_s`` away.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from hybridloc.errors import InputError, LogFormatError
+from hybridloc.formats.textrows import numeric_rows, read_text_file
 from hybridloc.geometry import as_poses, pose_lerp, relative
 
 __all__ = [
@@ -59,34 +59,10 @@ class Relations:
 
 def read_relations(path) -> Relations:
     """Read a ``.relations`` file; LogFormatError naming ``path:line`` on a malformed line."""
-    path = Path(path)
-    if not path.is_file():
-        raise LogFormatError(f"{path}: relations file not found")
-    try:
-        text = path.read_text()
-    except UnicodeDecodeError:
-        raise LogFormatError(f"{path}: not a text relations file") from None
-    rows = []
-    lines = text.splitlines()
-    for no, line in enumerate(lines, start=1):
-        s = line.strip()
-        if not s or s.startswith("#"):
-            continue
-        toks = s.split()
-        if len(toks) != 8:
-            raise LogFormatError(f"{path}:{no}: expected 8 fields 't1 t2 dx dy dz roll pitch yaw', got {len(toks)}"
-                                 + (" (truncated last line)" if no == len(lines) and not text.endswith("\n")
-                                    else ""))
-        try:
-            v = [float(x) for x in toks]
-        except ValueError:
-            raise LogFormatError(f"{path}:{no}: a field is not a number: {s!r}") from None
-        if not all(math.isfinite(x) for x in v):
-            raise LogFormatError(f"{path}:{no}: non-finite value: {s!r}")
-        rows.append(v)
-    if not rows:
+    path, text = read_text_file(path, "relations file")
+    a = numeric_rows(path, text, "t1 t2 dx dy dz roll pitch yaw")
+    if not len(a):
         raise LogFormatError(f"{path}: no relations in file")
-    a = np.asarray(rows)
     return Relations(a[:, 0].copy(), a[:, 1].copy(), a[:, [2, 3, 7]].copy(), path)
 
 

@@ -7,12 +7,12 @@ Lines starting with ``#`` and blank lines are skipped, as evo does.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
 
-from hybridloc.errors import InputError, LogFormatError
+from hybridloc.errors import InputError
+from hybridloc.formats.textrows import numeric_rows, read_text_file
 from hybridloc.geometry import as_poses, quaternion_from_yaw, yaw_from_quaternion
 
 __all__ = ["read_tum", "write_tum", "format_tum"]
@@ -45,32 +45,10 @@ def read_tum(path) -> tuple[np.ndarray, np.ndarray]:
     Raises LogFormatError naming ``path:line`` for a line without exactly 8 numbers, a
     non-finite value or a zero quaternion.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise LogFormatError(f"{path}: TUM trajectory not found")
-    rows = []
-    try:
-        text = path.read_text()
-    except UnicodeDecodeError:
-        raise LogFormatError(f"{path}: not a text TUM file") from None
-    for no, line in enumerate(text.splitlines(), start=1):
-        s = line.strip()
-        if not s or s.startswith("#"):
-            continue
-        toks = s.replace(",", " ").split()
-        if len(toks) != 8:
-            raise LogFormatError(f"{path}:{no}: expected 8 fields 't x y z qx qy qz qw', got {len(toks)}")
-        try:
-            v = [float(x) for x in toks]
-        except ValueError:
-            raise LogFormatError(f"{path}:{no}: a field is not a number: {s!r}") from None
-        if not all(math.isfinite(x) for x in v):
-            raise LogFormatError(f"{path}:{no}: non-finite value")
-        if sum(x * x for x in v[4:]) < 1e-12:
-            raise LogFormatError(f"{path}:{no}: zero quaternion")
-        rows.append(v)
-    if not rows:
+    path, text = read_text_file(path, "TUM trajectory")
+    a = numeric_rows(path, text, "t x y z qx qy qz qw", commas=True,
+                     check=lambda v: "zero quaternion" if sum(x * x for x in v[4:]) < 1e-12 else None)
+    if not len(a):
         return np.zeros(0), np.zeros((0, 3))
-    a = np.asarray(rows)
     yaw = yaw_from_quaternion(a[:, 4], a[:, 5], a[:, 6], a[:, 7])
     return a[:, 0].copy(), np.column_stack([a[:, 1], a[:, 2], yaw])
