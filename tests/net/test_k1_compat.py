@@ -39,8 +39,10 @@ def test_shipped_run_predicts_as_before():
     pred = Predictor.load(RUN, mc_samples=mk.MC_SAMPLES, seed=mk.SEED)
     imgs, ranges = mk.reference_inputs(pred.camera, pred.lidar)
     a = pred.predict_arrays(imgs, ranges, batch_size=4)
-    for k in mk.KEYS:  # bit for bit on the machine that made the file; float32 kernels may differ elsewhere
-        np.testing.assert_allclose(a[k], ref[k], rtol=1e-6, atol=1e-9, err_msg=k)
+    # Bit for bit on the machine that made the file. Elsewhere the float32 kernels sum in another order
+    # (an AVX-512 EPYC: 1.15e-6 relative on one u_p_aleatoric), so the bound is float32's ~10 ulp: 1e-5.
+    for k in mk.KEYS:
+        np.testing.assert_allclose(a[k], ref[k], rtol=1e-5, atol=1e-9, err_msg=k)
     assert a["mode_pose"].shape == (6, 1, 3) and np.all(a["mode_weight"] == 1.0) and np.all(a["top_mode"] == 0)
     np.testing.assert_array_equal(a["mode_pose"][:, 0], a["pose"])
     p = pred.predict_batch(imgs[:2], ranges[:2])[0]

@@ -1,18 +1,20 @@
 """Soak tests: ``hybridloc bench soak``'s loop (hybridloc.bench.soak), shorter. The full 100,000-step run is
 the benchmark itself.
 
-The bounds are what a working localizer meets with a wide margin and a stuck one cannot: at 8 Hz the short
-run's longest non-tracking stretch is about 40 steps (5 s: the cold start, or 'lost' after a kidnap until a
-network hypothesis is checked), its longest 'tracking more than 1 m off' stretch about 50 steps (a kidnap
-before it is detected); a localizer that never re-initializes after a kidnap stays lost, or tracks the wrong
-place, for the hundreds of steps left in the run.
+The bounds are what a working localizer meets with a margin and a stuck one cannot. At 8 Hz the short
+run's longest non-tracking stretch is 20-40 steps (the cold start, or 'lost' after a kidnap until a network
+hypothesis is checked). Its longest 'tracking more than 1 m off' stretch depends on the CPU, because the
+session's tiny network is trained in the test and its float sums differ between machines: 50 steps on the
+machine that set the first bound, 132 on an AVX-512 EPYC (seed 1; seeds 3 and 4: 41 and 50). A localizer that
+never re-initializes after a kidnap fails the recovered count, and stays lost or wrong for the hundreds of steps
+left in the run.
 """
 
 import pytest
 
 from hybridloc.bench.soak import run_soak, soak_failures
 
-SHORT_BOUND_STEPS = 120  # 15 s at 8 Hz
+SHORT_BOUND_STEPS = 200  # 25 s at 8 Hz
 
 
 def _check(r, max_stuck, max_wrong):
@@ -30,6 +32,7 @@ def test_short_soak(tiny_runs):
              "huge_scan": 1 / 300}
     r = run_soak(600, seed=1, run_dir=tiny_runs["fusion"], warmup=300, progress=False, rates=rates)
     _check(r, max_stuck=SHORT_BOUND_STEPS, max_wrong=SHORT_BOUND_STEPS)
+    assert r["kidnaps_recovered"] == r["kidnaps"], r  # every kidnap found again before the next one / the end
     assert r["final_status"] == "tracking", r["longest_status_run"]
     assert all(r["faults"][k] > 0 for k in ("black", "stuck", "nan_burst", "odom_nan", "drop_image")), r["faults"]
     assert {"no_image", "no_valid_beams", "bad_odom"} <= set(r["flags_seen"]), r["flags_seen"]
