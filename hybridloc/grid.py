@@ -59,6 +59,7 @@ class OccupancyGrid:
     image: str | None = None
     source: str | None = None
     _dist: np.ndarray | None = field(default=None, repr=False, compare=False)
+    _free_index: dict = field(default_factory=dict, repr=False, compare=False)  # clearance (m) -> (K,) cells
 
     def __post_init__(self):
         where = f"{self.source}: " if self.source else ""
@@ -172,10 +173,31 @@ class OccupancyGrid:
         c = self.world_to_cell(xy)
         ok = self.in_bounds(c)
         out = np.zeros(c.shape[:-1], dtype=bool)
-        out[ok] = self.free_mask[c[ok][:, 1], c[ok][:, 0]]
+        v = self.data[c[ok][:, 1], c[ok][:, 0]]  # only the looked-up cells: no work per map cell
+        out[ok] = (v >= 0) & (v <= 100.0 * self.free_thresh)
         return out
 
     # ------------------------------------------------------------------ sampling
+    def free_cell_index(self, clearance_m: float = 0.0) -> np.ndarray:
+        """Flat indices ``iy * W + ix`` (K,) of the free cells at least ``clearance_m`` (m) from any obstacle,
+        in row-major order (int32 when H·W < 2³¹, else int64; read-only).
+
+        Built once per grid and clearance, then cached (like :meth:`distance_field`; the cells are not
+        expected to change after construction): sampling free space then costs O(n) per call, not O(H·W).
+        K = 0 when no cell qualifies.
+        """
+        key = float(clearance_m)
+        cache = self._free_index
+        if key not in cache:
+            mask = self.free_mask
+            if key > 0:
+                mask &= self.distance_field() >= key
+            flat = np.flatnonzero(mask)
+            idx = flat.astype(np.int32) if self.data.size < 2**31 else flat
+            idx.setflags(write=False)
+            cache[key] = idx
+        return cache[key]
+
     def sample_free_poses(self, n: int, rng: np.random.Generator, clearance_m: float = 0.0) -> np.ndarray:
         """Draw n poses (n, 3) uniformly over free space (area-uniform), theta uniform in (-pi, pi].
 
@@ -183,16 +205,17 @@ class OccupancyGrid:
             n: number of poses.
             rng: the caller's generator (nothing here uses global random state).
             clearance_m: only cells at least this far from any obstacle are used.
+
+        The cells come from the cached :meth:`free_cell_index` (no per-call work proportional to the
+        map's cell count). Draws, in order: the cells (``rng.integers``), the offsets in them (n, 2), θ (n,).
+        MapError naming the map if no cell qualifies.
         """
-        mask = self.free_mask
-        if clearance_m > 0:
-            mask = mask & (self.distance_field() >= clearance_m)
-        iy, ix = np.nonzero(mask)
-        if ix.size == 0:
+        idx = self.free_cell_index(clearance_m)
+        if idx.size == 0:
             raise MapError(f"{self.source or 'map'}: no free cells to sample from "
                            f"(clearance {clearance_m} m)")
-        k = rng.integers(0, ix.size, size=int(n))
-        xy = np.stack([ix[k], iy[k]], axis=-1) + rng.random((int(n), 2))
+        iy, ix = np.divmod(idx[rng.integers(0, idx.size, size=int(n))], self.width)
+        xy = np.stack([ix, iy], axis=-1) + rng.random((int(n), 2))
         xy = xy * self.resolution + np.asarray(self.origin[:2])
         theta = np.pi - rng.random(int(n)) * 2.0 * np.pi  # (-pi, pi]
         return np.column_stack([xy, theta])

@@ -72,12 +72,17 @@ def mixture_free_poses(grid, rng: np.random.Generator, means, covs, weights, n: 
 
 
 def uniform_free_poses(grid, rng: np.random.Generator, n: int, clearance_m: float) -> np.ndarray:
-    """n poses (n, 3) uniform over free cells at least ``clearance_m`` from obstacles (any free cell if none
-    is that far), θ uniform."""
-    try:
-        return grid.sample_free_poses(n, rng, clearance_m)
-    except MapError:
-        return grid.sample_free_poses(n, rng, 0.0)
+    """n poses (n, 3) uniform over free cells at least ``clearance_m`` (m) from obstacles (any free cell if
+    none is that far), θ uniform, from the grid's cached free-cell index (O(n), not O(cells), per call).
+
+    MapError naming the map if it has no free cell at all.
+    """
+    if grid.free_cell_index(clearance_m).size == 0:
+        clearance_m = 0.0
+    if grid.free_cell_index(0.0).size == 0:
+        raise MapError(f"{grid.source or 'map'} ({grid.width} x {grid.height} cells): no free cell to draw "
+                       "uniform poses from (init_uniform / uniform injection need free space)")
+    return grid.sample_free_poses(n, rng, clearance_m)
 
 
 def particles_in(poses, log_weights, where: str, n: int | None = None) -> tuple[np.ndarray, np.ndarray | None]:
