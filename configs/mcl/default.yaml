@@ -26,6 +26,7 @@ mcl:
     beam_weight: 1.0
     correlation_length_m: 0.75   # scan tempered by its effective number of independent beams
     parallel_min_evals: 2000000   # smaller scan updates run single-threaded
+    storage: float32       # float32 | uint16 | uint8: per-cell log-likelihood (uint16: 2 bytes a cell, 4e-5 nats a beam)
   resampling:
     method: systematic     # systematic | stratified | residual | multinomial
     ess_fraction: 0.5

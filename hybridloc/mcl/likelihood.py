@@ -1,10 +1,11 @@
 """Likelihood-field scan model (PR section 6.4) precomputed once per map.
 
-``LikelihoodField(grid, params)`` turns ``grid.distance_field()`` into a float32 per-cell
-log-likelihood ``log(z_hit * N(d; 0, sigma_hit) + z_rand / span)`` and evaluates scans for many
-particle poses with the numba kernel of :mod:`hybridloc.mcl.kernels`. The span of the uniform term is
-2 × max_distance (``random_term: distance``, the default: a density over endpoint distances, the same
-for every sensor) or the sensor's range_max (``random_term: range``, the book's).
+``LikelihoodField(grid, params)`` turns ``grid.distance_field()`` into a per-cell log-likelihood
+``log(z_hit * N(d; 0, sigma_hit) + z_rand / span)`` (float32, or uint16 / uint8 codes of it:
+``params.storage``) and evaluates scans for many particle poses with the numba kernels of
+:mod:`hybridloc.mcl.kernels`. The span of the uniform term is 2 × max_distance (``random_term: distance``,
+the default: a density over endpoint distances, the same for every sensor) or the sensor's range_max
+(``random_term: range``, the book's).
 
 Conventions:
   * A beam with no return (NaN, ±inf, <= range_min, >= range_max) is skipped; the beams with a
@@ -24,9 +25,13 @@ import numpy as np
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl.kernels import (
+    likelihood_codes_numba,
+    likelihood_codes_numba_serial,
+    likelihood_codes_numpy,
     likelihood_field_numba,
     likelihood_field_numba_serial,
     likelihood_field_numpy,
+    log_likelihood_codes,
     log_likelihood_grid,
 )
 from hybridloc.mcl.params import LikelihoodFieldParams
@@ -65,7 +70,10 @@ class LikelihoodField:
         range_max_m: the sensor's maximum range (m), the span of the uniform term with ``random_term: range``.
 
     Attributes:
-        llf: (H, W) float32 per-cell log-likelihood, ``llf[iy, ix]``.
+        llf: (H, W) float32 per-cell log-likelihood, ``llf[iy, ix]`` (``storage: float32``, else None).
+        codes: (H, W) uint16 / uint8 codes of it (``storage: uint16`` / ``uint8``, else None): the value of
+            code q is ``off_map_log_lik + q * code_step`` (:mod:`hybridloc.mcl.kernels`).
+        code_step: the value of one code (0 for float32).
         random_span_m: the span of the uniform term (m).
         off_map_log_lik: value of an off-map endpoint, log(z_rand / span).
     """
@@ -79,11 +87,18 @@ class LikelihoodField:
         self.range_max_m = float(range_max_m)
         p = self.params
         self.random_span_m = 2.0 * p.max_distance_m if p.random_term == "distance" else self.range_max_m
-        self.llf = np.ascontiguousarray(
-            log_likelihood_grid(grid.distance_field(), p.z_hit, p.z_rand, p.sigma_hit_m, self.random_span_m,
-                                p.max_distance_m)
-        )
         self.off_map_log_lik = float(np.float32(math.log(p.z_rand / self.random_span_m)))
+        model = (grid.distance_field(), p.z_hit, p.z_rand, p.sigma_hit_m, self.random_span_m, p.max_distance_m)
+        self.llf = self.codes = None
+        self.code_step = 0.0
+        if p.storage == "float32":
+            self.llf = np.ascontiguousarray(log_likelihood_grid(*model))
+            self._kernels = (likelihood_field_numpy, likelihood_field_numba_serial, likelihood_field_numba)
+        else:
+            dtype = np.dtype(p.storage)
+            self.code_step = (self.peak_log_lik - self.off_map_log_lik) / float(np.iinfo(dtype).max)
+            self.codes = log_likelihood_codes(*model, self.off_map_log_lik, self.code_step, dtype)
+            self._kernels = (likelihood_codes_numpy, likelihood_codes_numba_serial, likelihood_codes_numba)
         self._origin = (float(grid.origin[0]), float(grid.origin[1]))
         self._inv_res = 1.0 / grid.resolution
 
@@ -92,6 +107,17 @@ class LikelihoodField:
         """Per-beam log-likelihood of an endpoint on an obstacle: log(z_hit N(0; 0, σ) + z_rand / span)."""
         p = self.params
         return math.log(p.z_hit / (p.sigma_hit_m * math.sqrt(2.0 * math.pi)) + p.z_rand / self.random_span_m)
+
+    @property
+    def max_error_per_beam(self) -> float:
+        """Bound on |stored - exact| per beam's log-likelihood: code_step / 2 for the coded storages, 0 for
+        float32 (whose own round-off, about 3e-7 nats, is the reference)."""
+        return 0.5 * self.code_step
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes of the per-cell storage (the grid's cached distance field not included)."""
+        return int((self.llf if self.llf is not None else self.codes).nbytes)
 
     def fit_level(self, fraction: float) -> float:
         """The scan fit (mean per-beam log-likelihood) ``fraction`` of the way from the floor (0: beams the
@@ -115,8 +141,11 @@ class LikelihoodField:
         e = np.asarray(endpoints_m, dtype=np.float64).reshape(-1, 2)
         bx = np.ascontiguousarray(e[:, 0] * self._inv_res)
         by = np.ascontiguousarray(e[:, 1] * self._inv_res)
-        return (poses, bx, by, self.llf, self._origin[0], self._origin[1], self._inv_res,
-                np.float32(self.off_map_log_lik))
+        head = (poses, bx, by)
+        if self.llf is not None:
+            return head + (self.llf, self._origin[0], self._origin[1], self._inv_res, np.float32(self.off_map_log_lik))
+        return head + (self.codes, self._origin[0], self._origin[1], self._inv_res, self.off_map_log_lik,
+                       self.code_step)
 
     # ------------------------------------------------------------------ evaluation
     def scan_weight(self, endpoints_m) -> float:
@@ -137,11 +166,11 @@ class LikelihoodField:
         if args[0].shape[0] == 0 or args[1].shape[0] == 0:
             return np.zeros(args[0].shape[0])
         if reference:
-            fn = likelihood_field_numpy
+            fn = self._kernels[0]
         elif args[0].shape[0] * args[1].shape[0] < self.params.parallel_min_evals:
-            fn = likelihood_field_numba_serial
+            fn = self._kernels[1]
         else:
-            fn = likelihood_field_numba
+            fn = self._kernels[2]
         return fn(*args)
 
     def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False) -> np.ndarray:

@@ -26,6 +26,7 @@ __all__ = [
 ]
 
 RESAMPLERS = ("systematic", "stratified", "residual", "multinomial")
+FIELD_STORAGES = ("float32", "uint16", "uint8")
 
 
 def _check(cond: bool, where: str, msg: str) -> None:
@@ -118,6 +119,12 @@ class LikelihoodFieldParams:
             (``hybridloc calibrate``; the simulator's independent noise gives a few cm).
         parallel_min_evals: scan updates with fewer than this many particle × beam evaluations run
             the single-threaded kernel (0 = always multi-threaded).
+        storage: how the per-cell log-likelihood is kept: ``"float32"`` (4 bytes a cell, the exact value),
+            ``"uint16"`` (2 bytes; each beam within 3.8e-5 nats of the exact value at the defaults) or
+            ``"uint8"`` (1 byte; within 0.0099 nats): codes spaced evenly from the off-map floor to the
+            peak, (peak - floor) / (2 (2^bits - 1)) the bound per beam
+            (:attr:`~hybridloc.mcl.likelihood.LikelihoodField.max_error_per_beam`). For big maps: a 34 M-cell
+            field takes 136 MB as float32, 68 MB as uint16.
     """
 
     z_hit: float = 0.95
@@ -129,6 +136,7 @@ class LikelihoodFieldParams:
     beam_weight: float = 1.0
     correlation_length_m: float = 0.75
     parallel_min_evals: int = 2_000_000
+    storage: str = "float32"
 
     def __post_init__(self):
         _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight", "correlation_length_m"), "likelihood")
@@ -137,6 +145,8 @@ class LikelihoodFieldParams:
         _check(self.z_rand > 0, "likelihood.z_rand", "must be > 0 (it is the log floor)")
         _check(self.random_term in ("distance", "range"), "likelihood.random_term",
                f"must be 'distance' or 'range', got {self.random_term!r}")
+        _check(self.storage in FIELD_STORAGES, "likelihood.storage",
+               f"must be one of {FIELD_STORAGES}, got {self.storage!r}")
         _check(self.sigma_hit_m > 0, "likelihood.sigma_hit_m", f"must be > 0, got {self.sigma_hit_m}")
         _check(self.max_distance_m > 0, "likelihood.max_distance_m", "must be > 0")
         _check(isinstance(self.max_beams, int) and self.max_beams >= 0, "likelihood.max_beams",
