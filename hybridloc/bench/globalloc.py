@@ -1,0 +1,238 @@
+"""Global localization at building scale (issue 18): ``hybridloc bench globalloc``.
+
+Builds a building-sized map by tiling a shipped map (default ``intel``: 8 x 7 tiles, about 325 x 266 m at
+0.05 m, 34.7 M cells), each tile mirrored at random and given its own clutter (small boxes) so that no two
+tiles are the same place, and a simulated run in it (a random walk through free space, a 360-beam 12 m
+scan ray-cast from the map with 2 cm noise, odometry with 2 % / 0.01 rad noise per step). It prints
+
+* the field: distance-field and likelihood-field build times, their memory, exact (float32) and compact
+  (uint16, uint8: ``LikelihoodFieldParams.storage``);
+* one full update (motion + scan + resample, resampling forced every step) at 1M, 100k and 10k particles
+  x 60 beams, tracking, with each stage's median, for the float32 and the uint16 field;
+* the memory of the filter state at the largest count;
+* global localization from ``init_uniform`` with KLD sampling (1M particles at most): the steps and the
+  filter time until converged (estimate within 0.5 m and 0.2 rad of the truth, heaviest cluster >= 90 %
+  of the weight, three steps in a row), or that it did not converge within ``--global-steps`` steps.
+
+Run: ``hybridloc bench globalloc`` (a few minutes on the 2-core machine); ``--quick`` for a smoke run on
+3 x 3 tiles with 100k / 10k particles.
+"""
+
+from __future__ import annotations
+
+import math
+import resource
+import time
+from dataclasses import replace
+
+import numpy as np
+
+HELP = "global localization on a tiled building map: field memory, updates at 1M/100k/10k, time to converge"
+
+RANGE_MAX_M = 12.0
+STEP_M = 0.25  # forward step of the simulated robot between scans
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--map", default="intel", help="shipped map to tile (maps/<name>.yaml)")
+    p.add_argument("--size-m", type=float, nargs=2, default=[300.0, 250.0], metavar=("W", "H"),
+                   help="at least this big (m): tiles are added until the map covers it")
+    p.add_argument("--particles", type=int, nargs="+", default=[1_000_000, 100_000, 10_000])
+    p.add_argument("--beams", type=int, default=60, help="beams used per scan (of 360)")
+    p.add_argument("--global-particles", type=int, default=1_000_000, help="init_uniform count = KLD maximum")
+    p.add_argument("--global-steps", type=int, default=80, help="give up global localization after this many")
+    p.add_argument("--quick", action="store_true", help="3 x 3 tiles, 100k / 10k particles, 30 global steps")
+    p.add_argument("--seed", type=int, default=0)
+
+
+def peak_rss_mb() -> float:
+    """Peak resident memory of this process so far (MB; Linux reports kB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def tiled_map(name: str, size_m, seed: int = 0, boxes_per_100m2: float = 4.0):
+    """An OccupancyGrid of copies of ``maps/<name>.yaml`` (cropped to its known cells) covering ``size_m``
+    (W, H metres): each copy mirrored at random (left-right, up-down) and cluttered with its own boxes of
+    0.1-0.4 m (``boxes_per_100m2`` per 100 m² of tile), so that tiles differ. Origin (0, 0)."""
+    from hybridloc.grid import OccupancyGrid, load_map
+    from hybridloc.resources import resource_path
+
+    base = load_map(resource_path("maps", f"{name}.yaml"))
+    known = base.data != -1
+    rows, cols = np.flatnonzero(known.any(axis=1)), np.flatnonzero(known.any(axis=0))
+    tile = base.data[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1]
+    th, tw = tile.shape
+    res = base.resolution
+    nx, ny = math.ceil(size_m[0] / (tw * res)), math.ceil(size_m[1] / (th * res))
+    rng = np.random.default_rng(seed)
+    data = np.empty((ny * th, nx * tw), dtype=np.int16)
+    free_tile = (tile >= 0) & (tile <= 100 * base.free_thresh)
+    n_boxes = int(boxes_per_100m2 * free_tile.sum() * res * res / 100.0)
+    for j in range(ny):
+        for i in range(nx):
+            t = tile[:, ::-1] if rng.integers(2) else tile
+            t = t[::-1].copy() if rng.integers(2) else t.copy()
+            free = np.flatnonzero((t >= 0) & (t <= 100 * base.free_thresh))
+            for c in rng.choice(free, size=min(n_boxes, free.size), replace=False):
+                y, x = divmod(int(c), tw)
+                h, w = rng.integers(2, 9, size=2)
+                t[y:y + h, x:x + w] = 100
+            data[j * th:(j + 1) * th, i * tw:(i + 1) * tw] = t
+    return OccupancyGrid(data, res, (0.0, 0.0, 0.0), source=f"{name} x {nx}x{ny} tiles"), (nx, ny)
+
+
+def simulate_run(grid, lidar, steps: int, rng: np.random.Generator):
+    """A random walk through free space: ground truth (F, 3), odometry (F, 3), ranges (F, B) float32.
+
+    The robot drives ``STEP_M`` forward (heading noise 0.1 rad) while the way ahead is clear for 1 m and
+    its clearance stays >= 0.3 m, otherwise turns in place by 0.5-1.5 rad; scans are ray-cast with 2 cm
+    noise (no-returns at range_max); odometry adds 2 % to each step's length and 0.01 rad to its turn.
+    """
+    from hybridloc.geometry import compose, relative
+
+    pose = grid.sample_free_poses(1, rng, clearance_m=0.8)[0]
+    gt = [pose]
+    for _ in range(steps - 1):
+        ahead = grid.raycast_poses(pose, np.zeros(1), 2.0)[0, 0]
+        nxt = compose(pose, [STEP_M, 0.0, rng.normal(0.0, 0.1)])
+        if ahead < 1.0 or grid.distance_at(nxt[:2]) < 0.3:
+            nxt = compose(pose, [0.0, 0.0, rng.choice([-1.0, 1.0]) * rng.uniform(0.5, 1.5)])
+        pose = nxt
+        gt.append(pose)
+    gt = np.array(gt)
+    odom = [np.zeros(3)]
+    for a, b in zip(gt[:-1], gt[1:]):
+        d = relative(a, b)
+        odom.append(compose(odom[-1], [d[0] * (1 + rng.normal(0, 0.02)), d[1], d[2] + rng.normal(0, 0.01)]))
+    ranges = grid.raycast_poses(gt, lidar.angles, RANGE_MAX_M)
+    hit = ranges < RANGE_MAX_M
+    ranges[hit] += rng.normal(0.0, 0.02, hit.sum())
+    return gt, np.array(odom), np.clip(ranges, 0.0, RANGE_MAX_M).astype(np.float32)
+
+
+def run(args) -> int:
+    import os
+
+    from hybridloc.geometry import angle_diff
+    from hybridloc.mcl import (
+        KLDParams,
+        LikelihoodField,
+        LikelihoodFieldParams,
+        MCLParams,
+        MonteCarloLocalizer,
+        ResamplingParams,
+    )
+    from hybridloc.sensors import LidarSpec, Scan
+
+    size = (100.0, 100.0) if args.quick else tuple(args.size_m)
+    particles = [100_000, 10_000] if args.quick else args.particles
+    n_global = 200_000 if args.quick else args.global_particles
+    g_steps = 30 if args.quick else args.global_steps
+    print(f"load average before the run: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    t0 = time.perf_counter()
+    grid, (nx, ny) = tiled_map(args.map, size, args.seed)
+    info = grid.info()
+    print(f"map: {args.map} tiled {nx} x {ny}: {grid.width} x {grid.height} cells = {grid.data.size / 1e6:.1f} M "
+          f"({info['width_m']:.0f} x {info['height_m']:.0f} m at {grid.resolution} m), free "
+          f"{info['free_area_m2']:.0f} m²; built in {time.perf_counter() - t0:.1f} s")
+
+    # ---------------------------------------------------------------- field build and memory
+    t0 = time.perf_counter()
+    dist = grid.distance_field()
+    print(f"\ndistance field (exact EDT, cached by the grid): {time.perf_counter() - t0:.1f} s, "
+          f"{dist.nbytes / 1e6:.0f} MB float64; free-cell index: ", end="")
+    t0 = time.perf_counter()
+    idx = grid.free_cell_index(MCLParams().init_clearance_m)
+    print(f"{time.perf_counter() - t0:.2f} s, {idx.nbytes / 1e6:.0f} MB ({idx.size / 1e6:.1f} M cells)")
+    lidar = LidarSpec(num_beams=360, angle_min_rad=-math.pi, angle_increment_rad=2 * math.pi / 360,
+                      range_min_m=0.1, range_max_m=RANGE_MAX_M)
+    rng = np.random.default_rng(args.seed)
+    base = MCLParams(likelihood=LikelihoodFieldParams(max_beams=args.beams),
+                     resampling=ResamplingParams(ess_fraction=1.0))  # resample every step (the worst case)
+    locs = {}
+    for storage in ("float32", "uint16", "uint8"):
+        p = replace(base, likelihood=replace(base.likelihood, storage=storage))
+        t0 = time.perf_counter()
+        if storage == "uint8":  # memory and build time only
+            lf = LikelihoodField(grid, p.likelihood, RANGE_MAX_M)
+        else:
+            locs[storage] = MonteCarloLocalizer(grid, p, np.random.default_rng(args.seed), lidar)
+            lf = locs[storage].field_for(RANGE_MAX_M)
+        print(f"likelihood field {storage:>7}: built in {time.perf_counter() - t0:5.1f} s, {lf.nbytes / 1e6:6.1f} MB"
+              f"  (max error per beam {lf.max_error_per_beam:.1e} nats)")
+        del lf
+    print(f"peak RSS so far: {peak_rss_mb():.0f} MB")
+
+    # ---------------------------------------------------------------- the simulated run
+    chunks = [(n, 2 + (4 if n >= 500_000 else 10)) for n in particles]
+    n_steps = sum(c for _, c in chunks) + g_steps
+    t0 = time.perf_counter()
+    gt, odom, ranges = simulate_run(grid, lidar, n_steps, rng)
+    print(f"simulated run: {n_steps} scans of 360 beams ({time.perf_counter() - t0:.1f} s to ray-cast)")
+
+    def step(loc, k):
+        t = time.perf_counter()
+        e = loc.update(odom[k], Scan.from_spec(ranges[k], lidar, stamp=0.5 * k))
+        return e, (time.perf_counter() - t) * 1e3
+
+    # ---------------------------------------------------------------- full updates
+    print(f"\nfull update (motion + scan + resample every step, then the estimate), {args.beams} beams, tracking; "
+          "median ms")
+    state_mb = {}
+    for storage, loc in locs.items():
+        k = 0
+        for n, steps in chunks:
+            loc.params = replace(loc.params, n_particles=n)  # the same localizer (and field) at every count
+            loc.init_gaussian(gt[k], np.diag([0.1**2, 0.1**2, 0.05**2]))
+            tot, stages = [], {}
+            for j in range(steps):
+                e, ms = step(loc, k)
+                k += 1
+                if j >= 2:
+                    tot.append(ms)
+                    for key, v in e.timings_ms.items():
+                        stages.setdefault(key, []).append(v)
+            med = {key: float(np.median(v)) for key, v in stages.items()}
+            core = sum(med.get(s, 0.0) for s in ("motion", "scan", "resample"))
+            print(f"  {storage:>7} N = {n:>9,}: update {np.median(tot):7.1f}   motion {med.get('motion', 0):6.1f}  "
+                  f"scan {med.get('scan', 0):6.1f}  resample {med.get('resample', 0):6.1f}  estimate "
+                  f"{med.get('estimate', 0):6.1f};  motion+scan+resample {core:7.1f}")
+            state_mb.setdefault(n, (loc.poses.nbytes + loc.log_weights.nbytes + 3 * 8 * n) / 1e6)
+    n_max = max(state_mb)
+    print(f"filter state at N = {n_max:,}: {state_mb[n_max]:.1f} MB (poses (N, 3) + log-weights (N,) + the motion "
+          f"model's (3, N) normals, float64); peak RSS so far {peak_rss_mb():.0f} MB")
+
+    # ---------------------------------------------------------------- global localization
+    loc = locs["uint16"]
+    kld = KLDParams(enabled=True, min_particles=min(2000, n_global), max_particles=n_global)
+    loc.params = replace(loc.params, n_particles=n_global, kld=kld,
+                         resampling=ResamplingParams())  # the default ESS rule
+    k0 = sum(c for _, c in chunks)
+    t0 = time.perf_counter()
+    loc.init_uniform()
+    ms = (time.perf_counter() - t0) * 1e3
+    print(f"\nglobal localization: init_uniform of {n_global:,} particles in {ms:.0f} ms; "
+          f"KLD {kld.min_particles:,}..{kld.max_particles:,}, uint16 field, {args.beams} beams")
+    total_ms, run_of, done, counts, times = 0.0, 0, None, [], []
+    for j in range(g_steps):
+        e, ms = step(loc, k0 + j)
+        total_ms += ms
+        counts.append(e.n_particles)
+        times.append(ms)
+        err = math.hypot(*(e.pose[:2] - gt[k0 + j, :2]))
+        ok = err < 0.5 and abs(float(angle_diff(e.pose[2], gt[k0 + j, 2]))) < 0.2 and e.cluster_weight >= 0.9
+        run_of = run_of + 1 if ok else 0
+        if run_of == 3:
+            done = (j - 2, total_ms - sum(times[-2:]))
+            break
+    shown = ", ".join(f"{c:,}" for c in counts[:: max(1, len(counts) // 8)])
+    print(f"  particle count after each step: {shown}, ... {counts[-1]:,}; step time first {times[0]:.0f} ms, "
+          f"median {np.median(times):.0f} ms, last {times[-1]:.0f} ms")
+    if done is None:
+        print(f"  did NOT converge within {g_steps} steps ({total_ms / 1e3:.1f} s of filter time; last error "
+              f"{err:.2f} m, heaviest cluster {e.cluster_weight:.2f})")
+    else:
+        print(f"  converged at step {done[0] + 1} after {done[1] / 1e3:.1f} s of filter time "
+              f"({STEP_M * (done[0] + 1):.1f} m of travel at most); {counts[done[0]]:,} particles then")
+    print(f"peak RSS of the run: {peak_rss_mb():.0f} MB")
+    return 0
