@@ -1,9 +1,10 @@
 """Global localization at building scale (issue 18): ``hybridloc bench globalloc``.
 
-Builds a building-sized map by tiling a shipped map (default ``intel``: 8 x 7 tiles, about 325 x 266 m at
-0.05 m, 34.7 M cells), each tile mirrored at random and given its own clutter (small boxes) so that no two
-tiles are the same place, and a simulated run in it (a random walk through free space, a 360-beam 12 m
-scan ray-cast from the map with 2 cm noise, odometry with 2 % / 0.01 rad noise per step). It prints
+Builds a building-sized map by tiling a shipped map (default ``intel``, cropped to its 774 x 721 known
+cells: 8 x 7 tiles, 310 x 252 m at 0.05 m, 31.3 M cells), each tile mirrored at random and given its own
+clutter (small boxes) so that no two tiles are the same place, and a simulated run in it (a random walk
+through free space, a 360-beam 12 m scan ray-cast from the map with 2 cm noise, odometry with 2 % /
+0.01 rad noise per step). It prints
 
 * the field: distance-field and likelihood-field build times, their memory, exact (float32) and compact
   (uint16, uint8: ``LikelihoodFieldParams.storage``);
@@ -161,7 +162,11 @@ def run(args) -> int:
         print(f"likelihood field {storage:>7}: built in {time.perf_counter() - t0:5.1f} s, {lf.nbytes / 1e6:6.1f} MB"
               f"  (max error per beam {lf.max_error_per_beam:.1e} nats)")
         del lf
-    print(f"peak RSS so far: {peak_rss_mb():.0f} MB")
+    per_cell = {"float32": 4, "uint16": 2, "uint8": 1}
+    print("  scaled to a 34 M-cell map (6400 x 5300, the issue's 320 x 270 m): distance field "
+          f"{34e6 * 8 / 1e6:.0f} MB, likelihood field " + ", ".join(f"{k} {34e6 * v / 1e6:.0f} MB" for k, v in
+                                                                   per_cell.items()))
+    print(f"peak RSS so far: {peak_rss_mb():.0f} MB (the exact EDT's temporaries included)")
 
     # ---------------------------------------------------------------- the simulated run
     chunks = [(n, 2 + (4 if n >= 500_000 else 10)) for n in particles]
