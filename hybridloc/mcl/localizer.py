@@ -26,7 +26,7 @@ from hybridloc.mcl.cluster import heaviest_cluster
 from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
 from hybridloc.mcl.likelihood import LikelihoodField
 from hybridloc.mcl.lost import LostDetector
-from hybridloc.mcl.motion import sample_odometry_motion
+from hybridloc.mcl.motion import MotionBuffers, move_particles
 from hybridloc.mcl.move import metropolis_moves
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
@@ -70,7 +70,7 @@ class MonteCarloLocalizer:
         self._hi = np.array([x1, y1]) - 1e-6 * grid.resolution
         self._poses = np.zeros((0, 3))
         self._log_w = np.zeros(0)
-        self._normals: np.ndarray | None = None  # (3, N) work buffer of the motion model
+        self._motion_buffers: MotionBuffers | None = None  # the motion model's work buffers, reused
         self.odometry = OdometryTracker(self.params.motion)
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
@@ -88,7 +88,7 @@ class MonteCarloLocalizer:
     # ------------------------------------------------------------------ state
     @property
     def poses(self) -> np.ndarray:
-        """(N, 3) particle poses (read-only view)."""
+        """(N, 3) particle poses (read-only view of the filter's array, moved in place: copy to keep)."""
         v = self._poses.view()
         v.flags.writeable = False
         return v
@@ -201,11 +201,9 @@ class MonteCarloLocalizer:
     def _propagate(self) -> None:
         od = self.odometry
         if self.n and od.moved():
-            if self._normals is None or self._normals.shape != (3, self.n):
-                self._normals = np.empty((3, self.n))
-            self._poses = sample_odometry_motion(self._poses, od.reference, od.latest, self.params.motion, self.rng,
-                                                 normals=self._normals)
-            np.clip(self._poses[:, :2], self._lo, self._hi, out=self._poses[:, :2])
+            self._motion_buffers = MotionBuffers.for_count(self._motion_buffers, self.n)
+            move_particles(self._poses, od.reference, od.latest, self.params.motion, self.rng, self._motion_buffers,
+                           self._lo, self._hi)  # in place: the poses view changes with the filter
         od.advance()
 
     def predict(self, odom) -> None:

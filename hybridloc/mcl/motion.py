@@ -16,6 +16,10 @@ robot backs up, as FR079 does for metres), so that a few particles stay where th
 As in amcl, rot1 is taken as 0 for translations under 1 cm (the heading of a tiny displacement is
 noise), and a backward motion uses the smaller of |rot1| and |π - rot1| in the noise terms so that
 reversing is not treated as a half turn.
+
+The filter's path is :func:`move_particles`: the normals and the outlier uniforms are drawn into reused
+buffers, then one serial numba kernel scales the outliers, moves, wraps θ and clips to the map in place
+(no N-sized temporary per step); :func:`move_particles_reference` is its NumPy twin.
 """
 
 from __future__ import annotations
@@ -25,10 +29,12 @@ import math
 import numba as nb
 import numpy as np
 
+from hybridloc.errors import InputError
 from hybridloc.geometry import angle_diff, relative, wrap_angle
 from hybridloc.mcl.params import MotionParams
 
-__all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "apply_motion", "apply_motion_reference"]
+__all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "move_particles", "MotionBuffers",
+           "move_particles_kernel", "move_particles_reference", "apply_motion", "apply_motion_reference"]
 
 
 def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
@@ -60,32 +66,114 @@ def motion_noise_std(rot1: float, trans: float, rot2: float, params: MotionParam
     return math.sqrt(a1 * rr1 + a2 * tt), math.sqrt(a3 * tt + a4 * (rr1 + rr2)), math.sqrt(a1 * rr2 + a2 * tt)
 
 
+class MotionBuffers:
+    """Work buffers of :func:`move_particles` for N particles, reused from step to step: the standard
+    normals (3, N) and the outlier uniforms (N,), float64 (32 bytes a particle)."""
+
+    def __init__(self, n: int, normals: np.ndarray | None = None):
+        ok = (normals is not None and normals.shape == (3, n) and normals.dtype == np.float64
+              and normals.flags.c_contiguous and normals.flags.writeable)
+        self.normals = normals if ok else np.empty((3, n))  # a caller's buffer is used when it fits
+        self.uniforms = np.empty(n)
+
+    @property
+    def n(self) -> int:
+        return int(self.uniforms.shape[0])
+
+    @staticmethod
+    def for_count(buffers: MotionBuffers | None, n: int) -> MotionBuffers:
+        """``buffers`` if they fit n particles, else new ones."""
+        return buffers if buffers is not None and buffers.n == n else MotionBuffers(n)
+
+
 def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
                            rng: np.random.Generator, normals: np.ndarray | None = None) -> np.ndarray:
     """Propagate particle poses (N, 3) by the odometry step ``odom_prev -> odom_now`` (both (3,)).
 
-    Returns new poses (N, 3) (theta wrapped). With all alphas zero the particles move exactly by
-    ``relative(odom_prev, odom_now)`` in their own frames. ``normals``: an optional float64 (3, N)
-    work buffer the standard normals are drawn into (saves a large allocation per step); the draws
-    are the same as without it.
+    Returns new poses (N, 3) (theta wrapped): :func:`move_particles` on a copy, without bounds. With all
+    alphas zero the particles move exactly by ``relative(odom_prev, odom_now)`` in their own frames.
+    ``normals``: an optional float64 (3, N) C-contiguous work buffer the standard normals are drawn into;
+    the draws are the same as without it.
     """
-    rot1, trans, rot2 = odometry_delta(odom_prev, odom_now)
+    out = np.array(poses, dtype=np.float64, order="C", copy=True).reshape(-1, 3)
+    move_particles(out, odom_prev, odom_now, params, rng, MotionBuffers(out.shape[0], normals))
+    return out
+
+
+def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams, rng: np.random.Generator,
+                   buffers: MotionBuffers | None = None, lo=(-np.inf, -np.inf), hi=(np.inf, np.inf)) -> None:
+    """Move particle poses (N, 3) in place by the odometry step ``odom_prev -> odom_now`` (both (3,)), then
+    clip x, y to ``[lo, hi]`` (2,) each (m): the fused kernel, no N-sized temporary per step.
+
+    ``poses`` must be a writable C-contiguous float64 array. Draws from ``rng``, in this order (the order
+    of the former unfused path, so the same seed gives the same particles bit for bit): standard normals
+    (3, N) into ``buffers.normals``, then, if ``outlier_fraction > 0``, uniforms (N,) into
+    ``buffers.uniforms`` (a particle is an outlier when its uniform is below the fraction). Buffers that
+    do not fit N (or None) are replaced by new ones; the localizer keeps one set per particle count.
+    """
+    if not (isinstance(poses, np.ndarray) and poses.dtype == np.float64 and poses.ndim == 2
+            and poses.shape[1] == 3 and poses.flags.c_contiguous and poses.flags.writeable):
+        raise InputError("move_particles: poses must be a writable C-contiguous float64 (N, 3) array")
     n = poses.shape[0]
     if n == 0:
-        return poses.copy()
+        return
+    rot1, trans, rot2 = odometry_delta(odom_prev, odom_now)
     s_r1, s_t, s_r2 = motion_noise_std(rot1, trans, rot2, params)
+    lo_x, lo_y = (float(v) for v in lo)
+    hi_x, hi_y = (float(v) for v in hi)
     if s_r1 == 0.0 and s_t == 0.0 and s_r2 == 0.0:
         from hybridloc.geometry import compose
 
-        return compose(poses, relative(odom_prev, odom_now))
-    if (normals is not None and normals.shape == (3, n) and normals.dtype == np.float64
-            and normals.flags.c_contiguous):
-        z = rng.standard_normal(out=normals)
-    else:
-        z = rng.standard_normal((3, n))
-    if params.outlier_fraction > 0:  # the robust part: these particles do not trust the odometry much
-        z[:, rng.random(n) < params.outlier_fraction] *= params.outlier_scale
-    return _apply_motion(np.ascontiguousarray(poses, dtype=np.float64), z, rot1, trans, rot2, s_r1, s_t, s_r2)
+        poses[:] = compose(poses, relative(odom_prev, odom_now))
+        np.clip(poses[:, :2], (lo_x, lo_y), (hi_x, hi_y), out=poses[:, :2])
+        return
+    buffers = MotionBuffers.for_count(buffers, n)
+    rng.standard_normal(out=buffers.normals)
+    frac = float(params.outlier_fraction)
+    if frac > 0:
+        rng.random(out=buffers.uniforms)
+    move_particles_kernel(poses, buffers.normals, buffers.uniforms, frac, float(params.outlier_scale), rot1, trans,
+                          rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y)
+
+
+@nb.njit(cache=True, boundscheck=False)
+def move_particles_kernel(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y):
+    """PR table 5.6 lines 5-10 per particle, in place, with the outlier scaling and the bounds fused in.
+
+    Args:
+        poses: (N, 3) float64 (m, m, rad), C-contiguous, overwritten with the moved poses (θ wrapped to
+            (-π, π], x, y clipped to [lo_x, hi_x] × [lo_y, hi_y], m).
+        z: (3, N) standard normals; u: (N,) uniforms in [0, 1): particle i is an outlier (its three
+            normals times ``scale``) when frac > 0 and u[i] < frac (u is not read when frac <= 0).
+        rot1, trans, rot2: the odometry step (rad, m, rad); s_r1, s_t, s_r2: their noise std.
+
+    The arithmetic is that of the unfused kernel (``apply_motion``) term for term (no fastmath), so the
+    result equals the unfused path (scale the outliers' normals, move, clip) bit for bit. Serial, as it.
+    """
+    two_pi = 2.0 * math.pi
+    for i in range(poses.shape[0]):
+        f = scale if frac > 0.0 and u[i] < frac else 1.0
+        h = poses[i, 2] + (rot1 - s_r1 * (z[0, i] * f))
+        t = trans - s_t * (z[1, i] * f)
+        x = poses[i, 0] + t * math.cos(h)
+        y = poses[i, 1] + t * math.sin(h)
+        a = h + (rot2 - s_r2 * (z[2, i] * f))
+        while a > math.pi:
+            a -= two_pi
+        while a <= -math.pi:
+            a += two_pi
+        poses[i, 0] = min(max(x, lo_x), hi_x)
+        poses[i, 1] = min(max(y, lo_y), hi_y)
+        poses[i, 2] = a
+
+
+def move_particles_reference(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo, hi) -> np.ndarray:
+    """Plain NumPy twin of the fused kernel: new poses (N, 3) from poses (N, 3), standard normals z (3, N)
+    and uniforms u (N,) (outliers: u < frac, their normals times ``scale``), x, y clipped to [lo, hi]."""
+    z = np.where(np.asarray(u) < frac, scale, 1.0) * z if frac > 0 else z
+    out = apply_motion_reference(np.asarray(poses, dtype=np.float64), z, rot1, trans, rot2, s_r1, s_t, s_r2)
+    out[:, :2] = np.clip(out[:, :2], lo, hi)
+    return out
 
 
 @nb.njit(cache=True)

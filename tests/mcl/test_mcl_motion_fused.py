@@ -1,0 +1,130 @@
+"""The fused motion kernel (move_particles): the same particles bit for bit as the former unfused path
+(normals, outlier mask, move, clip), held to its NumPy reference on pre-drawn normals, in place, and
+without N-sized temporaries."""
+
+import copy
+import math
+import tracemalloc
+
+import numpy as np
+import pytest
+from mcl_simhelp import lab_grid
+
+from hybridloc.errors import InputError
+from hybridloc.mcl import MCLParams, MonteCarloLocalizer, MotionParams
+from hybridloc.mcl.motion import (
+    MotionBuffers,
+    apply_motion,
+    motion_noise_std,
+    move_particles,
+    move_particles_kernel,
+    move_particles_reference,
+    odometry_delta,
+)
+
+STEPS = [([0, 0, 0], [0.3, 0.1, 0.2]),      # forward with a turn
+         ([1, 2, 3], [0.6, 2.2, 2.5]),      # backward (the heading of the motion is behind the robot)
+         ([0, 0, 0], [0.0, 0.0, -1.2]),     # turn in place
+         ([0, 0, 0], [0.004, 0.0, 0.0])]    # under 1 cm: rot1 = 0
+
+
+def unfused(poses, odom_prev, odom_now, params, rng, lo, hi):
+    """The motion path before the fused kernel (sample_odometry_motion, then the localizer's clip)."""
+    rot1, trans, rot2 = odometry_delta(odom_prev, odom_now)
+    s = motion_noise_std(rot1, trans, rot2, params)
+    z = rng.standard_normal((3, poses.shape[0]))
+    if params.outlier_fraction > 0:
+        z[:, rng.random(poses.shape[0]) < params.outlier_fraction] *= params.outlier_scale
+    out = apply_motion(poses, z, rot1, trans, rot2, *s)
+    np.clip(out[:, :2], lo, hi, out=out[:, :2])
+    return out
+
+
+def start_poses(n, seed=0):
+    rng = np.random.default_rng(seed)
+    p = np.column_stack([rng.uniform(-1, 5, n), rng.uniform(-1, 5, n), rng.uniform(-math.pi, math.pi, n)])
+    p[:5, 2] = [math.pi, -math.pi + 1e-12, 3.14, -3.14, 0.0]
+    return p
+
+
+@pytest.mark.parametrize("outlier_fraction", [0.05, 0.0, 0.5])
+@pytest.mark.parametrize("step", STEPS)
+def test_same_particles_as_the_unfused_path(outlier_fraction, step):
+    params = MotionParams(outlier_fraction=outlier_fraction, alpha1=0.5, alpha3=0.5)
+    lo, hi = np.array([0.0, 0.0]), np.array([4.0, 4.0])  # clipping active: poses start in [-1, 5]
+    p = start_poses(5000)
+    want = unfused(p, *step, params, np.random.default_rng(7), lo, hi)
+    got = p.copy()
+    move_particles(got, *step, params, np.random.default_rng(7), MotionBuffers(5000), lo, hi)
+    np.testing.assert_array_equal(got, want)
+    assert got[:, 0].min() == 0.0 and got[:, 1].max() == 4.0  # some were clipped
+
+
+def test_kernel_equals_numpy_reference_on_pre_drawn_normals():
+    rng = np.random.default_rng(3)
+    n = 4000
+    p = start_poses(n, 1)
+    z, u = rng.standard_normal((3, n)), rng.random(n)
+    for (a, b), frac in zip(STEPS, (0.05, 0.3, 0.0, 0.05)):
+        rot1, trans, rot2 = odometry_delta(a, b)
+        s = motion_noise_std(rot1, trans, rot2, MotionParams(alpha1=0.4))
+        lo, hi = (0.5, -0.5), (3.5, 4.5)
+        ref = move_particles_reference(p, z, u, frac, 5.0, rot1, trans, rot2, *s, lo, hi)
+        got = p.copy()
+        move_particles_kernel(got, z, u, frac, 5.0, rot1, trans, rot2, *s, lo[0], lo[1], hi[0], hi[1])
+        np.testing.assert_allclose(got[:, :2], ref[:, :2], rtol=0, atol=1e-12)
+        dth = np.angle(np.exp(1j * (got[:, 2] - ref[:, 2])))  # equal as angles (±π may land either side)
+        assert np.abs(dth).max() < 1e-12 and np.all(got[:, 2] > -math.pi) and np.all(got[:, 2] <= math.pi)
+        if frac > 0:  # the outliers (u < frac), and only they, move differently from the plain Gaussian
+            plain = move_particles_reference(p, z, u, 0.0, 5.0, rot1, trans, rot2, *s, lo, hi)
+            out = u < frac
+            np.testing.assert_array_equal(ref[~out], plain[~out])
+            assert np.all(np.any(ref[out] != plain[out], axis=1)) and 0 < out.sum() < n
+
+
+def test_no_n_sized_temporaries():
+    n = 200_000  # 4.8 MB of poses
+    p = start_poses(n)
+    buf = MotionBuffers(n)
+    params = MotionParams()
+    move_particles(p, [0, 0, 0], [0.2, 0.0, 0.1], params, np.random.default_rng(0), buf)  # compile / warm
+    tracemalloc.start()
+    move_particles(p, [0.2, 0.0, 0.1], [0.4, 0.05, 0.2], params, np.random.default_rng(1), buf)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert peak < 100_000, peak  # not even one N-sized float64 array (1.6 MB)
+    tracemalloc.start()
+    unfused(p, [0.2, 0.0, 0.1], [0.4, 0.05, 0.2], params, np.random.default_rng(1), (-9, -9), (9, 9))
+    _, peak_old = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert peak_old > 4_000_000  # the old path made (3, N) normals and a (N, 3) output, at least
+
+
+def test_localizer_moves_in_place_with_the_old_draws():
+    grid = lab_grid()
+    loc = MonteCarloLocalizer(grid, MCLParams(n_particles=3000), np.random.default_rng(5))
+    loc.init_gaussian([2.0, 0.0, 0.3], np.diag([0.3, 0.3, 0.2]))
+    loc.predict([0.0, 0.0, 0.0])  # the first odometry only sets the reference
+    before = loc.poses.copy()
+    view = loc.poses
+    rng = copy.deepcopy(loc.rng)
+    loc.predict([0.5, 0.1, 0.4])
+    x0, y0, x1, y1 = grid.bounds
+    want = unfused(before, [0, 0, 0], [0.5, 0.1, 0.4], loc.params.motion, rng, [x0, y0],
+                   [x1 - 1e-6 * grid.resolution, y1 - 1e-6 * grid.resolution])
+    np.testing.assert_array_equal(loc.poses, want)
+    assert np.shares_memory(view, loc.poses) and not np.array_equal(view, before)  # moved in place
+
+
+def test_bad_pose_arrays_are_refused():
+    params = MotionParams()
+    p = start_poses(10)
+    for bad in (p[:, :3:1].T.copy().T, p.astype(np.float32), p[::2]):
+        with pytest.raises(InputError, match="writable C-contiguous float64"):
+            move_particles(bad, [0, 0, 0], [1, 0, 0], params, np.random.default_rng(0))
+    ro = p.copy()
+    ro.flags.writeable = False
+    with pytest.raises(InputError):
+        move_particles(ro, [0, 0, 0], [1, 0, 0], params, np.random.default_rng(0))
+    empty = np.zeros((0, 3))
+    move_particles(empty, [0, 0, 0], [1, 0, 0], params, np.random.default_rng(0))  # nothing to move
