@@ -124,7 +124,9 @@ class LikelihoodFieldParams:
             ``"uint8"`` (1 byte; within 0.0099 nats): codes spaced evenly from the off-map floor to the
             peak, (peak - floor) / (2 (2^bits - 1)) the bound per beam
             (:attr:`~hybridloc.mcl.likelihood.LikelihoodField.max_error_per_beam`). For big maps: a 34 M-cell
-            field takes 136 MB as float32, 68 MB as uint16.
+            field takes 136 MB as float32, 68 MB as uint16. The coded scan update is slower: 1.6 ms against
+            0.9 ms at 10k particles x 60 beams on one thread (tiled intel map, shared 2-core machine), so
+            float32 stays the default where memory allows.
     """
 
     z_hit: float = 0.95
