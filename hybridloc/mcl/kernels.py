@@ -127,12 +127,16 @@ def likelihood_field_numba_serial(poses, bx, by, llf, origin_x, origin_y, inv_re
     return out
 
 
-def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
-    """Plain NumPy reference of :func:`likelihood_field_numba` (same arguments, same result)."""
+def _endpoint_cells_numpy(poses, bx, by, shape, origin_x, origin_y, inv_res):
+    """The NumPy references' common part: beam endpoints of every pose in cells, (N, B) each.
+
+    Returns (inside, ix, iy): bool mask of endpoints on the (H, W) grid ``shape``, and their integer
+    cell indices (0 where outside).
+    """
     poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
     bx = np.asarray(bx, dtype=np.float64)
     by = np.asarray(by, dtype=np.float64)
-    H, W = llf.shape
+    H, W = shape
     c = np.cos(poses[:, 2])[:, None]
     s = np.sin(poses[:, 2])[:, None]
     gx = ((poses[:, 0] - origin_x) * inv_res)[:, None]
@@ -142,6 +146,12 @@ def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
     inside = (ex >= 0.0) & (ex < W) & (ey >= 0.0) & (ey < H)
     ix = np.where(inside, ex, 0.0).astype(np.int64)
     iy = np.where(inside, ey, 0.0).astype(np.int64)
+    return inside, ix, iy
+
+
+def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
+    """Plain NumPy reference of :func:`likelihood_field_numba` (same arguments, same result)."""
+    inside, ix, iy = _endpoint_cells_numpy(poses, bx, by, llf.shape, origin_x, origin_y, inv_res)
     vals = np.where(inside, llf[iy, ix], np.float32(off_map)).astype(np.float32)
     return vals.sum(axis=1, dtype=np.float64)
 
@@ -191,18 +201,6 @@ def likelihood_codes_numba_serial(poses, bx, by, codes, origin_x, origin_y, inv_
 
 def likelihood_codes_numpy(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
     """Plain NumPy reference of :func:`likelihood_codes_numba` (same arguments, same result)."""
-    poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
-    bx = np.asarray(bx, dtype=np.float64)
-    by = np.asarray(by, dtype=np.float64)
-    H, W = codes.shape
-    c = np.cos(poses[:, 2])[:, None]
-    s = np.sin(poses[:, 2])[:, None]
-    gx = ((poses[:, 0] - origin_x) * inv_res)[:, None]
-    gy = ((poses[:, 1] - origin_y) * inv_res)[:, None]
-    ex = gx + (c * bx[None, :] - s * by[None, :])
-    ey = gy + (s * bx[None, :] + c * by[None, :])
-    inside = (ex >= 0.0) & (ex < W) & (ey >= 0.0) & (ey < H)
-    ix = np.where(inside, ex, 0.0).astype(np.int64)
-    iy = np.where(inside, ey, 0.0).astype(np.int64)
+    inside, ix, iy = _endpoint_cells_numpy(poses, bx, by, codes.shape, origin_x, origin_y, inv_res)
     q = np.where(inside, codes[iy, ix], 0).astype(np.int64).sum(axis=1)
     return float(bx.shape[0]) * lo + step * q.astype(np.float64)
