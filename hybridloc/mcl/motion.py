@@ -147,8 +147,10 @@ def move_particles_kernel(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t
             normals times ``scale``) when frac > 0 and u[i] < frac (u is not read when frac <= 0).
         rot1, trans, rot2: the odometry step (rad, m, rad); s_r1, s_t, s_r2: their noise std.
 
-    The arithmetic is that of the unfused kernel (``apply_motion``) term for term (no fastmath), so the
-    result equals the unfused path (scale the outliers' normals, move, clip) bit for bit. Serial, as it.
+    The arithmetic is that of the former unfused kernel term for term (no fastmath), so the result equals
+    the unfused path (scale the outliers' normals, move, clip) bit for bit (tests/mcl/test_mcl_motion_fused.py
+    keeps that kernel). Serial on purpose: a 2-thread OpenMP region measured 5x slower whenever the two
+    cores are shared with other processes (``hybridloc bench mcl``).
     """
     two_pi = 2.0 * math.pi
     for i in range(poses.shape[0]):
@@ -176,30 +178,6 @@ def move_particles_reference(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, 
     return out
 
 
-@nb.njit(cache=True)
-def _apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2):
-    """PR table 5.6 lines 5-10 per particle with the standard normals z (3, N); theta wrapped.
-
-    Serial on purpose: about 3 ms for 100k particles here, while a 2-thread OpenMP region measured
-    5x slower whenever the two cores are shared with other processes (``hybridloc bench mcl``).
-    """
-    n = poses.shape[0]
-    out = np.empty_like(poses)
-    two_pi = 2.0 * math.pi
-    for i in range(n):
-        h = poses[i, 2] + (rot1 - s_r1 * z[0, i])
-        t = trans - s_t * z[1, i]
-        out[i, 0] = poses[i, 0] + t * math.cos(h)
-        out[i, 1] = poses[i, 1] + t * math.sin(h)
-        a = h + (rot2 - s_r2 * z[2, i])
-        while a > math.pi:  # |a| stays within a few pi: two loops beat a float modulo
-            a -= two_pi
-        while a <= -math.pi:
-            a += two_pi
-        out[i, 2] = a
-    return out
-
-
 def apply_motion_reference(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.ndarray:
     """Plain NumPy twin of the numba motion kernel (PR table 5.6 lines 5-10) with standard normals z (3, N)."""
     h = poses[:, 2] + (rot1 - s_r1 * z[0])
@@ -212,6 +190,10 @@ def apply_motion_reference(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.n
 
 
 def apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.ndarray:
-    """The numba motion kernel (public name of the hot loop, held to :func:`apply_motion_reference`)."""
-    return _apply_motion(np.ascontiguousarray(poses, dtype=np.float64), np.ascontiguousarray(z), rot1, trans, rot2,
-                         s_r1, s_t, s_r2)
+    """New poses (N, 3) moved by standard normals z (3, N): :func:`move_particles_kernel` on a copy, without
+    outliers or bounds (held to :func:`apply_motion_reference`)."""
+    out = np.array(poses, dtype=np.float64, order="C", copy=True).reshape(-1, 3)
+    z = np.ascontiguousarray(z, dtype=np.float64)
+    inf = math.inf
+    move_particles_kernel(out, z, np.empty(0), 0.0, 1.0, rot1, trans, rot2, s_r1, s_t, s_r2, -inf, -inf, inf, inf)
+    return out

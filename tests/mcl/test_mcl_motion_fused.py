@@ -6,6 +6,7 @@ import copy
 import math
 import tracemalloc
 
+import numba as nb
 import numpy as np
 import pytest
 from mcl_simhelp import lab_grid
@@ -14,7 +15,6 @@ from hybridloc.errors import InputError
 from hybridloc.mcl import MCLParams, MonteCarloLocalizer, MotionParams
 from hybridloc.mcl.motion import (
     MotionBuffers,
-    apply_motion,
     motion_noise_std,
     move_particles,
     move_particles_kernel,
@@ -28,6 +28,25 @@ STEPS = [([0, 0, 0], [0.3, 0.1, 0.2]),      # forward with a turn
          ([0, 0, 0], [0.004, 0.0, 0.0])]    # under 1 cm: rot1 = 0
 
 
+@nb.njit(cache=False)
+def unfused_kernel(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2):
+    """The motion kernel before the fusion, kept here as the bit-for-bit reference of the fused one."""
+    out = np.empty_like(poses)
+    two_pi = 2.0 * math.pi
+    for i in range(poses.shape[0]):
+        h = poses[i, 2] + (rot1 - s_r1 * z[0, i])
+        t = trans - s_t * z[1, i]
+        out[i, 0] = poses[i, 0] + t * math.cos(h)
+        out[i, 1] = poses[i, 1] + t * math.sin(h)
+        a = h + (rot2 - s_r2 * z[2, i])
+        while a > math.pi:
+            a -= two_pi
+        while a <= -math.pi:
+            a += two_pi
+        out[i, 2] = a
+    return out
+
+
 def unfused(poses, odom_prev, odom_now, params, rng, lo, hi):
     """The motion path before the fused kernel (sample_odometry_motion, then the localizer's clip)."""
     rot1, trans, rot2 = odometry_delta(odom_prev, odom_now)
@@ -35,7 +54,7 @@ def unfused(poses, odom_prev, odom_now, params, rng, lo, hi):
     z = rng.standard_normal((3, poses.shape[0]))
     if params.outlier_fraction > 0:
         z[:, rng.random(poses.shape[0]) < params.outlier_fraction] *= params.outlier_scale
-    out = apply_motion(poses, z, rot1, trans, rot2, *s)
+    out = unfused_kernel(np.ascontiguousarray(poses), z, rot1, trans, rot2, *s)
     np.clip(out[:, :2], lo, hi, out=out[:, :2])
     return out
 
