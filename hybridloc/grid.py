@@ -134,7 +134,11 @@ class OccupancyGrid:
     @property
     def free_mask(self) -> np.ndarray:
         """(H, W) bool: free cells."""
-        return (self.data >= 0) & (self.data <= 100.0 * self.free_thresh)
+        return self._free_value(self.data)
+
+    def _free_value(self, v: np.ndarray) -> np.ndarray:
+        """Which occupancy values (any shape, 0..100, -1 unknown) count as free."""
+        return (v >= 0) & (v <= 100.0 * self.free_thresh)
 
     @property
     def unknown_mask(self) -> np.ndarray:
@@ -173,8 +177,7 @@ class OccupancyGrid:
         c = self.world_to_cell(xy)
         ok = self.in_bounds(c)
         out = np.zeros(c.shape[:-1], dtype=bool)
-        v = self.data[c[ok][:, 1], c[ok][:, 0]]  # only the looked-up cells: no work per map cell
-        out[ok] = (v >= 0) & (v <= 100.0 * self.free_thresh)
+        out[ok] = self._free_value(self.data[c[ok][:, 1], c[ok][:, 0]])  # only the looked-up cells
         return out
 
     # ------------------------------------------------------------------ sampling
