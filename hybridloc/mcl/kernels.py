@@ -76,15 +76,18 @@ def log_likelihood_codes(distance_m: np.ndarray, z_hit: float, z_rand: float, si
 
 
 @nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+def _pose_in_cells(poses, i, shape, origin_x, origin_y, inv_res):
+    """The per-particle set-up of both likelihood kernels: grid width and height (float), cos θ, sin θ and
+    the pose in cells (gx, gy)."""
+    H, W = shape
+    return (float(W), float(H), math.cos(poses[i, 2]), math.sin(poses[i, 2]), (poses[i, 0] - origin_x) * inv_res,
+            (poses[i, 1] - origin_y) * inv_res)
+
+
+@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
 def _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map):
     """Σ_j llf at the beam endpoints of particle i: one sin/cos, then a rotate + gather + add per beam."""
-    H, W = llf.shape
-    fw = float(W)
-    fh = float(H)
-    c = math.cos(poses[i, 2])
-    s = math.sin(poses[i, 2])
-    gx = (poses[i, 0] - origin_x) * inv_res
-    gy = (poses[i, 1] - origin_y) * inv_res
+    fw, fh, c, s, gx, gy = _pose_in_cells(poses, i, llf.shape, origin_x, origin_y, inv_res)
     acc = np.float32(0.0)
     for j in range(bx.shape[0]):
         ex = gx + (c * bx[j] - s * by[j])
@@ -159,13 +162,7 @@ def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
 @nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
 def _particle_codes(poses, i, bx, by, codes, origin_x, origin_y, inv_res):
     """Σ_j codes at the beam endpoints of particle i (int64, exact); off-map endpoints add code 0."""
-    H, W = codes.shape
-    fw = float(W)
-    fh = float(H)
-    c = math.cos(poses[i, 2])
-    s = math.sin(poses[i, 2])
-    gx = (poses[i, 0] - origin_x) * inv_res
-    gy = (poses[i, 1] - origin_y) * inv_res
+    fw, fh, c, s, gx, gy = _pose_in_cells(poses, i, codes.shape, origin_x, origin_y, inv_res)
     acc = 0
     for j in range(bx.shape[0]):
         ex = gx + (c * bx[j] - s * by[j])
