@@ -27,12 +27,14 @@ class AugmentedTracker:
         self.log_w_slow: float | None = None
         self.log_w_fast: float | None = None
 
-    def update(self, log_w: np.ndarray, log_lik: np.ndarray, n_beams: int) -> None:
-        """Normalized log-weights (N,) before the scan update, its log-likelihoods (N,), beams used K."""
+    def update(self, log_w: np.ndarray, log_lik: np.ndarray, n_beams: float) -> None:
+        """Normalized log-weights (N,) before the scan update, its log-likelihoods (N,), and the number of
+        beams the scan counts for: the effective number of independent beams of a tempered scan
+        (weight x K), so that tempering does not shrink the averages' reaction to a kidnap."""
         ap = self.params
         if not ap.enabled:
             return
-        lw_avg = float(np.logaddexp.reduce(log_w + log_lik)) / n_beams  # log of Σ w p(z|x), per beam
+        lw_avg = float(np.logaddexp.reduce(log_w + log_lik)) / n_beams  # log of Σ w p(z|x), per counted beam
         if self.log_w_slow is None:
             self.log_w_slow = self.log_w_fast = lw_avg
             return

@@ -232,7 +232,7 @@ class MonteCarloLocalizer:
             self._flag("no_valid_beams")
             return
         ll = lf.log_likelihood_endpoints(self._poses, e)
-        self.augmented.update(self._log_w, ll, e.shape[0])
+        self.augmented.update(self._log_w, ll, lf.scan_weight(e) * e.shape[0])
         self._log_w = self._log_w + ll
         self._normalize()
         self._force = False

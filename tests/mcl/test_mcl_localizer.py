@@ -141,6 +141,31 @@ def test_augmented_on_while_tracking_stays_tracking(run_data):
     assert sum(e.status == "tracking" for e in ests) >= 0.95 * len(ests)
 
 
+def test_tempering_does_not_dull_augmented_mcls_reaction_to_a_kidnap():
+    """w_fast / w_slow count a tempered scan by its effective beams, so the injection probability after a
+    kidnap is the one the untempered filter would have. Measured: 0.2567 untempered, 0.2568 tempered
+    (scan weight 0.19); counting all K beams instead gave 0.128 tempered."""
+    from hybridloc.mcl.params import LikelihoodFieldParams
+
+    rng = np.random.default_rng(11)
+    ranges = scans(GRID, GT, LIDAR, rng)
+    inject = []
+    for ell in (0.0, 0.75):
+        p = MCLParams(n_particles=500, augmented=AugmentedParams(enabled=True),
+                      likelihood=LikelihoodFieldParams(correlation_length_m=ell))
+        loc = MonteCarloLocalizer(GRID, p, np.random.default_rng(0), LIDAR)
+        loc.init_gaussian(GT[0], np.diag([0.02**2, 0.02**2, 0.01**2]))
+        for i in range(30):  # scan updates only: at the start pose, then three from the far room
+            loc.correct(scan(ranges[0], i))
+        assert loc.inject_probability() == 0.0
+        for i in range(3):
+            loc.correct(scan(ranges[450], 30 + i))
+        inject.append(loc.inject_probability())
+    weight = loc.field_for(LIDAR.range_max_m).scan_weight(loc._last_endpoints[1])
+    assert weight < 0.5  # the second filter is really tempered
+    assert inject[0] > 0.2 and abs(inject[1] - inject[0]) < 0.02 * inject[0], inject
+
+
 def test_augmented_off_never_injects(run_data):
     odom, ranges = run_data
     loc = MonteCarloLocalizer(GRID, MCLParams(n_particles=500), np.random.default_rng(5), LIDAR)
