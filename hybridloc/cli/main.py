@@ -11,8 +11,8 @@ import sys
 import hybridloc
 from hybridloc.errors import HybridlocError
 
-_ORDER = ["replay", "simulate", "train", "evaluate", "kidnap", "calibrate", "groundtruth", "map", "import", "relations",
-          "bench", "export"]
+_ORDER = ["replay", "simulate", "train", "label", "evaluate", "kidnap", "calibrate", "groundtruth", "map", "import",
+          "relations", "bench", "export"]
 
 
 def build_parser() -> argparse.ArgumentParser:
