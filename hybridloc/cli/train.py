@@ -7,7 +7,18 @@ def register(sub) -> None:
     p = sub.add_parser("train", help="train the uncertainty-aware FusionLoc network on a dataset",
                        description="Train on DATASET's train split, keep the best checkpoint on its val split, "
                                    "fit the uncertainty gate. Works under torchrun (DDP, gloo).")
-    p.add_argument("--data", required=True, help="dataset folder (sequences + split.yaml)")
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--data", help="dataset folder (sequences + split.yaml)")
+    src.add_argument("--map", metavar="MAP.yaml",
+                     help="train a scan network from this map alone: scans rendered at free poses with a "
+                          "randomized sensor model (hybridloc.net.maptrain); implies --mode scan")
+    p.add_argument("--lidar", metavar="SPEC", default=None,
+                   help="with --map: the target LiDAR, a sequence folder or a YAML of LidarSpec fields "
+                        "(default: the paper's RPLiDAR A1M8)")
+    p.add_argument("--map-samples", type=int, nargs=2, default=(20000, 2000), metavar=("TRAIN", "VAL"),
+                   help="with --map: rendered training pool and held-out validation scans (default 20000 2000)")
+    p.add_argument("--init", metavar="RUN", default=None,
+                   help="fine-tune: start from RUN/best.pt (weights and pose normalizer; same model config)")
     p.add_argument("--config", default="configs/net/small.yaml", help="network YAML (configs/net/*.yaml)")
     p.add_argument("--out", required=True, help="run folder to write (config.yaml, best.pt, last.pt, gate.json)")
     p.add_argument("--epochs", type=int, default=None, help="override train.epochs")
@@ -54,11 +65,28 @@ def cmd_train(args) -> int:
     if args.threads is not None:
         tr["num_threads"] = args.threads
     params = dataclasses.replace(params, train=dataclasses.replace(params.train, **tr))
-    if args.mode:
-        params = dataclasses.replace(params, model=dataclasses.replace(params.model, mode=args.mode))
+    if args.map and args.mode not in (None, "scan"):
+        raise ConfigError(f"--map renders scans only: --mode must be scan, got {args.mode}")
+    if args.map and args.init:
+        raise ConfigError("--init fine-tunes on recorded data: use it with --data, not --map")
+    if args.map and args.resume:
+        raise ConfigError("--resume is for --data runs")
+    mode = "scan" if args.map else args.mode
+    if mode:
+        params = dataclasses.replace(params, model=dataclasses.replace(params.model, mode=mode))
     if args.modes is not None:
         params = dataclasses.replace(params, model=dataclasses.replace(params.model, modes=args.modes))
-    res = train(args.data, params, args.out, seed=args.seed, resume=args.resume, progress=not args.quiet)
+    if args.map:
+        from hybridloc.net.maptrain import load_lidar_spec, train_from_map
+
+        res = train_from_map(args.map, params, args.out, lidar=load_lidar_spec(args.lidar),
+                             n_train=args.map_samples[0], n_val=args.map_samples[1], seed=args.seed,
+                             progress=not args.quiet)
+    else:
+        if args.lidar:
+            raise ConfigError("--lidar goes with --map (a dataset's sequences carry their own LiDAR)")
+        res = train(args.data, params, args.out, seed=args.seed, resume=args.resume, progress=not args.quiet,
+                    init=args.init)
     if os.environ.get("RANK", "0") != "0":
         return 0
     print(f"trained {res['epochs_run']} epochs in {res['seconds'] / 60:.1f} min; best epoch {res['best_epoch'] + 1} "

@@ -34,6 +34,7 @@ import numpy as np
 import torch
 
 from hybridloc.errors import InputError, SequenceError
+from hybridloc.net.mapscans import map_scan_batch  # noqa: F401  (torch-free; re-exported here)
 from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["PoseNormalizer", "FrameArrays", "resize_images", "image_tensor", "scan_tensor", "pose_targets",
@@ -173,38 +174,6 @@ def rotate_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, q: torch.T
     if images_f is not None:
         images_f = torch.where(sel[:, None, None, None], torch.zeros_like(images_f), images_f)
     return images_f, ranges, q
-
-
-def map_scan_batch(grid, n: int, lidar: LidarSpec, rng: np.random.Generator, clearance_m: float = 0.2,
-                   max_people: int = 3, person_radius_m: float = 0.25) -> tuple[np.ndarray, np.ndarray]:
-    """``n`` map-rendered training samples: poses (n, 3) uniform over the free space of ``grid`` at least
-    ``clearance_m`` from obstacles (heading uniform), and their noise-free scans (n, B) float32 in m
-    (+inf = no return within range_max) ray-cast from the sensor pose (robot pose ⊕ mount_pose).
-
-    Each scan gets 0..``max_people`` circular occluders of radius ``person_radius_m`` at a random
-    bearing and a range uniform in [0.5 m, min(6 m, the wall behind)], cast with the simulator's
-    people kernel (the beams they cross end on the circle), like the people of the simulated and
-    real logs.
-    """
-    from hybridloc.geometry import compose
-    from hybridloc.sim.lidar import people_ranges
-
-    poses = grid.sample_free_poses(int(n), rng, clearance_m=clearance_m)
-    sensor = compose(poses, np.asarray(lidar.mount_pose, dtype=np.float64))
-    ang = np.ascontiguousarray(lidar.angles, dtype=np.float64)
-    r = grid.raycast_poses(sensor, ang, lidar.range_max_m)
-    r[r >= lidar.range_max_m] = np.inf
-    radius = np.array([person_radius_m])
-    for i in range(int(n)):
-        for _ in range(int(rng.integers(0, max_people + 1))):
-            c = int(rng.integers(0, ang.shape[0]))
-            hi = min(6.0, (r[i, c] if np.isfinite(r[i, c]) else lidar.range_max_m) - person_radius_m)
-            if hi <= 0.5:
-                continue
-            d, a = float(rng.uniform(0.5, hi)), sensor[i, 2] + ang[c]
-            centre = np.array([[sensor[i, 0] + d * np.cos(a), sensor[i, 1] + d * np.sin(a)]])
-            people_ranges(float(sensor[i, 0]), float(sensor[i, 1]), float(sensor[i, 2]), ang, centre, radius, r[i])
-    return poses, r.astype(np.float32)
 
 
 @dataclass

@@ -42,7 +42,6 @@ from hybridloc.net.data import (
     PoseNormalizer,
     augment_batch,
     load_split,
-    map_scan_batch,
     pose_targets,
     rotate_batch,
     rotation_ok,
@@ -50,6 +49,7 @@ from hybridloc.net.data import (
 )
 from hybridloc.net.gate import fit_gate_file
 from hybridloc.net.losses import pose_loss
+from hybridloc.net.mapscans import map_scan_batch, render_map_scans
 from hybridloc.net.mixture import kmeans_centres
 from hybridloc.net.model import FusionLocNet
 from hybridloc.net.params import NetParams, params_hash
@@ -115,10 +115,14 @@ def _map_grid(tp, mp, train_arr: FrameArrays, grid):
 
 
 def _map_samples(grid, n: int, train_arr: FrameArrays, norm: PoseNormalizer, tp, mode: str, img,
-                 gen: torch.Generator):
-    """n map-rendered samples (blank images) as tensors, seeded from ``gen``."""
+                 gen: torch.Generator, randomization=None):
+    """n map-rendered samples (blank images) as tensors, seeded from ``gen``; with a
+    :class:`~hybridloc.net.mapscans.SensorRandomization` they are rendered with it (map-only training)."""
     r_np = np.random.default_rng(int(torch.randint(0, 2 ** 62, (1,), generator=gen)))
-    poses, ranges = map_scan_batch(grid, n, train_arr.lidar, r_np, tp.map_clearance_m, tp.map_max_people)
+    if randomization is not None:
+        poses, ranges = render_map_scans(grid, n, train_arr.lidar, r_np, randomization)
+    else:
+        poses, ranges = map_scan_batch(grid, n, train_arr.lidar, r_np, tp.map_clearance_m, tp.map_max_people)
     p, q = pose_targets(poses, norm)
     im = None if mode == "scan" else torch.zeros((n, *img.shape[1:]), dtype=img.dtype)
     return im, torch.from_numpy(ranges), p, q
@@ -126,12 +130,15 @@ def _map_samples(grid, n: int, train_arr: FrameArrays, norm: PoseNormalizer, tp,
 
 def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: NetParams, out,
                  seed: int = 0, resume: bool = False, progress: bool = True, fit_gate: bool = True,
-                 gate_mc_samples: int = 32, grid=None) -> dict:
+                 gate_mc_samples: int = 32, grid=None, init=None, randomization=None) -> dict:
     """Train on in-memory arrays; writes the run folder ``out``. Returns a summary dict
     (epochs_run, best_epoch, best_val_loss, seconds, history).
 
     ``grid`` (an OccupancyGrid) is the map of the map-rendered samples (``train.map_share``); when
-    None it is loaded from ``train_arr.map_path``.
+    None it is loaded from ``train_arr.map_path``. ``randomization`` (a
+    :class:`~hybridloc.net.mapscans.SensorRandomization`) renders those samples with a randomized sensor.
+    ``init`` (a run folder) fine-tunes: the weights and the pose normalizer start from its ``best.pt``
+    (same model configuration and LiDAR beam count, else CheckpointError), the optimizer starts anew.
     """
     tp, mp = params.train, params.model
     world, rank = _dist()
@@ -147,6 +154,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     norm = PoseNormalizer.fit(train_arr.poses)
     model = build_model(params, seed)
     init_mode_means(model, train_arr.poses, norm)  # K > 1 only (no draw from any generator)
+    if init is not None and not resume:
+        norm = _init_from(model, init, params, train_arr.lidar)
     opt = torch.optim.AdamW(model.parameters(), lr=tp.lr, weight_decay=tp.weight_decay)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=tp.lr * 0.05)
     gen = torch.Generator().manual_seed(int(seed) * 1000003 + 17)
@@ -207,7 +216,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
                 else np.sort(perm)
             img, rng, p, q = batch_tensors(train_arr, idx, norm, mp.mode)
             if n_map > 0:
-                m_img, m_rng, m_p, m_q = _map_samples(grid, n_map, train_arr, norm, tp, mp.mode, img, gen)
+                m_img, m_rng, m_p, m_q = _map_samples(grid, n_map, train_arr, norm, tp, mp.mode, img, gen,
+                                                      randomization)
                 img = None if img is None else torch.cat([img, m_img])
                 rng, p, q = torch.cat([rng, m_rng]), torch.cat([p, m_p]), torch.cat([q, m_q])
             if rot_share > 0:
@@ -267,6 +277,19 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             "seconds": time.monotonic() - t_start, "history": history}
 
 
+def _init_from(model, run_dir, params: NetParams, lidar) -> PoseNormalizer:
+    """Load RUN/best.pt into ``model`` for fine-tuning; returns the run's pose normalizer."""
+    run_dir = Path(run_dir)
+    ck = load_checkpoint(run_dir / "best.pt", expect=params)
+    beams = int(ck["lidar"].get("num_beams", -1))
+    if beams != lidar.num_beams:
+        raise CheckpointError(f"{run_dir / 'best.pt'}: trained on {beams} beams, the fine-tuning data has "
+                              f"{lidar.num_beams} (lidar.num_beams)")
+    model.load_state_dict(ck["state_dict"])
+    log.info("fine-tuning from %s (epoch %s)", run_dir, ck.get("epoch"))
+    return PoseNormalizer.from_dict(ck["normalizer"])
+
+
 def _mixture_note(v: dict, k: int) -> str:
     if k == 1:
         return ""
@@ -283,8 +306,10 @@ def fit_gate_on(run_dir, val_arr: FrameArrays, mc_samples: int = 32, seed: int =
     return fit_gate_file(run_dir, a["u_p"], a["u_q"], fitted_on="val")
 
 
-def train(data, params: NetParams, out, seed: int = 0, resume: bool = False, progress: bool = True) -> dict:
-    """Train on a dataset folder (formats.sequence.Dataset with train/val splits)."""
+def train(data, params: NetParams, out, seed: int = 0, resume: bool = False, progress: bool = True,
+          init=None) -> dict:
+    """Train on a dataset folder (formats.sequence.Dataset with train/val splits); ``init``: a run folder to
+    fine-tune from (see :func:`train_arrays`)."""
     from hybridloc.formats.sequence import Dataset
 
     tr = load_split(data, "train", params.model, progress=progress)
@@ -293,4 +318,4 @@ def train(data, params: NetParams, out, seed: int = 0, resume: bool = False, pro
         va = load_split(data, "val", params.model, progress=progress)
     else:  # an empty val split is allowed (falls back to train, with a warning)
         log.warning("%s: no validation sequences", data)
-    return train_arrays(tr, va, params, out, seed=seed, resume=resume, progress=progress)
+    return train_arrays(tr, va, params, out, seed=seed, resume=resume, progress=progress, init=init)
