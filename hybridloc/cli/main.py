@@ -12,7 +12,7 @@ import hybridloc
 from hybridloc.errors import HybridlocError
 
 _ORDER = ["replay", "simulate", "train", "label", "evaluate", "kidnap", "calibrate", "groundtruth", "map", "import",
-          "relations", "bench", "export"]
+          "split", "relations", "bench", "export"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,4 +1,5 @@
-"""A joined real log cut in time into a train / val / test dataset folder (:func:`write_real_dataset`)."""
+"""A log cut in time into a train / val / test dataset folder: a joined real log (:func:`write_real_dataset`) or
+any sequence (:func:`split_sequence`, ``hybridloc split``)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,48 @@ from hybridloc.datasets.intel import RealLog
 from hybridloc.errors import InputError
 from hybridloc.formats.sequence import Dataset, write_dataset_split, write_sequence
 
-__all__ = ["write_real_dataset"]
+__all__ = ["write_real_dataset", "split_sequence", "time_cuts"]
+
+
+def time_cuts(n: int, fractions) -> np.ndarray:
+    """Frame boundaries (4,) of a cut of ``n`` frames into consecutive train / val / test blocks of the given
+    ``fractions`` (3 numbers >= 0 summing to 1; InputError otherwise)."""
+    fr = [float(f) for f in fractions]
+    if len(fr) != 3 or min(fr) < 0 or not math.isclose(sum(fr), 1.0, abs_tol=1e-9):
+        raise InputError(f"fractions must be 3 numbers >= 0 summing to 1, got {list(fractions)}")
+    return np.round(np.cumsum([0.0, *fr]) * int(n)).astype(int)
+
+
+def split_sequence(seq_path, out_dir, fractions=(0.6, 0.15, 0.25), map_yaml=None, name: str | None = None) -> Dataset:
+    """Cut a sequence in time into ``<name>_train``, ``<name>_val``, ``<name>_test`` (consecutive blocks of the
+    given fractions) and write them with ``split.yaml`` into ``out_dir``: the protocol of the real-log
+    experiments (fit on the first part of a log, score on its last part). Every array is carried (ranges,
+    odometry, ground truth, images, per-frame start angles); ``map_yaml`` (default: the sequence's map) goes
+    into each header. Returns the :class:`~hybridloc.formats.sequence.Dataset`.
+    """
+    from hybridloc.formats.sequence import SequenceReader
+
+    src = SequenceReader(seq_path)
+    cuts = time_cuts(len(src), fractions)
+    out_dir = Path(out_dir)
+    name = name or src.name
+    mp = map_yaml if map_yaml is not None else src.map_path
+    names = {}
+    for k, split in enumerate(("train", "val", "test")):
+        a, b = int(cuts[k]), int(cuts[k + 1])
+        if b <= a:
+            names[split] = []
+            continue
+        sl = slice(a, b)
+        seq = f"{name}_{split}"
+        meta = dict(src.meta or {}, split=split, source=str(Path(seq_path).resolve()), first_frame=a, last_frame=b - 1)
+        write_sequence(out_dir / seq, src.lidar, src.camera, mp, src.times[sl], src.ranges[sl], src.odom[sl],
+                       gt=None if src.gt is None else src.gt[sl], images=None if src.images is None else src.images[sl],
+                       meta=meta, angle_min=None if src.angle_min is None else src.angle_min[sl])
+        names[split] = [seq]
+    write_dataset_split(out_dir, **names, meta={"source": str(Path(seq_path).resolve()),
+                                                 "fractions": [float(f) for f in fractions]})
+    return Dataset(out_dir)
 
 
 def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15, 0.25), name: str = "intel",
@@ -31,8 +73,7 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
 
     Returns the :class:`~hybridloc.formats.sequence.Dataset`.
     """
-    if len(fractions) != 3 or min(fractions) < 0 or not math.isclose(sum(fractions), 1.0, abs_tol=1e-9):
-        raise InputError(f"write_real_dataset: fractions must be 3 numbers >= 0 summing to 1, got {fractions}")
+    time_cuts(1, fractions)  # checks the fractions
     out_dir = Path(out_dir)
     renderer = None
     if camera is not None:
@@ -44,7 +85,7 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
         renderer = Renderer(load_world(str(map_yaml), seed=render_seed), camera)
         rng = np.random.default_rng(render_seed)
     idx = np.nonzero(rl.gt_inside)[0] if inside_only else np.arange(rl.stamps.shape[0])
-    cuts = np.round(np.cumsum([0.0, *fractions]) * idx.shape[0]).astype(int)
+    cuts = time_cuts(idx.shape[0], fractions)
     names = {}
     for k, split in enumerate(("train", "val", "test")):
         sel = idx[cuts[k]:cuts[k + 1]]

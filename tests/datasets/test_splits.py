@@ -47,3 +47,36 @@ def test_write_real_dataset_renders_images_at_ground_truth(intel_sample, tmp_pat
     assert np.abs(turned.astype(int) - got).mean() > 2 * np.abs(clean.astype(int) - got).mean()
     with pytest.raises(InputError, match="needs map_yaml"):
         write_real_dataset(rl, tmp_path / "x", camera=cam)
+
+
+def test_split_sequence_cuts_any_sequence_in_time_and_keeps_every_array(tmp_path):
+    """10 frames at 0.6 / 0.2 / 0.2: frames 0-5, 6-7, 8-9, with ranges, odometry, ground truth and per-frame
+    start angles carried frame for frame; through the CLI as well."""
+    from hybridloc.cli.main import main
+    from hybridloc.datasets.splits import split_sequence
+    from hybridloc.formats.sequence import write_sequence
+    from hybridloc.sensors import LidarSpec
+
+    lidar = LidarSpec(num_beams=4)
+    k = np.arange(10, dtype=float)
+    ranges = (np.arange(40, dtype=np.float32).reshape(10, 4) + 1.0) / 10
+    odom = np.column_stack([k, -k, 0.01 * k])
+    write_sequence(tmp_path / "log", lidar, None, None, 100.0 + k, ranges, odom, gt=odom + 0.5,
+                   angle_min=-np.pi + 0.001 * k)
+    ds = split_sequence(tmp_path / "log", tmp_path / "ds", (0.6, 0.2, 0.2))
+    got = {s: ds.sequences(s)[0] for s in ("train", "val", "test")}
+    assert [got[s].name for s in got] == ["log_train", "log_val", "log_test"]
+    assert [len(got[s]) for s in got] == [6, 2, 2]
+    np.testing.assert_array_equal(got["val"].times, [106.0, 107.0])
+    np.testing.assert_array_equal(got["test"].ranges, ranges[8:])
+    np.testing.assert_array_equal(got["test"].gt, odom[8:] + 0.5)
+    np.testing.assert_array_equal(got["train"].angle_min, -np.pi + 0.001 * k[:6])
+    assert got["test"].meta["first_frame"] == 8
+    with pytest.raises(InputError, match="fractions"):
+        split_sequence(tmp_path / "log", tmp_path / "bad", (0.6, 0.6, 0.2))
+    assert main(["split", "--sequence", str(tmp_path / "log"), "--out", str(tmp_path / "cli"),
+                 "--fractions", "0.5", "0.0", "0.5"]) == 0
+    from hybridloc.formats.sequence import Dataset
+
+    cli = Dataset(tmp_path / "cli")
+    assert cli.split_names("val") == [] and len(cli.sequences("test")[0]) == 5
