@@ -211,14 +211,7 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     shape = hi - lo + 1
     size = int(shape[0]) * int(shape[1]) * int(shape[2])
     if size <= _DENSE_MAX_BINS:
-        c = cells - lo
-        keys = (c[:, 0] * shape[1] + c[:, 1]) * shape[2] + c[:, 2]
-        occ = np.bincount(keys, minlength=size) > 0
-        occ_idx = np.nonzero(occ)[0]
-        uniq = np.column_stack(np.unravel_index(occ_idx, tuple(int(v) for v in shape))) + lo
-        pos = np.zeros(size, dtype=np.int64)
-        pos[occ_idx] = np.arange(occ_idx.shape[0])
-        inv = pos[keys]
+        inv, uniq = _dense_index(cells, lo, shape)
     else:
         ox, oy = int(lo[0]), int(lo[1])
         ny = int(shape[1])
@@ -228,12 +221,65 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
         uniq = np.column_stack([ukeys // (ny * n_theta) + ox, (ukeys // n_theta) % ny + oy, ukeys % n_theta])
     bin_label = _label_bins(uniq, n_theta)
     _, bin_label = np.unique(bin_label, return_inverse=True)
-    lab = bin_label.reshape(-1)[inv]
-    tot = np.bincount(lab, weights=w)
-    best = int(np.argmax(tot))
-    mean, cov = _member_stats(poses, w, lab, best)
+    n_lab = int(bin_label.max()) + 1
+    best, tot_best, members, mean, cov = _heaviest_stats(poses, w, np.ascontiguousarray(bin_label.reshape(-1)),
+                                                          np.ascontiguousarray(inv), n_lab)
     cov = 0.5 * (cov + cov.T)
-    members = lab == best
     s = float(w.sum())
-    frac = float(tot[best] / s) if s > 0 else float(members.mean())
-    return ClusterEstimate(mean, cov, frac, members, int(tot.shape[0]))
+    frac = float(tot_best / s) if s > 0 else float(members.mean())
+    return ClusterEstimate(mean, cov, frac, members, n_lab)
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _dense_index(cells, lo, shape):
+    """The occupied bins of the dense path in one pass each: inv (N,) the rank of each particle's bin among the
+    occupied bins in key order (key = (ix * ny + iy) * nθ + iθ over the bounding box), uniq (K, 3) those bins."""
+    s1, s2 = shape[1], shape[2]
+    size = shape[0] * s1 * s2
+    n = cells.shape[0]
+    keys = np.empty(n, dtype=np.int64)
+    pos = np.full(size, -1, dtype=np.int64)
+    for i in range(n):
+        k = ((cells[i, 0] - lo[0]) * s1 + (cells[i, 1] - lo[1])) * s2 + (cells[i, 2] - lo[2])
+        keys[i] = k
+        pos[k] = 0
+    m = 0
+    for k in range(size):
+        if pos[k] == 0:
+            pos[k] = m
+            m += 1
+        else:
+            pos[k] = -1
+    uniq = np.empty((m, 3), dtype=np.int64)
+    j = 0
+    for k in range(size):
+        if pos[k] >= 0:
+            uniq[j, 0] = k // (s1 * s2) + lo[0]
+            uniq[j, 1] = (k // s2) % s1 + lo[1]
+            uniq[j, 2] = k % s2 + lo[2]
+            j += 1
+    inv = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        inv[i] = pos[keys[i]]
+    return inv, uniq
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _heaviest_stats(poses, w, bin_label, inv, n_lab):
+    """The heaviest cluster of labelled bins: its label, total weight, member mask (N,) and weighted mean /
+    covariance (:func:`_member_stats`). Weights are summed per label in particle order (as np.bincount)."""
+    n = poses.shape[0]
+    lab = np.empty(n, dtype=np.int64)
+    tot = np.zeros(n_lab)
+    for i in range(n):
+        lab[i] = bin_label[inv[i]]
+        tot[lab[i]] += w[i]
+    best = 0
+    for c in range(1, n_lab):
+        if tot[c] > tot[best]:
+            best = c
+    members = np.empty(n, dtype=np.bool_)
+    for i in range(n):
+        members[i] = lab[i] == best
+    mean, cov = _member_stats(poses, w, lab, best)
+    return best, tot[best], members, mean, cov

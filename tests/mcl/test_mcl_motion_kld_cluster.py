@@ -172,3 +172,42 @@ def test_heavy_tailed_motion_noise():
     e = out[:, 0] - 1.0  # sigma 0.1 m; 5 % at 0.5 m
     assert np.mean(np.abs(e) > 0.4) == pytest.approx(0.05 * 0.423, abs=0.002)  # P(|N(0, 0.5)| > 0.4) = 0.42
     assert np.std(e) == pytest.approx(math.sqrt(0.95 * 0.01 + 0.05 * 0.25), rel=0.02)
+
+
+def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
+    """_dense_index and _heaviest_stats against the NumPy steps they replaced (bincount of the keys, nonzero,
+    unravel, rank lookup; bincount of the weights per label, argmax), on tracking, global and two-room clouds."""
+    from hybridloc.mcl import cluster as C
+
+    rng = np.random.default_rng(4)
+    for t in range(40):
+        n = int(rng.integers(1, 3000))
+        if t % 3 == 0:
+            p = np.column_stack([rng.normal(5, 0.3, n), rng.normal(3, 0.3, n), rng.normal(3.0, 0.3, n)])
+        elif t % 3 == 1:
+            p = np.column_stack([rng.uniform(0, 40, n), rng.uniform(0, 30, n), rng.uniform(-np.pi, np.pi, n)])
+        else:
+            p = np.column_stack([rng.choice([1.0, 9.0], n) + rng.normal(0, 0.2, n), rng.normal(2, 0.2, n),
+                                 rng.normal(0, 0.1, n)])
+        p[:, 2] = np.arctan2(np.sin(p[:, 2]), np.cos(p[:, 2]))
+        w = rng.random(n) ** 3
+        n_theta = 36
+        cells, lo, hi = C._bins(p, 0.5, math.radians(10), n_theta)
+        shape = hi - lo + 1
+        c = cells - lo
+        keys = (c[:, 0] * shape[1] + c[:, 1]) * shape[2] + c[:, 2]
+        occ_idx = np.nonzero(np.bincount(keys, minlength=int(np.prod(shape))) > 0)[0]
+        uniq_ref = np.column_stack(np.unravel_index(occ_idx, tuple(int(v) for v in shape))) + lo
+        pos = np.zeros(int(np.prod(shape)), dtype=np.int64)
+        pos[occ_idx] = np.arange(occ_idx.shape[0])
+        inv, uniq = C._dense_index(cells, lo, shape)
+        np.testing.assert_array_equal(uniq, uniq_ref)
+        np.testing.assert_array_equal(inv, pos[keys])
+        _, bin_label = np.unique(C._label_bins(uniq, n_theta), return_inverse=True)
+        lab = bin_label.reshape(-1)[inv]
+        tot = np.bincount(lab, weights=w)
+        best, tot_best, members, mean, cov = C._heaviest_stats(p, w, bin_label.reshape(-1), inv, int(tot.shape[0]))
+        assert best == int(np.argmax(tot)) and tot_best == tot[best]
+        np.testing.assert_array_equal(members, lab == best)
+        m_ref, c_ref = C._member_stats(p, w, lab, best)
+        np.testing.assert_array_equal(mean, m_ref) and np.testing.assert_array_equal(cov, c_ref)
