@@ -22,6 +22,7 @@ which a notebook or a test can call on in-memory :class:`FrameArrays`.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import logging
 import math
@@ -140,6 +141,7 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     ``init`` (a run folder) fine-tunes: the weights and the pose normalizer start from its ``best.pt``
     (same model configuration and LiDAR beam count, else CheckpointError), the optimizer starts anew.
     """
+    params = _fit_scan_pool(params, train_arr.lidar.num_beams)
     tp, mp = params.train, params.model
     world, rank = _dist()
     torch.set_num_threads(max(1, tp.num_threads))
@@ -275,6 +277,23 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
         dist.barrier()
     return {"epochs_run": epoch + 1, "best_epoch": best_epoch, "best_val_loss": best,
             "seconds": time.monotonic() - t_start, "history": history}
+
+
+#: the scan CNN gets at least this many inputs: ``model.scan_pool`` is lowered for lasers with fewer beams
+MIN_POOLED_BEAMS = 128
+
+
+def _fit_scan_pool(params: NetParams, num_beams: int) -> NetParams:
+    """``model.scan_pool`` lowered so that at least :data:`MIN_POOLED_BEAMS` inputs reach the scan CNN (its
+    stride-2 layers and 32 angular sectors need them): the pool of 4 meant for a 1150-beam RPLiDAR would
+    leave a 180-beam laser 45 inputs and 3 positions after four layers. Unchanged for 1150 beams."""
+    mp = params.model
+    pool = min(mp.scan_pool, max(1, int(num_beams) // MIN_POOLED_BEAMS))
+    if mp.mode == "image" or pool == mp.scan_pool:
+        return params
+    log.warning("model.scan_pool %d -> %d: a %d-beam laser keeps >= %d inputs", mp.scan_pool, pool, num_beams,
+                MIN_POOLED_BEAMS)
+    return dataclasses.replace(params, model=dataclasses.replace(mp, scan_pool=pool))
 
 
 def _init_from(model, run_dir, params: NetParams, lidar) -> PoseNormalizer:

@@ -152,3 +152,16 @@ def test_map_share_adds_rendered_samples(tiny_params, room_arrays, tmp_path, cap
     f = train_arrays(room_arrays(16), None, tiny_params("fusion", epochs=1, map_share=0.5), tmp_path / "f",
                      seed=0, progress=False, fit_gate=False, grid=grid)
     assert np.isfinite(f["history"][0]["train_loss"])
+
+
+def test_scan_pool_is_lowered_for_lasers_with_few_beams(tiny_params):
+    """The pool of 4 meant for the 1150-beam RPLiDAR stays for it (1150 // 128 = 8); a 180-beam laser gets 1
+    (4 would leave 45 inputs), a 600-beam one 4, a 300-beam one 2."""
+    import dataclasses
+
+    from hybridloc.net.train import _fit_scan_pool
+
+    p = tiny_params(mode="scan")
+    p4 = dataclasses.replace(p, model=dataclasses.replace(p.model, scan_pool=4))
+    assert [_fit_scan_pool(p4, b).model.scan_pool for b in (1150, 600, 300, 180, 90)] == [4, 4, 2, 1, 1]
+    assert _fit_scan_pool(p, 180) is p  # nothing to lower: the same parameters
