@@ -71,6 +71,7 @@ class MonteCarloLocalizer:
         self._poses = np.zeros((0, 3))
         self._log_w = np.zeros(0)
         self._motion_buffers: MotionBuffers | None = None  # the motion model's work buffers, reused
+        self._spare: np.ndarray | None = None  # the resampler's output buffer (double buffering)
         self.odometry = OdometryTracker(self.params.motion)
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
@@ -286,12 +287,18 @@ class MonteCarloLocalizer:
 
     def resample(self) -> None:
         """Resample now (KLD-adapted count if enabled; augmented-MCL injection if enabled)."""
+        m = self.params.n_particles
+        spare = self._spare if self._spare is not None and self._spare.shape == (m, 3) else np.empty((m, 3))
         poses, self._injected = resample_set(
-            self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, self.params.n_particles,
+            self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, m,
             self.params.kld if self.params.kld.enabled else None, self.inject_probability(),
-            lambda k: initial.uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m))
+            lambda k: initial.uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m),
+            out=spare)
         if self._injected:
             self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
+        # double buffer: the old array becomes the next resampling's output (``poses`` is documented as a view
+        # that changes with the filter: copy to keep)
+        self._spare = self._poses if poses is spare else None
         self._poses = np.ascontiguousarray(poses)
         self._log_w = np.full(self.n, -math.log(self.n))
         self._flag("resampled")

@@ -14,6 +14,8 @@ weights (the caller records the condition).
 
 from __future__ import annotations
 
+import math
+
 import numba as nb
 import numpy as np
 
@@ -197,8 +199,46 @@ def resample(log_weights, rng: np.random.Generator, method: str = "systematic",
     return RESAMPLERS[method](np.exp(lw), rng, n_out)
 
 
+@nb.njit(cache=True, boundscheck=False)
+def systematic_gather(w, u0, poses, out):
+    """Systematic resampling fused with the gather: ``out[k] = poses[j_k]`` (M, 3) for the positions
+    (u0 + k) / M, in place, with no N-sized temporary but the CDF. The arithmetic is that of
+    :func:`systematic_from_uniforms` step for step (weights scaled by their maximum, a sequential cumulative
+    sum, divided by its total, the last entry 1; uniform when the total is not finite and positive), so the
+    indices are the same bit for bit. ``w`` (N,) must be >= 0 (the localizer's exp of normalized log-weights)."""
+    n = w.shape[0]
+    m = out.shape[0]
+    top = w[0]
+    for i in range(1, n):
+        if w[i] > top:
+            top = w[i]
+    scale = math.isfinite(top) and top > 0.0
+    c = np.empty(n)
+    acc = 0.0
+    for i in range(n):
+        acc += w[i] / top if scale else w[i]
+        c[i] = acc
+    total = c[n - 1]
+    if not (math.isfinite(total) and total > 0.0):
+        for i in range(n):
+            c[i] = float(i + 1)
+        total = float(n)
+    for i in range(n):
+        c[i] = c[i] / total
+    c[n - 1] = 1.0
+    j = 0
+    for k in range(m):
+        p = min((u0 + k) / m, _BELOW_ONE)
+        while j < n - 1 and c[j] <= p:
+            j += 1
+        out[k, 0] = poses[j, 0]
+        out[k, 1] = poses[j, 1]
+        out[k, 2] = poses[j, 2]
+
+
 def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generator, method: str, n_out: int,
-                 kld=None, inject_probability: float = 0.0, sample_free=None) -> tuple[np.ndarray, int]:
+                 kld=None, inject_probability: float = 0.0, sample_free=None,
+                 out: np.ndarray | None = None) -> tuple[np.ndarray, int]:
     """One resampling of a particle set: the new poses and how many of them were injected.
 
     Args:
@@ -208,16 +248,25 @@ def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generato
             shuffle, keep the KLD-bounded prefix), or None.
         inject_probability: augmented MCL (PR table 8.3): each new particle is replaced with this
             probability by ``sample_free(k) -> (k, 3)`` uniform free-space poses.
+        out: a C-contiguous float64 (n_out, 3) buffer (not ``poses``) the systematic resampler without KLD
+            writes into (:func:`systematic_gather`: same draws, same particles); returned as the new poses.
     """
     pick = RESAMPLERS[method]
-    if kld is not None:
+    if (kld is None and method == "systematic" and out is not None and out.shape == (int(n_out), 3)
+            and out.dtype == np.float64 and out.flags.c_contiguous and weights.shape[0] > 0):
+        w = np.ascontiguousarray(weights, dtype=np.float64)
+        if np.any(w < 0):
+            raise InputError("weights: must be non-negative (pass log-weights to resample())")
+        systematic_gather(w, float(rng.random()), np.ascontiguousarray(poses, dtype=np.float64), out)
+        res = out
+    elif kld is not None:
         cand = poses[pick(weights, rng, kld.max_particles)]
         cand = cand[rng.permutation(cand.shape[0])]
-        out = cand[: kld_prefix_size(cand, kld)]
+        res = cand[: kld_prefix_size(cand, kld)]
     else:
-        out = poses[pick(weights, rng, n_out)]
-    injected = int(rng.binomial(out.shape[0], inject_probability)) if inject_probability > 0 else 0
+        res = poses[pick(weights, rng, n_out)]
+    injected = int(rng.binomial(res.shape[0], inject_probability)) if inject_probability > 0 else 0
     if injected:
-        where = rng.choice(out.shape[0], size=injected, replace=False)
-        out[where] = sample_free(injected)
-    return out, injected
+        where = rng.choice(res.shape[0], size=injected, replace=False)
+        res[where] = sample_free(injected)
+    return res, injected
