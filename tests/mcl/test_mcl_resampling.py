@@ -158,6 +158,11 @@ def test_bad_weights_raise_input_error():
         resample(np.zeros(3), np.random.default_rng(0), "bogus")
 
 
+def _free_sampler(seed):
+    r = np.random.default_rng(seed)
+    return lambda k: r.normal(size=(k, 3))
+
+
 def test_fused_systematic_gather_gives_the_same_particles_bit_for_bit():
     """resample_set with an output buffer (systematic_gather) against the index path, same seeds: skewed,
     uniform, all-zero (uniform fallback) and one-hot weights, N -> N and N -> M; injection on top draws alike."""
@@ -169,12 +174,10 @@ def test_fused_systematic_gather_gives_the_same_particles_bit_for_bit():
         m = n if t % 2 else int(rng.integers(1, 4000))
         poses = rng.normal(size=(n, 3))
         w = [rng.random(n) ** 6, np.ones(n), np.zeros(n), np.eye(1, n, int(rng.integers(0, n)))[0]][t % 4]
-        free = lambda k, r=np.random.default_rng(t): r.normal(size=(k, 3))  # noqa: E731
         a, ia = resample_set(poses, w, np.random.default_rng(t), "systematic", m, None, 0.1 * (t % 3),
-                             free)
+                             _free_sampler(t))
         buf = np.empty((m, 3))
-        free = lambda k, r=np.random.default_rng(t): r.normal(size=(k, 3))  # noqa: E731
         b, ib = resample_set(poses, w, np.random.default_rng(t), "systematic", m, None, 0.1 * (t % 3),
-                             free, out=buf)
+                             _free_sampler(t), out=buf)
         assert b is buf and ia == ib
         np.testing.assert_array_equal(a, b)
