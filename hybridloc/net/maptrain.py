@@ -39,7 +39,7 @@ def load_lidar_spec(spec) -> LidarSpec:
     ConfigError naming the file when it holds no valid spec."""
     if spec is None:
         return LidarSpec()
-    import yaml
+    from hybridloc.config import load_params, read_yaml
 
     p = Path(spec)
     if p.is_dir():
@@ -48,21 +48,10 @@ def load_lidar_spec(spec) -> LidarSpec:
         return SequenceReader(p).lidar
     if not p.is_file():
         raise ConfigError(f"--lidar {spec}: no such sequence folder or YAML file")
-    try:
-        doc = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{p}: not valid YAML ({str(e)[:200]})") from None
-    if isinstance(doc, dict) and isinstance(doc.get("lidar"), dict):
+    doc = read_yaml(p)
+    if isinstance(doc.get("lidar"), dict):
         doc = doc["lidar"]
-    if not isinstance(doc, dict):
-        raise ConfigError(f"{p}: expected a mapping of LidarSpec fields (num_beams, angle_min_rad, ...)")
-    unknown = set(doc) - set(LidarSpec.__dataclass_fields__)
-    if unknown:
-        raise ConfigError(f"{p}: unknown LiDAR field(s) {sorted(unknown)}")
-    try:
-        return LidarSpec.from_dict(doc)
-    except (TypeError, ValueError) as e:
-        raise ConfigError(f"{p}: {e}") from None
+    return load_params(LidarSpec, doc, f"{p} (LiDAR)")
 
 
 def map_frames(grid, n: int, lidar: LidarSpec, rng: np.random.Generator, rnd: SensorRandomization,

@@ -114,7 +114,7 @@ def test_lidar_spec_from_yaml_or_sequence(tmp_path):
                    np.zeros((3, 3)))
     assert load_lidar_spec(tmp_path / "seq") == LIDAR
     (tmp_path / "bad.yaml").write_text("num_beams: 60\nbeams_per_rev: 3\n")
-    with pytest.raises(ConfigError, match=r"bad.yaml: unknown LiDAR field"):
+    with pytest.raises(ConfigError, match=r"bad.yaml \(LiDAR\): unknown field"):
         load_lidar_spec(tmp_path / "bad.yaml")
     with pytest.raises(ConfigError, match="no such"):
         load_lidar_spec(tmp_path / "missing.yaml")
