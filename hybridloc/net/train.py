@@ -158,8 +158,9 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     init_mode_means(model, train_arr.poses, norm)  # K > 1 only (no draw from any generator)
     if init is not None and not resume:
         norm = _init_from(model, init, params, train_arr.lidar)
-    opt = torch.optim.AdamW(model.parameters(), lr=tp.lr, weight_decay=tp.weight_decay)
-    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=tp.lr * 0.05)
+    lr = tp.lr * (tp.finetune_lr_scale if init is not None else 1.0)
+    opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=tp.weight_decay)
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=lr * 0.05)
     gen = torch.Generator().manual_seed(int(seed) * 1000003 + 17)
     start_epoch, best, best_epoch, history = 0, math.inf, -1, []
     if resume and (out / "last.pt").is_file():
