@@ -287,19 +287,15 @@ class MonteCarloLocalizer:
 
     def resample(self) -> None:
         """Resample now (KLD-adapted count if enabled; augmented-MCL injection if enabled)."""
-        m = self.params.n_particles
-        spare = self._spare if self._spare is not None and self._spare.shape == (m, 3) else np.empty((m, 3))
         poses, self._injected = resample_set(
-            self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, m,
+            self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, self.params.n_particles,
             self.params.kld if self.params.kld.enabled else None, self.inject_probability(),
             lambda k: initial.uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m),
-            out=spare)
+            out=self._spare)
         if self._injected:
             self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
-        # double buffer: the old array becomes the next resampling's output (``poses`` is documented as a view
-        # that changes with the filter: copy to keep)
-        self._spare = self._poses if poses is spare else None
-        self._poses = np.ascontiguousarray(poses)
+        # double buffer: the old set is the next resampling's output (``poses`` is a view that changes: copy to keep)
+        self._spare, self._poses = self._poses, np.ascontiguousarray(poses)
         self._log_w = np.full(self.n, -math.log(self.n))
         self._flag("resampled")
 

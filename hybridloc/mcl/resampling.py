@@ -248,12 +248,14 @@ def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generato
             shuffle, keep the KLD-bounded prefix), or None.
         inject_probability: augmented MCL (PR table 8.3): each new particle is replaced with this
             probability by ``sample_free(k) -> (k, 3)`` uniform free-space poses.
-        out: a C-contiguous float64 (n_out, 3) buffer (not ``poses``) the systematic resampler without KLD
-            writes into (:func:`systematic_gather`: same draws, same particles); returned as the new poses.
+        out: a buffer (not ``poses``) the systematic resampler without KLD writes into (:func:`systematic_gather`:
+            same draws, same particles) and returns as the new poses; replaced by a new one unless it is a
+            C-contiguous float64 (n_out, 3) array; None: the index path.
     """
     pick = RESAMPLERS[method]
-    if (kld is None and method == "systematic" and out is not None and out.shape == (int(n_out), 3)
-            and out.dtype == np.float64 and out.flags.c_contiguous and weights.shape[0] > 0):
+    if kld is None and method == "systematic" and out is not None and weights.shape[0] > 0:
+        if not (out.shape == (int(n_out), 3) and out.dtype == np.float64 and out.flags.c_contiguous):
+            out = np.empty((int(n_out), 3))
         w = np.ascontiguousarray(weights, dtype=np.float64)
         if np.any(w < 0):
             raise InputError("weights: must be non-negative (pass log-weights to resample())")
