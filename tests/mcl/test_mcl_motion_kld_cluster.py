@@ -210,4 +210,5 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         assert best == int(np.argmax(tot)) and tot_best == tot[best]
         np.testing.assert_array_equal(members, lab == best)
         m_ref, c_ref = C._member_stats(p, w, lab, best)
-        np.testing.assert_array_equal(mean, m_ref) and np.testing.assert_array_equal(cov, c_ref)
+        np.testing.assert_array_equal(mean, m_ref)
+        np.testing.assert_array_equal(cov, c_ref)

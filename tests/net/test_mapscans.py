@@ -44,7 +44,8 @@ def test_same_seed_same_scans_and_other_seed_other_scans():
     a = render_map_scans(GRID, 40, LIDAR, np.random.default_rng(5))
     b = render_map_scans(GRID, 40, LIDAR, np.random.default_rng(5))
     c = render_map_scans(GRID, 40, LIDAR, np.random.default_rng(6))
-    np.testing.assert_array_equal(a[0], b[0]) and np.testing.assert_array_equal(a[1], b[1])
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_array_equal(a[1], b[1])
     assert not np.array_equal(a[0], c[0])
 
 

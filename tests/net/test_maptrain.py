@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from hybridloc.errors import CheckpointError, ConfigError
+from hybridloc.errors import CheckpointError, ConfigError, MapError
 from hybridloc.grid import OccupancyGrid
 from hybridloc.sensors import LidarSpec
 
@@ -137,8 +137,8 @@ def test_map_training_refuses_what_it_cannot_do(tmp_path):
     grid.save(tmp_path / "b.yaml")
     with pytest.raises(ConfigError, match="model.mode must be 'scan'"):
         train_from_map(tmp_path / "b.yaml", NetParams(model=ModelParams(mode="fusion")), tmp_path / "r", LIDAR)
-    with pytest.raises(Exception, match="no free"):
-        OccupancyGrid(np.full((10, 10), 100, np.int16), 0.05, (0.0, 0.0, 0.0)).save(tmp_path / "w.yaml")
+    OccupancyGrid(np.full((10, 10), 100, np.int16), 0.05, (0.0, 0.0, 0.0)).save(tmp_path / "w.yaml")
+    with pytest.raises(MapError, match=r"w.yaml: no free"):
         train_from_map(tmp_path / "w.yaml", tiny(1), tmp_path / "r2", LIDAR, n_train=64, n_val=8)
 
 
