@@ -173,11 +173,13 @@ class LikelihoodField:
             fn = self._kernels[2]
         return fn(*args)
 
-    def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False) -> np.ndarray:
+    def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False,
+                                 weight: float | None = None) -> np.ndarray:
         """The scan log-likelihood the filter weighs particles by: :meth:`scan_weight` × Σ_k llf(endpoint_k
-        transformed by pose_i) for poses (N, 3): (N,) float64."""
+        transformed by pose_i) for poses (N, 3): (N,) float64. ``weight``: that scan weight when the caller
+        has it already (one scan, several evaluations)."""
         out = self.sum_log_likelihood(poses, endpoints_m, reference)
-        w = self.scan_weight(endpoints_m)
+        w = self.scan_weight(endpoints_m) if weight is None else weight
         if w != 1.0:
             out *= w
         return out

@@ -232,8 +232,9 @@ class MonteCarloLocalizer:
         if e.shape[0] == 0:
             self._flag("no_valid_beams")
             return
-        ll = lf.log_likelihood_endpoints(self._poses, e)
-        self.augmented.update(self._log_w, ll, lf.scan_weight(e) * e.shape[0])
+        w = lf.scan_weight(e)
+        ll = lf.log_likelihood_endpoints(self._poses, e, weight=w)
+        self.augmented.update(self._log_w, ll, w * e.shape[0])
         self._log_w = self._log_w + ll
         self._normalize()
         self._force = False
