@@ -68,12 +68,18 @@ def effective_sample_size(log_weights: np.ndarray) -> float:
     return float(1.0 / np.sum(np.exp(2.0 * lw)))
 
 
-def _cdf(weights) -> np.ndarray:
+def _checked_weights(weights) -> np.ndarray:
+    """Weights (N,) float64, N >= 1 and none negative (InputError otherwise)."""
     w = np.asarray(weights, dtype=np.float64).reshape(-1)
     if w.shape[0] == 0:
         raise InputError("weights: need at least one particle to resample")
     if np.any(w < 0):
         raise InputError("weights: must be non-negative (pass log-weights to resample())")
+    return w
+
+
+def _cdf(weights) -> np.ndarray:
+    w = _checked_weights(weights)
     top = w.max()
     if np.isfinite(top) and top > 0:
         w = w / top  # scale first: a cumulative sum of huge weights must not overflow to inf
@@ -249,16 +255,14 @@ def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generato
         inject_probability: augmented MCL (PR table 8.3): each new particle is replaced with this
             probability by ``sample_free(k) -> (k, 3)`` uniform free-space poses.
         out: a buffer (not ``poses``) the systematic resampler without KLD writes into (:func:`systematic_gather`:
-            same draws, same particles) and returns as the new poses; replaced by a new one unless it is a
-            C-contiguous float64 (n_out, 3) array; None: the index path.
+            the draws and particles of ``poses[systematic_resample(...)]``) and returns as the new poses; a new
+            one is made unless it is a C-contiguous float64 (n_out, 3) array.
     """
     pick = RESAMPLERS[method]
-    if kld is None and method == "systematic" and out is not None and weights.shape[0] > 0:
-        if not (out.shape == (int(n_out), 3) and out.dtype == np.float64 and out.flags.c_contiguous):
+    if kld is None and method == "systematic":
+        w = np.ascontiguousarray(_checked_weights(weights))
+        if out is None or not (out.shape == (int(n_out), 3) and out.dtype == np.float64 and out.flags.c_contiguous):
             out = np.empty((int(n_out), 3))
-        w = np.ascontiguousarray(weights, dtype=np.float64)
-        if np.any(w < 0):
-            raise InputError("weights: must be non-negative (pass log-weights to resample())")
         systematic_gather(w, float(rng.random()), np.ascontiguousarray(poses, dtype=np.float64), out)
         res = out
     elif kld is not None:

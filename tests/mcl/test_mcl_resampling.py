@@ -158,13 +158,24 @@ def test_bad_weights_raise_input_error():
         resample(np.zeros(3), np.random.default_rng(0), "bogus")
 
 
+def _index_path(poses, w, rng, m, p_inject, sample_free):
+    """resample_set's systematic step through the index functions: the reference of systematic_gather."""
+    from hybridloc.mcl.resampling import systematic_resample
+
+    out = poses[systematic_resample(w, rng, m)]
+    injected = int(rng.binomial(m, p_inject)) if p_inject > 0 else 0
+    if injected:
+        out[rng.choice(m, size=injected, replace=False)] = sample_free(injected)
+    return out, injected
+
+
 def _free_sampler(seed):
     r = np.random.default_rng(seed)
     return lambda k: r.normal(size=(k, 3))
 
 
 def test_fused_systematic_gather_gives_the_same_particles_bit_for_bit():
-    """resample_set with an output buffer (systematic_gather) against the index path, same seeds: skewed,
+    """resample_set (systematic_gather, with and without a buffer) against the index path, same seeds: skewed,
     uniform, all-zero (uniform fallback) and one-hot weights, N -> N and N -> M; injection on top draws alike."""
     from hybridloc.mcl.resampling import resample_set
 
@@ -174,10 +185,12 @@ def test_fused_systematic_gather_gives_the_same_particles_bit_for_bit():
         m = n if t % 2 else int(rng.integers(1, 4000))
         poses = rng.normal(size=(n, 3))
         w = [rng.random(n) ** 6, np.ones(n), np.zeros(n), np.eye(1, n, int(rng.integers(0, n)))[0]][t % 4]
-        a, ia = resample_set(poses, w, np.random.default_rng(t), "systematic", m, None, 0.1 * (t % 3),
-                             _free_sampler(t))
+        p_inj = 0.1 * (t % 3)
+        a, ia = _index_path(poses, w, np.random.default_rng(t), m, p_inj, _free_sampler(t))
         buf = np.empty((m, 3))
-        b, ib = resample_set(poses, w, np.random.default_rng(t), "systematic", m, None, 0.1 * (t % 3),
-                             _free_sampler(t), out=buf)
-        assert b is buf and ia == ib
+        b, ib = resample_set(poses, w, np.random.default_rng(t), "systematic", m, None, p_inj, _free_sampler(t),
+                             out=buf)
+        c, ic = resample_set(poses, w, np.random.default_rng(t), "systematic", m, None, p_inj, _free_sampler(t))
+        assert b is buf and ia == ib == ic
         np.testing.assert_array_equal(a, b)
+        np.testing.assert_array_equal(a, c)
