@@ -134,7 +134,8 @@ def render_map_scans(grid, n: int, lidar: LidarSpec, rng: np.random.Generator,
         poses: (n, 3) float64 robot poses (m, m, rad) under the nominal ``lidar.mount_pose`` (the labels);
         ranges: (n, B) float32 scans (m), ``+inf`` for a no-return, B = ``lidar.num_beams``.
 
-    MapError naming the map when it has no free cell ``rnd.clearance_m`` from an obstacle.
+    MapError naming the map when it has no free cell ``rnd.clearance_m`` from an obstacle (from
+    :meth:`~hybridloc.grid.OccupancyGrid.sample_free_poses`).
     """
     from hybridloc.geometry import compose, inverse
 
@@ -142,9 +143,6 @@ def render_map_scans(grid, n: int, lidar: LidarSpec, rng: np.random.Generator,
     n = int(n)
     if n < 1:
         raise ConfigError(f"render_map_scans: n must be >= 1, got {n}")
-    if grid.free_cell_index(rnd.clearance_m).size == 0:
-        raise MapError(f"{grid.source or 'map'}: no free space {rnd.clearance_m} m from an obstacle to render "
-                       f"training scans at")
     p0, r = map_scan_batch(grid, n, lidar, rng, rnd.clearance_m, rnd.max_people, rnd.person_radius_m)
     mount = np.asarray(lidar.mount_pose, dtype=np.float64)
     for _ in range(_REDRAWS):  # a sensor far out on its mount can sit inside a wall: draw those samples again

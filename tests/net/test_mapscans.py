@@ -90,7 +90,7 @@ def test_range_noise_dropouts_and_clutter_have_their_sizes():
 
 def test_no_free_space_and_bad_settings_are_clear_errors():
     full = OccupancyGrid(np.full((20, 20), 100, np.int16), 0.05, (0.0, 0.0, 0.0), source="walls.yaml")
-    with pytest.raises(MapError, match="walls.yaml: no free space"):
+    with pytest.raises(MapError, match="walls.yaml: no free cells"):
         render_map_scans(full, 10, LIDAR, np.random.default_rng(0))
     with pytest.raises(ConfigError, match="dropout_max"):
         SensorRandomization(dropout_max=1.5)
