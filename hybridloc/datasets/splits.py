@@ -73,7 +73,8 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
 
     Returns the :class:`~hybridloc.formats.sequence.Dataset`.
     """
-    time_cuts(1, fractions)  # checks the fractions
+    idx = np.nonzero(rl.gt_inside)[0] if inside_only else np.arange(rl.stamps.shape[0])
+    cuts = time_cuts(idx.shape[0], fractions)
     out_dir = Path(out_dir)
     renderer = None
     if camera is not None:
@@ -84,8 +85,6 @@ def write_real_dataset(rl: RealLog, out_dir, map_yaml=None, fractions=(0.6, 0.15
 
         renderer = Renderer(load_world(str(map_yaml), seed=render_seed), camera)
         rng = np.random.default_rng(render_seed)
-    idx = np.nonzero(rl.gt_inside)[0] if inside_only else np.arange(rl.stamps.shape[0])
-    cuts = time_cuts(idx.shape[0], fractions)
     names = {}
     for k, split in enumerate(("train", "val", "test")):
         sel = idx[cuts[k]:cuts[k + 1]]
