@@ -81,7 +81,7 @@ def trained(tmp_path_factory):
 
 
 def test_a_network_trained_from_the_map_alone_finds_the_robot(trained):
-    """16 epochs on 6,000 rendered scans (+32 fresh per batch): 44 s on this 2-core machine alone (4.5 min while
+    """16 epochs on 6,000 rendered scans (+32 fresh per batch): 44 s of epochs on this 2-core machine alone (4 min while
     a training shared the cores; the epochs are fixed, so the network is the same). Measured: the
     held-out rendered validation error fell from 2.55 m (a mean guess in the 8 x 6 m floor) to 1.32 m, and on
     a simulated recording through the building the median error is 0.86 m. A tiny network from a minute of
