@@ -85,8 +85,12 @@ def test_numba_equals_numpy_on_seeded_random_input():
     serial = likelihood_field_numba_serial(*args)
     ref = likelihood_field_numpy(*args)
     assert fast.shape == (n,) and np.all(np.isfinite(fast))
-    np.testing.assert_allclose(fast, ref, rtol=0, atol=2e-4)
-    np.testing.assert_allclose(serial, fast, rtol=0, atol=1e-4)
+    # a float32 running sum of b terms errs by at most (b - 1) u sum|x_j| (u = 2^-24; Higham, Accuracy and
+    # Stability, eq. 4.4); how far below that bound it stays depends on the machine's vector code
+    bound = (b - 1) * 2.0**-24 * b * float(np.abs(llf).max())
+    np.testing.assert_allclose(fast, ref, rtol=0, atol=bound)
+    assert bound < 4e-3 and np.median(np.abs(fast - ref)) < bound / 10
+    np.testing.assert_array_equal(serial, fast)  # the same loop per particle: bit for bit (hybridloc.threadchoice)
     assert np.ptp(ref) > 10  # the input spans many different cells
 
 
