@@ -25,7 +25,9 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
-__all__ = ["PARALLEL_MIN_RAYS", "Walk", "walk_start", "walk_step", "walk_cells", "walk_reference", "enter_box",
+from hybridloc.threadchoice import ThreadChoice
+
+__all__ = ["PARALLEL_MIN_RAYS", "RAY_THREADS", "Walk", "walk_start", "walk_step", "walk_cells", "walk_reference", "enter_box",
            "cast", "cast_rays", "cast_fans", "cast_rays_serial", "cast_rays_parallel", "cast_fans_serial",
            "cast_fans_parallel", "cast_rays_reference", "cast_fans_reference"]
 
@@ -34,8 +36,11 @@ FAR = 1e300  # t_next / t_delta of an axis the ray never crosses
 ENTRY_NUDGE = 1e-9  # a ray entering the map from outside starts this far (cells) past the boundary
 
 # Below this many rays the serial kernels run: on a busy 2-core machine an OpenMP region costs more than
-# the work (one pose x 1150 beams: 21 ms parallel against 1 ms serial, measured by the simulator).
+# the work (one pose x 1150 beams: 21 ms parallel against 1 ms serial, measured by the simulator). From
+# there on the serial or the parallel build is chosen per size by timing both (RAY_THREADS; each ray is
+# computed the same way in both, so the ranges are the same bit for bit).
 PARALLEL_MIN_RAYS = 20_000
+RAY_THREADS = ThreadChoice("ray casting", floor=PARALLEL_MIN_RAYS)
 
 
 class Walk(NamedTuple):
@@ -232,15 +237,15 @@ def cast_fans_parallel(cells, theta, beams, t_max, occ):
 
 
 def cast_rays(cells, angles, t_max, occ) -> np.ndarray:
-    """Ranges (R,) in cells: the parallel kernel from ``PARALLEL_MIN_RAYS`` rays on, else the serial one."""
-    fn = cast_rays_parallel if angles.shape[0] >= PARALLEL_MIN_RAYS else cast_rays_serial
-    return fn(cells, angles, t_max, occ)
+    """Ranges (R,) in cells: serial below ``PARALLEL_MIN_RAYS`` rays, else the build RAY_THREADS measured faster."""
+    return RAY_THREADS.run(angles.shape[0], cast_rays_serial, cast_rays_parallel, cells, angles, t_max, occ)
 
 
 def cast_fans(cells, theta, beams, t_max, occ) -> np.ndarray:
-    """Ranges (N, B) in cells: the parallel kernel from ``PARALLEL_MIN_RAYS`` rays (N * B) on, else serial."""
-    fn = cast_fans_parallel if cells.shape[0] * beams.shape[0] >= PARALLEL_MIN_RAYS else cast_fans_serial
-    return fn(cells, theta, beams, t_max, occ)
+    """Ranges (N, B) in cells: serial below ``PARALLEL_MIN_RAYS`` rays (N * B), else the build RAY_THREADS
+    measured faster."""
+    return RAY_THREADS.run(cells.shape[0] * beams.shape[0], cast_fans_serial, cast_fans_parallel, cells, theta,
+                           beams, t_max, occ)
 
 
 def _enter_box_reference(x, y, dx, dy, t_max, W, H):

@@ -25,7 +25,7 @@ mcl:
     max_beams: 180        # with the tempering below, more beams add accuracy, not confidence
     beam_weight: 1.0
     correlation_length_m: 0.75   # scan tempered by its effective number of independent beams
-    parallel_min_evals: 2000000   # smaller scan updates run single-threaded
+    parallel_min_evals: null      # null: 1 or 2 threads chosen per size by timing both (same result)
     storage: float32       # float32 | uint16 | uint8: per-cell log-likelihood (uint16: 2 bytes a cell, 4e-5 nats a beam)
   resampling:
     method: systematic     # systematic | stratified | residual | multinomial

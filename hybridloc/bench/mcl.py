@@ -7,7 +7,10 @@ mcl_accuracy`` (:mod:`hybridloc.bench.mcl_accuracy`).
 
 Goals (issue 5, 2-core machine): the scan update at 5k particles × 180 beams at least half as fast
 as the C++ reference measured in the same run; a full update (motion, scan, resampling) with 100k
-particles × 60 beams under 50 ms.
+particles × 60 beams under 50 ms. Issue 18 raises them: the scan kernel, run as ``LikelihoodField``
+chooses (1 or 2 threads, by timing both: :mod:`hybridloc.threadchoice`), at least as fast as C++ at
+5k × 180 and 100k × 60; the full update at 100k × 60 within 10 ms. The choices measured in the run are
+printed at the end.
 """
 
 from __future__ import annotations
@@ -120,8 +123,8 @@ def run(args) -> int:
 
     # ---------------------------------------------------------------- scan update on the map
     true_pose = np.array([12.3, 17.1, 0.4])
-    print("\nscan update (LikelihoodField.log_likelihood_endpoints: 1 thread below "
-          f"{lf_all.params.parallel_min_evals} particle-beam evaluations, else 2) on the building map")
+    print("\nscan update (LikelihoodField.log_likelihood_endpoints; 1 or 2 threads chosen per size by timing "
+          "both, hybridloc.threadchoice) on the building map")
     print(f"{'N':>8} {'beams':>6} {'ms':>9} {'M beam-evals/s':>15}")
     rows = []
     for b in tqdm(beams, desc="beams", leave=False, disable=None):
@@ -147,22 +150,28 @@ def run(args) -> int:
     # ---------------------------------------------------------------- C++ reference, same run
     print("\nC++ reference kernel (hybridloc/bench/lf_ref.cpp, g++ -O3 -march=native -fopenmp), same input kind;")
     print("  numba 2 threads (prange) and 1 thread, each timed right after the C++ run")
+    from hybridloc.mcl.likelihood import THREADS
+
+    choice = THREADS[False]
     for n, b in [(5000, 180), (100000, 60)]:
         ref = cpp_reference(args.cpp, n, b)
         args_k = _cpp_like_input(n, b, args.seed)
         ms_par = _median_ms(lambda a=args_k: likelihood_field_numba(*a), max(repeat, 20))
         ms_ser = _median_ms(lambda a=args_k: likelihood_field_numba_serial(*a), max(repeat, 20))
-        policy_min = LikelihoodFieldParams().parallel_min_evals
-        ms_pol = ms_ser if n * b < policy_min else ms_par  # what LikelihoodField runs at this size
+        # what LikelihoodField runs at this size: the measured choice (its trials are the warm-up)
+        ms_pol = _median_ms(lambda a=args_k: choice.run(n * b, likelihood_field_numba_serial,
+                                                        likelihood_field_numba, *a),
+                            max(repeat, 20), warmup=2 * choice.trials)
+        chosen = next((r["choice"] for r in choice.report() if r["sizes"][0] <= n * b <= r["sizes"][1]), "serial")
         if ref is None:
             print(f"  {n} x {b}: C++ reference unavailable (no g++ or no {args.cpp}); numba {ms_par:.3f} ms "
-                  f"(2 threads), {ms_ser:.3f} ms (1 thread)")
+                  f"(2 threads), {ms_ser:.3f} ms (1 thread), {ms_pol:.3f} ms as chosen ({chosen})")
             continue
         ratio = ref["ms"] / ms_pol
         print(f"  {n} x {b}: C++ {ref['ms']:.3f} ms ({ref['mevals']:.1f} M/s)   numba {ms_par:.3f} ms "
               f"({n * b / ms_par / 1e3:.1f} M/s) 2 threads, {ms_ser:.3f} ms ({n * b / ms_ser / 1e3:.1f} M/s) 1 thread;"
-              f"  hybridloc ({'1 thread' if ms_pol is ms_ser else '2 threads'} at this size) / C++ speed = {ratio:.2f}"
-              + ("   [goal >= 0.5: met]" if ratio >= 0.5 else "   [goal >= 0.5: NOT met]") * (n == 5000))
+              f"  hybridloc as chosen ({chosen}) {ms_pol:.3f} ms / C++ speed = {ratio:.2f}"
+              + f"   [goal >= 1.0: {'met' if ratio >= 1.0 else 'NOT met'}]")
 
     # ---------------------------------------------------------------- resamplers
     print("\nsystematic resampling: hybridloc (numba merge) vs filterpy (Python loop), same uniform")
@@ -209,6 +218,15 @@ def run(args) -> int:
         print(f"  N = {n:>6} ({start:8s}): update {np.median(totals):6.1f} ms   motion {med.get('motion', 0):5.1f}  "
               f"scan {med.get('scan', 0):5.1f}  resample {med.get('resample', 0):5.1f}  estimate "
               f"{med.get('estimate', 0):5.1f} ms;  motion+scan+resample {core:5.1f} ms"
-              + (f"  [goal < 50 ms: {'met' if core < 50 else 'NOT met'}]" if n == 100000 else ""))
+              + (f"  [goal: update <= 10 ms: {'met' if np.median(totals) <= 10 else 'NOT met'}]"
+                 if n == 100000 and start == "tracking" else ""))
+    print("\nthread choices measured in this run (hybridloc.threadchoice; best times of the trials):")
+    from hybridloc.hybrid.proposal import KDE_THREADS
+    from hybridloc.raycast import RAY_THREADS
+
+    for tc in (THREADS[False], THREADS[True], KDE_THREADS, RAY_THREADS):
+        for r in tc.report():
+            print(f"  {r['kernel']:34s} {r['sizes'][0]:>10,}-{r['sizes'][1]:<11,} serial {r['serial_ms']:8.3f} ms  "
+                  f"parallel {r['parallel_ms']:8.3f} ms  -> {r['choice']}")
     print(f"numba threading layer used: {numba.threading_layer()}")
     return 0

@@ -8,9 +8,11 @@ kidnap floor ε_k times a uniform density over free space (the robot may have be
 
 The KDE on SE(2) is a numba kernel (:func:`log_kde_se2`) beside its NumPy reference
 (:func:`log_kde_se2_reference`). Serial below :data:`PARALLEL_MIN_PAIRS` pose-kernel pairs (at 2k x 64
-an OpenMP region costs more than the work), parallel over poses above it (20k particles x 64 kernels:
-the injection step went from 26 to 19 ms on 2 cores in ``hybridloc bench hybrid``). Each pose's value
-is computed by the same operations in the same order either way, so both give bit-identical results.
+an OpenMP region costs more than the work); above it the serial or the parallel build (over poses) is
+chosen per size by timing both (:data:`KDE_THREADS`, :mod:`hybridloc.threadchoice`; at 20k particles x 64
+kernels the parallel one took the injection step from 26 to 19 ms on 2 cores in ``hybridloc bench
+hybrid``). Each pose's value is computed by the same operations in the same order either way, so both
+give bit-identical results.
 """
 
 from __future__ import annotations
@@ -24,11 +26,14 @@ from hybridloc.geometry import angle_diff, wrap_angle
 from hybridloc.hybrid.measurement import mixture_logpdf
 from hybridloc.hybrid.params import InjectionParams
 from hybridloc.mcl.lost import mahalanobis
+from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection_fraction", "PARALLEL_MIN_PAIRS",
+__all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection_fraction", "PARALLEL_MIN_PAIRS", "KDE_THREADS",
            "NEAR_NATS"]
 
 PARALLEL_MIN_PAIRS = 400_000
+#: the measured serial / parallel choice of :func:`log_kde_se2` from PARALLEL_MIN_PAIRS pairs on
+KDE_THREADS = ThreadChoice("mixture-proposal KDE", floor=PARALLEL_MIN_PAIRS)
 
 #: The correction is evaluated exactly only where log q is within this many nats of its maximum (and at
 #: the injected particles); beyond, φ q < 1e-2 of the kidnap floor of π and the correction is the constant
@@ -84,11 +89,11 @@ def _log_kde_parallel(x, ref, ref_logw, h):
 def log_kde_se2(x, ref, ref_logw, h, parallel: bool | None = None) -> np.ndarray:
     """log Σ_k w_k N(x_i; ref_k, diag(h²)) for x (N, 3), ref (K, 3), normalized log-weights (K,), h (3,).
 
-    Returns (N,) float64; -inf where every kernel underflows. ``parallel`` None picks the parallel
-    kernel when N * K >= PARALLEL_MIN_PAIRS.
+    Returns (N,) float64; -inf where every kernel underflows. ``parallel`` None: the serial kernel below
+    PARALLEL_MIN_PAIRS pairs (N * K), above it the build :data:`KDE_THREADS` measured faster (same result).
     """
     if parallel is None:
-        parallel = x.shape[0] * ref.shape[0] >= PARALLEL_MIN_PAIRS
+        return KDE_THREADS.run(x.shape[0] * ref.shape[0], _log_kde_serial, _log_kde_parallel, x, ref, ref_logw, h)
     return (_log_kde_parallel if parallel else _log_kde_serial)(x, ref, ref_logw, h)
 
 

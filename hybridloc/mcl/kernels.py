@@ -120,9 +120,11 @@ def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
 def likelihood_field_numba_serial(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
     """Single-threaded twin of :func:`likelihood_field_numba` (same loop, same result).
 
-    Used for small batches (N × B below ``LikelihoodFieldParams.parallel_min_evals``): on this
-    shared 2-core machine an OpenMP region costs about 15 ms whenever the cores are busy with other
-    processes, while 2k particles × 60 beams take 0.3 ms on one thread (hybridloc bench mcl).
+    Chosen per size by timing both (:mod:`hybridloc.threadchoice`, ``LikelihoodFieldParams.parallel_min_evals:
+    null``) or below a fixed ``parallel_min_evals``: on this shared 2-core machine an OpenMP region costs
+    about 15 ms whenever the cores are busy with other processes, while 2k particles × 60 beams take 0.3 ms
+    on one thread (hybridloc bench mcl). The per-particle loop is the parallel kernel's, so the two return
+    the same numbers bit for bit (tests/test_threadchoice.py).
     """
     out = np.empty(poses.shape[0])
     for i in range(poses.shape[0]):

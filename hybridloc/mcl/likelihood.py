@@ -36,8 +36,16 @@ from hybridloc.mcl.kernels import (
 )
 from hybridloc.mcl.params import LikelihoodFieldParams
 from hybridloc.sensors import Scan
+from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["LikelihoodField", "beam_subset", "effective_beams"]
+__all__ = ["LikelihoodField", "beam_subset", "effective_beams", "THREADS"]
+
+#: The measured serial / multi-threaded choice of the scan kernels (``likelihood.parallel_min_evals: null``),
+#: one per storage kind: ``THREADS[False]`` the float32 field, ``THREADS[True]`` the coded ones. Below 20,000
+#: particle-beam evaluations (e.g. 300 particles x 60 beams, tens of microseconds) the serial kernel runs
+#: without a measurement.
+THREADS = {False: ThreadChoice("scan likelihood (float32 field)", floor=20_000),
+           True: ThreadChoice("scan likelihood (coded field)", floor=20_000)}
 
 
 def beam_subset(num_beams: int, max_beams: int) -> np.ndarray:
@@ -166,12 +174,12 @@ class LikelihoodField:
         if args[0].shape[0] == 0 or args[1].shape[0] == 0:
             return np.zeros(args[0].shape[0])
         if reference:
-            fn = self._kernels[0]
-        elif args[0].shape[0] * args[1].shape[0] < self.params.parallel_min_evals:
-            fn = self._kernels[1]
-        else:
-            fn = self._kernels[2]
-        return fn(*args)
+            return self._kernels[0](*args)
+        size = args[0].shape[0] * args[1].shape[0]
+        fixed = self.params.parallel_min_evals
+        if fixed is None:
+            return THREADS[self.llf is None].run(size, self._kernels[1], self._kernels[2], *args)
+        return (self._kernels[1] if size < fixed else self._kernels[2])(*args)
 
     def log_likelihood_endpoints(self, poses, endpoints_m, reference: bool = False,
                                  weight: float | None = None) -> np.ndarray:

@@ -117,8 +117,10 @@ class LikelihoodFieldParams:
             More beams then add accuracy, not confidence. 0 = every beam independent (the book). 0.75 m is
             where the range residuals of neighbouring beams stop being correlated on the Intel log
             (``hybridloc calibrate``; the simulator's independent noise gives a few cm).
-        parallel_min_evals: scan updates with fewer than this many particle × beam evaluations run
-            the single-threaded kernel (0 = always multi-threaded).
+        parallel_min_evals: None (the default): the single- or multi-threaded scan kernel is chosen per
+            size by timing both on this machine (:mod:`hybridloc.threadchoice`; both give the same result
+            bit for bit). An integer fixes the switch instead: updates with fewer particle × beam
+            evaluations than this run single-threaded (0 = always multi-threaded).
         storage: how the per-cell log-likelihood is kept: ``"float32"`` (4 bytes a cell, the exact value),
             ``"uint16"`` (2 bytes; each beam within 3.8e-5 nats of the exact value at the defaults) or
             ``"uint8"`` (1 byte; within 0.0099 nats): codes spaced evenly from the off-map floor to the
@@ -137,13 +139,16 @@ class LikelihoodFieldParams:
     max_beams: int = 180
     beam_weight: float = 1.0
     correlation_length_m: float = 0.75
-    parallel_min_evals: int = 2_000_000
+    parallel_min_evals: int | None = None
     storage: str = "float32"
 
     def __post_init__(self):
         _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight", "correlation_length_m"), "likelihood")
-        _check(isinstance(self.parallel_min_evals, int) and self.parallel_min_evals >= 0,
-               "likelihood.parallel_min_evals", f"must be an integer >= 0, got {self.parallel_min_evals!r}")
+        _check(self.parallel_min_evals is None or (isinstance(self.parallel_min_evals, int)
+                                                   and not isinstance(self.parallel_min_evals, bool)
+                                                   and self.parallel_min_evals >= 0),
+               "likelihood.parallel_min_evals",
+               f"must be null (measured) or an integer >= 0, got {self.parallel_min_evals!r}")
         _check(self.z_rand > 0, "likelihood.z_rand", "must be > 0 (it is the log floor)")
         _check(self.random_term in ("distance", "range"), "likelihood.random_term",
                f"must be 'distance' or 'range', got {self.random_term!r}")

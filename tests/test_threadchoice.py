@@ -1,0 +1,141 @@
+"""The measured serial / multi-threaded choice (hybridloc.threadchoice) and the kernels it switches:
+each kernel's two builds must agree bit for bit, so that the choice changes only the time."""
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from hybridloc import threadchoice
+from hybridloc.errors import ConfigError
+from hybridloc.threadchoice import ThreadChoice
+
+
+def _slow(x):
+    time.sleep(0.003)
+    return ("serial", x)
+
+
+def _fast(x):
+    return ("parallel", x)
+
+
+@pytest.fixture
+def two_threads(monkeypatch):
+    monkeypatch.delenv("HYBRIDLOC_THREADS", raising=False)
+    monkeypatch.setattr(threadchoice, "_threads", lambda: 2)
+
+
+def test_alternates_then_keeps_the_faster_build(two_threads):
+    tc = ThreadChoice("k", floor=10, trials=2)
+    # serial first, then alternating: s, p, s, p; both measured twice, then the faster (parallel) is fixed
+    assert [tc.run(100, _slow, _fast, i)[0] for i in range(4)] == ["serial", "parallel", "serial", "parallel"]
+    assert [tc.run(100, _slow, _fast, 9)[0] for _ in range(3)] == ["parallel"] * 3
+    (row,) = tc.report()
+    assert row["sizes"] == (64, 127) and row["choice"] == "parallel"
+    assert row["serial_ms"] >= 3.0 > row["parallel_ms"]
+    # the faster build wins whichever it is: here the serial one
+    tc2 = ThreadChoice("k", floor=10, trials=1)
+    tc2.run(100, _fast, _slow, 0), tc2.run(100, _fast, _slow, 0)
+    assert tc2.run(100, _fast, _slow, 0)[0] == "parallel"  # _fast passed as the serial build: it is kept
+    assert tc2.report()[0]["choice"] == "serial"
+
+
+def test_size_classes_are_measured_separately_and_the_floor_is_serial(two_threads):
+    tc = ThreadChoice("k", floor=50, trials=1)
+    assert [tc.run(49, _slow, _fast, 0)[0] for _ in range(3)] == ["serial"] * 3  # below the floor: no trials
+    assert tc.report() == []
+    tc.run(100, _slow, _fast, 0), tc.run(100, _slow, _fast, 0)  # class 64..127 decided
+    assert tc.run(100, _slow, _fast, 0)[0] == "parallel"
+    assert tc.run(1000, _slow, _fast, 0)[0] == "serial"  # class 512..1023: its first trial, serial
+    assert [r["choice"] for r in tc.report()] == ["parallel", "measuring"]
+    tc.reset()
+    assert tc.report() == [] and tc.run(100, _slow, _fast, 0)[0] == "serial"
+
+
+def test_one_numba_thread_and_forced_builds(monkeypatch):
+    monkeypatch.delenv("HYBRIDLOC_THREADS", raising=False)
+    monkeypatch.setattr(threadchoice, "_threads", lambda: 1)
+    tc = ThreadChoice("k", floor=0, trials=1)
+    assert [tc.run(10**6, _slow, _fast, 0)[0] for _ in range(3)] == ["serial"] * 3
+    monkeypatch.setattr(threadchoice, "_threads", lambda: 2)
+    monkeypatch.setenv("HYBRIDLOC_THREADS", "parallel")
+    assert tc.run(10, _slow, _fast, 0)[0] == "parallel" and tc.report() == []
+    monkeypatch.setenv("HYBRIDLOC_THREADS", "serial")
+    assert tc.run(10**6, _slow, _fast, 0)[0] == "serial"
+    monkeypatch.setenv("HYBRIDLOC_THREADS", "two")
+    with pytest.raises(ConfigError, match="HYBRIDLOC_THREADS"):
+        tc.run(10, _slow, _fast, 0)
+    with pytest.raises(ValueError):
+        ThreadChoice("k", floor=-1)
+
+
+# ---------------------------------------------------------------- the kernels' two builds agree bit for bit
+SIZES = [(1, 1), (17, 180), (3000, 97), (5000, 180), (40000, 60)]
+
+
+@pytest.mark.parametrize("n,b", SIZES)
+def test_scan_kernels_serial_equals_parallel_bit_for_bit(n, b):
+    from hybridloc.mcl.kernels import (likelihood_codes_numba, likelihood_codes_numba_serial, likelihood_field_numba,
+                                       likelihood_field_numba_serial)
+
+    rng = np.random.default_rng(n + b)
+    llf = np.log(0.05 / 12 + 0.95 * rng.random((120, 90))).astype(np.float32)
+    poses = np.column_stack([rng.uniform(-2, 7, n), rng.uniform(-1, 7, n), rng.uniform(-4, 4, n)])  # some off-map
+    bx, by = rng.uniform(-80, 80, b), rng.uniform(-80, 80, b)
+    args = (poses, bx, by, llf, -0.3, 0.2, 20.0, np.float32(math.log(0.05 / 12)))
+    serial, parallel = likelihood_field_numba_serial(*args), likelihood_field_numba(*args)
+    np.testing.assert_array_equal(serial, parallel)
+    assert n < 100 or np.ptp(serial) > 10  # many different cells, not a constant
+    codes = rng.integers(0, 65535, (120, 90)).astype(np.uint16)
+    cargs = (poses, bx, by, codes, -0.3, 0.2, 20.0, -6.2, 1e-4)
+    np.testing.assert_array_equal(likelihood_codes_numba_serial(*cargs), likelihood_codes_numba(*cargs))
+
+
+def test_kde_and_ray_builds_agree_bit_for_bit():
+    from hybridloc import raycast as rc
+    from hybridloc.hybrid.proposal import _log_kde_parallel, _log_kde_serial
+
+    rng = np.random.default_rng(3)
+    x = np.column_stack([rng.uniform(0, 10, (20000, 2)), rng.uniform(-3, 3, 20000)])
+    ref = np.column_stack([rng.uniform(0, 10, (64, 2)), rng.uniform(-3, 3, 64)])
+    lw, h = np.full(64, -math.log(64)), np.array([0.3, 0.3, 0.2])
+    kde = _log_kde_serial(x, ref, lw, h)
+    np.testing.assert_array_equal(kde, _log_kde_parallel(x, ref, lw, h))
+    assert np.isfinite(kde).mean() > 0.5
+    occ = rng.random((300, 300)) < 0.02
+    cells, th, beams = rng.uniform(1, 299, (3000, 2)), rng.uniform(-3, 3, 3000), np.linspace(-1.5, 1.5, 60)
+    fans = rc.cast_fans_serial(cells, th, beams, 200.0, occ)
+    np.testing.assert_array_equal(fans, rc.cast_fans_parallel(cells, th, beams, 200.0, occ))
+    assert 1.0 < np.median(fans) < 100.0
+    np.testing.assert_array_equal(rc.cast_rays_serial(cells, th, 200.0, occ), rc.cast_rays_parallel(cells, th, 200.0, occ))
+
+
+def test_likelihood_field_measured_choice_equals_both_fixed_choices(monkeypatch):
+    """LikelihoodField with the default (measured) choice returns what the fixed serial and the fixed parallel
+    switch return, on every call, while the choice is measured and after."""
+    from dataclasses import replace
+
+    from hybridloc.grid import OccupancyGrid
+    from hybridloc.mcl import LikelihoodField, LikelihoodFieldParams
+    from hybridloc.mcl.likelihood import THREADS
+
+    monkeypatch.delenv("HYBRIDLOC_THREADS", raising=False)
+    rng = np.random.default_rng(5)
+    data = np.where(rng.random((200, 160)) < 0.03, 100, 0).astype(np.int16)
+    grid = OccupancyGrid(data, 0.05, (0.0, 0.0, 0.0))
+    p = LikelihoodFieldParams(max_beams=0)
+    assert p.parallel_min_evals is None
+    auto = LikelihoodField(grid, p, range_max_m=12.0)
+    ser = LikelihoodField(grid, replace(p, parallel_min_evals=10**12), range_max_m=12.0)
+    par = LikelihoodField(grid, replace(p, parallel_min_evals=0), range_max_m=12.0)
+    poses = np.column_stack([rng.uniform(0, 8, 2000), rng.uniform(0, 10, 2000), rng.uniform(-3, 3, 2000)])
+    e = rng.uniform(-4, 4, (60, 2))
+    THREADS[False].reset()
+    for _ in range(2 * THREADS[False].trials + 2):
+        a = auto.log_likelihood_endpoints(poses, e)
+        np.testing.assert_array_equal(a, ser.log_likelihood_endpoints(poses, e))
+        np.testing.assert_array_equal(a, par.log_likelihood_endpoints(poses, e))
+    if threadchoice._threads() >= 2:
+        assert [r["choice"] for r in THREADS[False].report()] in (["serial"], ["parallel"])
