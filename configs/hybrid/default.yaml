@@ -13,7 +13,8 @@ mcl:
 hybrid:
   network_every: 1
   gate: {enabled: true, percentile: 70}
-  init: {particles: 2000, inflation: 2.0, pos_std_floor_m: 0.25, yaw_std_floor_rad: 0.15}
+  init: {particles: 2000, inflation: 2.0, pos_std_floor_m: 0.25, yaw_std_floor_rad: 0.15,
+         verify: true, uniform_after: 25}   # cold start checked by the scan, else uniform (global)
   network: {enabled: true, outlier_eps: 0.3, cov_inflation: 4.0}
   injection: {fraction: 0.05, rejected_fraction: 0.05, agree_dist_m: 1.0, kidnap_prior: 0.01}
   switch: {margin: 0.3, candidates: 1000, refine_rounds: 2, confirmations: 1}

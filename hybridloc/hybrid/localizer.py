@@ -100,6 +100,7 @@ class HybridLocalizer:
         self._last_est_odom: np.ndarray | None = None  # the odometry at _last_est
         self._moves_left = 0
         self._fed_network = False  # update() was given network outputs: the network exists, outside
+        self._waiting_scans = 0  # scans seen while uninitialized with no accepted network output
 
     @property
     def status(self) -> str:
@@ -182,12 +183,10 @@ class HybridLocalizer:
     # ------------------------------------------------------------------ the step
     def _step(self, scan, odom, net, stamp, flags, timings) -> HybridEstimate:
         self.n_steps += 1
-        if not self.status_machine.initialized:
-            if net is None or not net.accepted:
-                if odom is not None:
-                    self.mcl.predict(odom)  # keeps the odometry reference current
-                return self._uninitialized_estimate(net, flags, timings, stamp)
-            self._initialize_from(net)
+        if not self.status_machine.initialized and not self._cold_start(scan, net, flags):
+            if odom is not None:
+                self.mcl.predict(odom)  # keeps the odometry reference current
+            return self._uninitialized_estimate(net, flags, timings, stamp)
         comps = None if net is None else self._components(net)
         t1 = time.perf_counter()
         est = self._filter(scan, odom, net, comps, timings)
@@ -244,16 +243,69 @@ class HybridLocalizer:
             return NetworkOutput(net.prediction, True)  # the no-gate ablation accepts every output, every mode
         return net
 
-    def _initialize_from(self, net: NetworkOutput) -> None:
+    def _cold_start(self, scan: Scan | None, net: NetworkOutput | None, flags) -> bool:
+        """Initialize from the first accepted network output if the scan confirms it (``init.verify``), else
+        uniformly; uniformly too after ``init.uniform_after`` scans with no accepted output. True once
+        initialized."""
+        ip = self.params.init
+        has_scan = scan is not None and scan.valid.any()
+        if net is None or not net.accepted:
+            self._waiting_scans += int(has_scan)
+            if ip.uniform_after > 0 and self._waiting_scans >= ip.uniform_after:
+                self._initialize_uniform(f"init: uniform over free space (no accepted network output in "
+                                         f"{self._waiting_scans} scans)")
+                return True
+            return False
+        if not (ip.verify and has_scan and self._odom is not None):
+            self._initialize_from(net)
+            return True
+        fit, level = self._best_network_fit(scan, net)
+        if fit >= level:
+            self._initialize_from(net, f" (verified: a refined hypothesis fits the scan at {fit:.2f} per beam, "
+                                       f"lost level {level:.2f})")
+        else:
+            flags.append("network_start_rejected")
+            self._initialize_uniform(f"init: uniform over free space (the first accepted network pose, u_p="
+                                     f"{net.prediction.u_p:.3g} m2, is not confirmed by the scan: best refined fit "
+                                     f"{fit:.2f} < lost level {level:.2f} per beam)")
+        return True
+
+    def _best_network_fit(self, scan: Scan, net: NetworkOutput) -> tuple[float, float]:
+        """(scan fit of the best hypothesis refined around the accepted network components, the lost level)."""
+        lf = self.mcl.field_for(self.lidar.range_max_m)
+        e = lf.endpoints(scan, self.lidar.mount_pose)
+        fits = partial(lf.mean_log_likelihood_endpoints, endpoints_m=e)
+        best = -math.inf
+        comps = self._components(net)
+        share = max(self.params.switch.candidates // len(comps), 1)
+        for mean, cov, _ in comps:
+            cand = self.rng.multivariate_normal(mean, cov, size=share)
+            cand[:, 2] = np.arctan2(np.sin(cand[:, 2]), np.cos(cand[:, 2]))
+            cand = cand[self.grid.is_free(cand[:, :2])]
+            if len(cand):
+                best = max(best, self.switch.best_candidate(cand, fits)[1])
+        return best, lf.fit_level(self.mcl_params.lost.fit_fraction)
+
+    def _initialize_uniform(self, reason: str) -> None:
+        """Global localization: ``init.particles`` particles uniform over free space."""
+        self.mcl.init_uniform(n=self.params.init.particles)
+        self.status_machine.reinitialized()
+        self.reason = reason
+        self._moves_left = 0
+        self.switch.reset()
+        self.events.append({"step": self.n_steps, "reason": reason, "pose": None})
+
+    def _initialize_from(self, net: NetworkOutput, note: str = "") -> None:
         """Spread the particles over the accepted network output (over its accepted modes, by weight)."""
         ip, pred = self.params.init, net.prediction
         parts = net.components()
         covs = [prediction_covariance(m, ip.inflation, ip.pos_std_floor_m, ip.yaw_std_floor_rad) for m, _ in parts]
-        reason = f"init: first accepted network pose (u_p={pred.u_p:.3g} m2)"
+        modes = "" if len(parts) == 1 else f", {len(parts)} modes"
+        reason = f"init: first accepted network pose (u_p={pred.u_p:.3g} m2{modes}){note}"
         if len(parts) == 1:
             self.initialize(pred.pose, covs[0], reason=reason)
             return
-        self.initialize(pred.pose, covs[0], reason=f"{reason[:-1]}, {len(parts)} modes)",
+        self.initialize(pred.pose, covs[0], reason=reason,
                         mixture=([np.asarray(m.pose, np.float64) for m, _ in parts], covs, [w for _, w in parts]))
 
     def _components(self, net: NetworkOutput) -> list:

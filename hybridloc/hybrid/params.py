@@ -53,16 +53,29 @@ class InitParams:
         particles: particles spread at each (re-)initialization.
         inflation: the network's standard deviations are multiplied by this when spreading.
         pos_std_floor_m / yaw_std_floor_rad: lower bounds of the spread (m, rad).
+        verify: the cold start is checked against the scan: the first accepted network output initializes
+            the particles only if a hypothesis drawn around it and refined (the switch check's search,
+            ``switch.candidates``) fits the scan at least at the lost detector's level (``mcl.lost``); if
+            none does, the network's guess is not trusted for the start and the particles start uniform
+            over free space (global localization, as amcl does), while the network keeps proposing through
+            the mixture proposal and the switch check. False: the first accepted output initializes as is.
+        uniform_after: scans with no accepted network output after which the particles start uniform over
+            free space (0 = wait for an accepted output however long): a network that is never accepted
+            in this building must not leave the robot without an estimate.
     """
 
     particles: int = 2000
     inflation: float = 2.0
     pos_std_floor_m: float = 0.25
     yaw_std_floor_rad: float = 0.15
+    verify: bool = True
+    uniform_after: int = 25
 
     def __post_init__(self):
         _need(self.particles >= 1, "init.particles", "must be >= 1")
         _need(self.inflation > 0, "init.inflation", "must be > 0")
+        _need(isinstance(self.uniform_after, int) and not isinstance(self.uniform_after, bool)
+              and self.uniform_after >= 0, "init.uniform_after", "must be an integer >= 0")
 
 
 @dataclass

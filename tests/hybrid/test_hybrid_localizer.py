@@ -9,7 +9,7 @@ from hybridhelp import LIDAR, localizer, path, pred, scans_along
 
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid, load_map
-from hybridloc.hybrid import HybridLocalizer, HybridParams, InjectionParams, MoveParams, NetworkOutput
+from hybridloc.hybrid import HybridLocalizer, HybridParams, InitParams, InjectionParams, MoveParams, NetworkOutput
 from hybridloc.mcl import LikelihoodFieldParams, MCLParams, MotionParams, mahalanobis
 
 
@@ -137,3 +137,47 @@ def test_update_initializes_from_an_accepted_output_and_flags_bad_ones(lab_map_p
     # 2000 particles spread, resampled to n_particles
     assert e.reason.startswith("init: first accepted network pose") and e.n_particles == 1000
     assert loc.events[0]["step"] == 3 and e.network_accepted and e.u_p == pytest.approx(0.08)
+
+
+def test_cold_start_is_verified_by_the_scan(lab_map_path):
+    """The first accepted network pose initializes only where the scan confirms it; a confident pose that the
+    scan contradicts (heading flipped: the walls are behind the robot) starts a global localization instead."""
+    grid = load_map(lab_map_path)
+    gt = path(3)
+    scans = scans_along(grid, gt)
+    good = localizer(grid)
+    e = good.update(scans[0], gt[0], NetworkOutput(pred(gt[0]), True))
+    assert "(verified: a refined hypothesis fits the scan at" in e.reason and "network_start_rejected" not in e.flags
+    assert math.dist(e.pose[:2], gt[0][:2]) < 0.2
+    flipped = gt[0] + np.array([0.0, 0.0, math.pi])
+    bad = localizer(grid)
+    e = bad.update(scans[0], gt[0], NetworkOutput(pred(flipped), True))
+    assert e.reason.startswith("init: uniform over free space (the first accepted network pose")
+    assert "network_start_rejected" in e.flags and e.status != "uninitialized"
+    assert bad.events[0]["pose"] is None
+    fit, level = bad._best_network_fit(scans[0], NetworkOutput(pred(flipped), True))
+    assert fit < level  # what the reason reports: the best refined hypothesis is below the lost level
+    # init.verify off: the same output initializes as before, at the flipped pose
+    blind = localizer(grid, init=InitParams(verify=False))
+    e = blind.update(scans[0], gt[0], NetworkOutput(pred(flipped), True))
+    assert e.reason == "init: first accepted network pose (u_p=0.08 m2)" and abs(abs(e.pose[2]) - math.pi) < 0.3
+
+
+def test_no_accepted_output_starts_uniform_after_init_uniform_after_scans(lab_map_path):
+    grid = load_map(lab_map_path)
+    gt = path(30)
+    scans = scans_along(grid, gt)
+    loc, patient = localizer(grid, init=InitParams(uniform_after=5)), localizer(grid, init=InitParams(uniform_after=0))
+    for k in range(30):
+        out = NetworkOutput(pred(gt[k], u_p=50.0), False)  # never accepted
+        e, w = loc.update(scans[k], gt[k], out), patient.update(scans[k], gt[k], out)
+        assert (e.status == "uninitialized") == (k < 4)
+        assert w.status == "uninitialized"
+    assert loc.events[0]["step"] == 5
+    assert loc.events[0]["reason"] == "init: uniform over free space (no accepted network output in 5 scans)"
+    # a frame without a scan does not count as a scan waited for
+    late = localizer(grid, init=InitParams(uniform_after=2))
+    assert late.update(None, gt[0], None).status == "uninitialized"
+    assert late.update(scans[1], gt[1], None).status == "uninitialized"
+    assert late.update(scans[2], gt[2], None).status != "uninitialized"
+    assert late.events[0]["reason"].endswith("(no accepted network output in 2 scans)")
