@@ -8,6 +8,14 @@ to that range and treated as free space only (gmapping's ``maxUrange``). The gri
 thresholded like map_server reads it: p > occupied_thresh occupied, p < free_thresh free, cells
 never observed unknown.
 
+With ``obstacle_thickness_m`` = α > 0 a return is evidence of free space only up to α/2 before its end
+point, as in the book's inverse sensor model (PR table 9.2), which gives the cells within α/2 of the
+measured range to the obstacle. The default, 0, clears up to the end cell (the shipped maps are built
+so). Measured on the Freiburg clinic, whose map keeps few walls (29 % of the beam end points at the
+ground-truth poses within 0.1 m of a mapped wall): α = 0.2 m raises that share but MCL tracking there
+still fails (64 % of the scans more than 0.5 m off from the 1,316 graph nodes' map, 87 % from all 6,917
+scans' map, against 64 % at α = 0), so α is an option, not a default.
+
 The rays walk the grid with the one shared walk (:mod:`hybridloc.raycast`, Amanatides & Woo) in the
 numba kernel :func:`integrate_rays`, beside its NumPy reference; the cell of the end point is not
 cleared.
@@ -42,6 +50,9 @@ class MapBuildParams:
         margin_m: empty border added around the observed area.
         occupied_thresh, free_thresh: probability thresholds of the output map (map_server's).
         min_hits: an occupied cell needs at least this many end points (removes single spurious hits).
+        obstacle_thickness_m: α of PR table 9.2: a return clears the cells it passes only up to α/2 before
+            its end point (the cells a beam enters farther along are left as they are). 0 (the default)
+            clears every cell up to the end cell.
     """
 
     resolution_m: float = 0.05
@@ -55,12 +66,16 @@ class MapBuildParams:
     occupied_thresh: float = 0.65
     free_thresh: float = 0.196
     min_hits: int = 1
+    obstacle_thickness_m: float = 0.0
 
     def __post_init__(self):
         if not (math.isfinite(self.resolution_m) and self.resolution_m > 0):
             raise ConfigError(f"MapBuildParams.resolution_m must be > 0, got {self.resolution_m}")
         if not (self.l_occ > 0 and self.l_free > 0 and self.l_min < 0 < self.l_max):
             raise ConfigError("MapBuildParams: need l_occ > 0, l_free > 0 and l_min < 0 < l_max")
+        if not (math.isfinite(self.obstacle_thickness_m) and self.obstacle_thickness_m >= 0):
+            raise ConfigError(f"MapBuildParams.obstacle_thickness_m must be finite and >= 0, got "
+                              f"{self.obstacle_thickness_m}")
         if not self.max_usable_range_m > 0:
             raise ConfigError(f"MapBuildParams.max_usable_range_m must be > 0, got {self.max_usable_range_m}")
         if not 0 <= self.free_thresh < self.occupied_thresh <= 1:
@@ -68,19 +83,22 @@ class MapBuildParams:
 
 
 @nb.njit(cache=True)
-def integrate_rays(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max):
+def integrate_rays(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max, margin=0.0):
     """Log-odds update of rays (R,) in cell units, in place (Probabilistic Robotics table 9.2).
 
     Each ray from (ox, oy) along ``ang`` (rad) with length ``rng`` (cells) walks the grid
     (:func:`hybridloc.raycast.walk_step`): every cell it passes before its end cell gets ``-l_free``
-    (clamped at l_min); where ``hit`` (R,) is set, the end cell gets ``+l_occ`` (clamped at l_max) and
-    one more count in ``hits``. logodds (H, W) float32, hits (H, W) int32; cells off the grid are skipped.
+    (clamped at l_min), except, on a ray with ``hit`` set, the cells it enters farther than
+    ``rng - margin`` (cells; α/2 of the book); where ``hit`` (R,) is set, the end cell gets ``+l_occ``
+    (clamped at l_max) and one more count in ``hits``. logodds (H, W) float32, hits (H, W) int32; cells
+    off the grid are skipped.
     """
     H, W = logodds.shape
     for k in range(ox.shape[0]):
         x, y = ox[k], oy[k]
         dx, dy = math.cos(ang[k]), math.sin(ang[k])
         t_end = rng[k]
+        t_clear = t_end - margin if hit[k] else t_end
         ex, ey = int(math.floor(x + dx * t_end)), int(math.floor(y + dy * t_end))
         w = walk_start(x, y, dx, dy, 0.0)
         for _ in range(abs(ex - w.ix) + abs(ey - w.iy) + 2):
@@ -90,7 +108,7 @@ def integrate_rays(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l
                 v = logodds[w.iy, w.ix] - l_free
                 logodds[w.iy, w.ix] = v if v > l_min else l_min
             w, t, _ = walk_step(w)
-            if t > t_end:
+            if t > t_clear:
                 break
         if hit[k] and 0 <= ex < W and 0 <= ey < H:
             v = logodds[ey, ex] + l_occ
@@ -98,16 +116,21 @@ def integrate_rays(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l
             hits[ey, ex] += 1
 
 
-def integrate_rays_reference(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max) -> None:
+def integrate_rays_reference(ox, oy, ang, rng, hit, logodds, hits, l_occ, l_free, l_min, l_max,
+                             margin=0.0) -> None:
     """NumPy reference of :func:`integrate_rays` (same arguments, same in-place result)."""
     H, W = logodds.shape
     for k in range(len(ox)):
         x, y, t_end = float(ox[k]), float(oy[k]), float(rng[k])
         dx, dy = math.cos(ang[k]), math.sin(ang[k])
         ex, ey = math.floor(x + dx * t_end), math.floor(y + dy * t_end)
-        _, ix, iy, _ = walk_reference(x, y, dx, dy, 0.0, t_end)
+        t_in, ix, iy, _ = walk_reference(x, y, dx, dy, 0.0, t_end)
         n = min(ix.size, abs(ex - ix[0]) + abs(ey - iy[0]) + 2)
-        ix, iy = ix[:n], iy[:n]
+        t_in, ix, iy = t_in[:n], ix[:n], iy[:n]
+        if hit[k] and margin > 0:
+            keep = t_in <= t_end - margin
+            keep[0] = True  # the cell the ray starts in is entered at t = 0
+            ix, iy = ix[keep], iy[keep]
         at_end = (ix == ex) & (iy == ey)
         if at_end.any():
             ix, iy = ix[:np.argmax(at_end)], iy[:np.argmax(at_end)]
@@ -155,7 +178,8 @@ def integrate_scans(logodds, hits, origin_xy, resolution_m, poses, ranges, lidar
         g = (np.stack([ox, oy], -1) - np.asarray(origin_xy)) / resolution_m
         integrate_rays(np.ascontiguousarray(g[:, 0]), np.ascontiguousarray(g[:, 1]), np.ascontiguousarray(ang[use]),
                        np.ascontiguousarray(length[use] / resolution_m), np.ascontiguousarray(hit[use]),
-                       logodds, hits, params.l_occ, params.l_free, params.l_min, params.l_max)
+                       logodds, hits, params.l_occ, params.l_free, params.l_min, params.l_max,
+                       0.5 * params.obstacle_thickness_m / resolution_m)
 
 
 def logodds_to_grid(logodds, hits, origin_xy, params: MapBuildParams, source: str | None = None):

@@ -24,7 +24,7 @@ def _one_beam_lidar(angle=0.0, rmax=10.0):
 def test_single_beam_hand_computed():
     # 0.25 m cells, origin (0, 0); a beam from (0.1, 0.1) along +x with range 1.0 ends in cell (4, 0):
     # cells (0..3, 0) are traversed (free, -l_free each), cell (4, 0) gets +l_occ, nothing else changes.
-    p = MapBuildParams(resolution_m=0.25, l_occ=0.9, l_free=0.3)
+    p = MapBuildParams(resolution_m=0.25, l_occ=0.9, l_free=0.3, obstacle_thickness_m=0.0)
     lo = np.zeros((3, 8), np.float32)
     hits = np.zeros((3, 8), np.int32)
     integrate_scans(lo, hits, (0.0, 0.0), 0.25, np.array([[0.1, 0.1, 0.0]]), np.array([[1.0]]),
@@ -35,18 +35,40 @@ def test_single_beam_hand_computed():
     np.testing.assert_allclose(lo, expect)
     assert hits[0, 4] == 1 and hits.sum() == 1
     # the same beam twice more: log-odds add up and clamp at l_max / l_min
-    p2 = MapBuildParams(resolution_m=0.25, l_occ=0.9, l_free=0.3, l_min=-0.5, l_max=2.0)
+    p2 = MapBuildParams(resolution_m=0.25, l_occ=0.9, l_free=0.3, l_min=-0.5, l_max=2.0, obstacle_thickness_m=0.0)
     for _ in range(3):
         integrate_scans(lo, hits, (0.0, 0.0), 0.25, np.array([[0.1, 0.1, 0.0]]), np.array([[1.0]]),
                         _one_beam_lidar(), p2)
     assert lo[0, 4] == pytest.approx(2.0) and lo[0, 0] == pytest.approx(-0.5)
 
 
+def test_obstacle_thickness_keeps_the_cells_before_the_end_point():
+    # the beam of test_single_beam_hand_computed enters cells (0..3, 0) at 0, 0.15, 0.40 and 0.65 m and ends
+    # at 1.0 m in cell (4, 0). alpha = 0.5: cleared up to 1.0 - 0.25 = 0.75 m, all four cells; alpha = 0.8:
+    # up to 0.6 m, cells 0-2 only (cell 3 is entered at 0.65 m); the end cell is occupied either way
+    for alpha, n_free in ((0.5, 4), (0.8, 3), (4.0, 1)):  # beyond the range: only the sensor's own cell
+        p = MapBuildParams(resolution_m=0.25, l_occ=0.9, l_free=0.3, obstacle_thickness_m=alpha)
+        lo, hits = np.zeros((3, 8), np.float32), np.zeros((3, 8), np.int32)
+        integrate_scans(lo, hits, (0.0, 0.0), 0.25, np.array([[0.1, 0.1, 0.0]]), np.array([[1.0]]),
+                        _one_beam_lidar(), p)
+        expect = np.zeros((3, 8), np.float32)
+        expect[0, :n_free] = -0.3
+        expect[0, 4] = 0.9
+        np.testing.assert_allclose(lo, expect)
+    # a return beyond the usable range is a free-space ray of that length: no margin, no end point
+    p = MapBuildParams(resolution_m=0.25, max_usable_range_m=1.0, obstacle_thickness_m=0.8)
+    lo, hits = np.zeros((3, 8), np.float32), np.zeros((3, 8), np.int32)
+    integrate_scans(lo, hits, (0.0, 0.0), 0.25, np.array([[0.1, 0.1, 0.0]]), np.array([[3.0]]), _one_beam_lidar(), p)
+    assert (lo[0, :4] < 0).all() and hits.sum() == 0 and lo[0, 4] == 0
+    with pytest.raises(ConfigError, match="obstacle_thickness_m"):
+        MapBuildParams(obstacle_thickness_m=-0.1)
+
+
 def test_diagonal_beam_and_mount_pose():
     # sensor mounted 0.5 m ahead, facing +45 deg; robot at (0.05, 0.05) heading 0 -> beam from (0.55, 0.05)
     lidar = LidarSpec(num_beams=1, angle_min_rad=0.0, angle_increment_rad=0.1, range_min_m=0.05,
                       range_max_m=10.0, mount_pose=(0.5, 0.0, math.pi / 4))
-    p = MapBuildParams(resolution_m=0.1)
+    p = MapBuildParams(resolution_m=0.1, obstacle_thickness_m=0.0)
     lo = np.zeros((10, 10), np.float32)
     hits = np.zeros((10, 10), np.int32)
     r = 0.4 * math.sqrt(2)  # ends at (0.95, 0.45): cell (9, 4)
@@ -128,3 +150,10 @@ def test_integrate_kernel_equals_reference(rng):
     integrate_rays_reference(ox, oy, ang, length, hit, lo_ref, hits_ref, *args)
     assert lo.tobytes() == lo_ref.tobytes() and np.array_equal(hits, hits_ref)
     assert (lo == -1.0).any() and (lo == 3.0).any() and hits.sum() > 100
+    # with a clearing margin (alpha / 2 = 2.5 cells): the same in both, and fewer cells cleared
+    lo_m, hits_m = np.zeros((20, 30), np.float32), np.zeros((20, 30), np.int32)
+    lo_mr, hits_mr = lo_m.copy(), hits_m.copy()
+    integrate_rays(ox, oy, ang, length, hit, lo_m, hits_m, *args, 2.5)
+    integrate_rays_reference(ox, oy, ang, length, hit, lo_mr, hits_mr, *args, 2.5)
+    assert lo_m.tobytes() == lo_mr.tobytes() and np.array_equal(hits_m, hits_mr)
+    assert np.array_equal(hits_m, hits) and lo_m.sum() > lo.sum()

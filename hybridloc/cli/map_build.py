@@ -21,6 +21,9 @@ def register_build(msub) -> None:
                    help="longer returns only clear free space (m, default 30)")
     b.add_argument("--every", type=int, default=1, help="use every N-th frame (default 1)")
     b.add_argument("--min-hits", type=int, default=1, help="end points an occupied cell needs (default 1)")
+    b.add_argument("--obstacle-thickness", type=float, default=None,
+                   help="alpha of PR table 9.2: a return clears free space only up to alpha/2 before its end "
+                        "point (m; default 0: up to the end cell)")
     b.set_defaults(func=cmd_build, command="map build")
 
 
@@ -36,8 +39,9 @@ def cmd_build(args) -> int:
         raise SequenceError(f"{args.sequence}: sequence has no ground truth poses to build a map from")
     if args.every < 1:
         raise InputError(f"--every must be >= 1, got {args.every}")
+    extra = {} if args.obstacle_thickness is None else {"obstacle_thickness_m": args.obstacle_thickness}
     params = MapBuildParams(resolution_m=args.resolution, max_usable_range_m=args.max_usable_range,
-                            min_hits=args.min_hits)
+                            min_hits=args.min_hits, **extra)
     sl = slice(None, None, args.every)
     poses = np.asarray(seq.gt[sl])
     if seq.angle_min is not None:  # version 2: each scan's own start angle, folded into its pose
