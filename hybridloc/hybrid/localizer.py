@@ -275,15 +275,7 @@ class HybridLocalizer:
         lf = self.mcl.field_for(self.lidar.range_max_m)
         e = lf.endpoints(scan, self.lidar.mount_pose)
         fits = partial(lf.mean_log_likelihood_endpoints, endpoints_m=e)
-        best = -math.inf
-        comps = self._components(net)
-        share = max(self.params.switch.candidates // len(comps), 1)
-        for mean, cov, _ in comps:
-            cand = self.rng.multivariate_normal(mean, cov, size=share)
-            cand[:, 2] = np.arctan2(np.sin(cand[:, 2]), np.cos(cand[:, 2]))
-            cand = cand[self.grid.is_free(cand[:, :2])]
-            if len(cand):
-                best = max(best, self.switch.best_candidate(cand, fits)[1])
+        _, best = self.switch.best_of_components(self._components(net), fits)
         return best, lf.fit_level(self.mcl_params.lost.fit_fraction)
 
     def _initialize_uniform(self, reason: str) -> None:

@@ -119,16 +119,7 @@ class SwitchCheck:
         """Draw and refine candidates around each component's pose (``candidates`` split over the components);
         the best refined hypothesis is compared with the estimate. Returns the (possibly refined) estimate fit."""
         p = self.params
-        share = p.candidates if len(comps) == 1 else max(p.candidates // len(comps), MIN_DRAWS)
-        best, best_fit = None, -np.inf
-        for mean, cov, _ in comps:
-            cand = self.rng.multivariate_normal(mean, cov, size=share)
-            cand[:, 2] = wrap_angle(cand[:, 2])
-            cand = cand[self.free(cand[:, :2])]
-            if len(cand):
-                b, f = self.best_candidate(cand, fits)
-                if f > best_fit:
-                    best, best_fit = b, f
+        best, best_fit = self.best_of_components(comps, fits)
         if best is None:
             return cur
         if best_fit > cur + p.margin and p.refine_rounds > 0:
@@ -140,6 +131,23 @@ class SwitchCheck:
         else:
             flags.append("network_hypothesis_rejected")
         return cur
+
+    def best_of_components(self, comps, fits: Callable) -> tuple[np.ndarray | None, float]:
+        """Draw ``candidates`` poses (split over the components [(pose (3,), cov (3, 3), weight)]) in free space
+        and refine each component's best (:meth:`best_candidate`). Returns (the best refined pose (3,), its
+        scan fit), or (None, -inf) when no draw falls in free space."""
+        p = self.params
+        share = p.candidates if len(comps) == 1 else max(p.candidates // len(comps), MIN_DRAWS)
+        best, best_fit = None, -np.inf
+        for mean, cov, _ in comps:
+            cand = self.rng.multivariate_normal(mean, cov, size=share)
+            cand[:, 2] = wrap_angle(cand[:, 2])
+            cand = cand[self.free(cand[:, :2])]
+            if len(cand):
+                b, f = self.best_candidate(cand, fits)
+                if f > best_fit:
+                    best, best_fit = b, f
+        return best, best_fit
 
     def jitter_free(self, centres: np.ndarray, std: np.ndarray) -> np.ndarray:
         """centres (M, 3) plus Gaussian noise of std (3,), heading wrapped; the draws in free space."""
