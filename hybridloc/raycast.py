@@ -27,7 +27,8 @@ import numpy as np
 
 from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["PARALLEL_MIN_RAYS", "RAY_THREADS", "Walk", "walk_start", "walk_step", "walk_cells", "walk_reference", "enter_box",
+__all__ = ["PARALLEL_MIN_RAYS", "RAY_THREADS",
+           "Walk", "walk_start", "walk_step", "walk_cells", "walk_reference", "enter_box",
            "cast", "cast_rays", "cast_fans", "cast_rays_serial", "cast_rays_parallel", "cast_fans_serial",
            "cast_fans_parallel", "cast_rays_reference", "cast_fans_reference"]
 

@@ -77,8 +77,12 @@ SIZES = [(1, 1), (17, 180), (3000, 97), (5000, 180), (40000, 60)]
 
 @pytest.mark.parametrize("n,b", SIZES)
 def test_scan_kernels_serial_equals_parallel_bit_for_bit(n, b):
-    from hybridloc.mcl.kernels import (likelihood_codes_numba, likelihood_codes_numba_serial, likelihood_field_numba,
-                                       likelihood_field_numba_serial)
+    from hybridloc.mcl.kernels import (
+        likelihood_codes_numba,
+        likelihood_codes_numba_serial,
+        likelihood_field_numba,
+        likelihood_field_numba_serial,
+    )
 
     rng = np.random.default_rng(n + b)
     llf = np.log(0.05 / 12 + 0.95 * rng.random((120, 90))).astype(np.float32)
@@ -109,7 +113,8 @@ def test_kde_and_ray_builds_agree_bit_for_bit():
     fans = rc.cast_fans_serial(cells, th, beams, 200.0, occ)
     np.testing.assert_array_equal(fans, rc.cast_fans_parallel(cells, th, beams, 200.0, occ))
     assert 1.0 < np.median(fans) < 100.0
-    np.testing.assert_array_equal(rc.cast_rays_serial(cells, th, 200.0, occ), rc.cast_rays_parallel(cells, th, 200.0, occ))
+    rays = rc.cast_rays_serial(cells, th, 200.0, occ)
+    np.testing.assert_array_equal(rays, rc.cast_rays_parallel(cells, th, 200.0, occ))
 
 
 def test_likelihood_field_measured_choice_equals_both_fixed_choices(monkeypatch):

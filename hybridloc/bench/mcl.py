@@ -159,8 +159,8 @@ def run(args) -> int:
         ms_par = _median_ms(lambda a=args_k: likelihood_field_numba(*a), max(repeat, 20))
         ms_ser = _median_ms(lambda a=args_k: likelihood_field_numba_serial(*a), max(repeat, 20))
         # what LikelihoodField runs at this size: the measured choice (its trials are the warm-up)
-        ms_pol = _median_ms(lambda a=args_k: choice.run(n * b, likelihood_field_numba_serial,
-                                                        likelihood_field_numba, *a),
+        ms_pol = _median_ms(lambda a=args_k, size=n * b: choice.run(size, likelihood_field_numba_serial,
+                                                                    likelihood_field_numba, *a),
                             max(repeat, 20), warmup=2 * choice.trials)
         chosen = next((r["choice"] for r in choice.report() if r["sizes"][0] <= n * b <= r["sizes"][1]), "serial")
         if ref is None:

@@ -28,8 +28,8 @@ from hybridloc.hybrid.params import InjectionParams
 from hybridloc.mcl.lost import mahalanobis
 from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection_fraction", "PARALLEL_MIN_PAIRS", "KDE_THREADS",
-           "NEAR_NATS"]
+__all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection_fraction", "PARALLEL_MIN_PAIRS",
+           "KDE_THREADS", "NEAR_NATS"]
 
 PARALLEL_MIN_PAIRS = 400_000
 #: the measured serial / parallel choice of :func:`log_kde_se2` from PARALLEL_MIN_PAIRS pairs on
