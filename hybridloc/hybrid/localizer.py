@@ -259,7 +259,9 @@ class HybridLocalizer:
         if not (ip.verify and has_scan and self._odom is not None):
             self._initialize_from(net)
             return True
-        fit, level = self._best_network_fit(scan, net)
+        lf = self.mcl.field_for(self.lidar.range_max_m)
+        fit = self.switch.best_of_components(self._components(net), lf.fit_function(scan, self.lidar.mount_pose))[1]
+        level = lf.fit_level(self.mcl_params.lost.fit_fraction)
         if fit >= level:
             self._initialize_from(net, f" (verified: a refined hypothesis fits the scan at {fit:.2f} per beam, "
                                        f"lost level {level:.2f})")
@@ -269,14 +271,6 @@ class HybridLocalizer:
                                      f"{net.prediction.u_p:.3g} m2, is not confirmed by the scan: best refined fit "
                                      f"{fit:.2f} < lost level {level:.2f} per beam)")
         return True
-
-    def _best_network_fit(self, scan: Scan, net: NetworkOutput) -> tuple[float, float]:
-        """(scan fit of the best hypothesis refined around the accepted network components, the lost level)."""
-        lf = self.mcl.field_for(self.lidar.range_max_m)
-        e = lf.endpoints(scan, self.lidar.mount_pose)
-        fits = partial(lf.mean_log_likelihood_endpoints, endpoints_m=e)
-        _, best = self.switch.best_of_components(self._components(net), fits)
-        return best, lf.fit_level(self.mcl_params.lost.fit_fraction)
 
     def _initialize_uniform(self, reason: str) -> None:
         """Global localization: ``init.particles`` particles uniform over free space."""
@@ -361,9 +355,7 @@ class HybridLocalizer:
         suspect = suspect_fit or self.lost.disagreeing
         if scan is not None and scan.valid.any() and self._odom is not None:
             why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
-            lf = self.mcl.field_for(self.lidar.range_max_m)
-            e = lf.endpoints(scan, self.lidar.mount_pose)
-            fits = partial(lf.mean_log_likelihood_endpoints, endpoints_m=e)
+            fits = self.mcl.field_for(self.lidar.range_max_m).fit_function(scan, self.lidar.mount_pose)
             propose = suspect and accepted
             s = self.switch.check(fits, est.pose, est.fit, self._odom, comps if propose else None, why, flags)
             if s is not None:

@@ -198,6 +198,12 @@ class LikelihoodField:
         k = np.asarray(endpoints_m).reshape(-1, 2).shape[0]
         return self.sum_log_likelihood(poses, endpoints_m) / max(k, 1)
 
+    def fit_function(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)):
+        """``fits(poses (M, 3)) -> (M,)``: :meth:`mean_log_likelihood_endpoints` of this scan's used beams
+        (the endpoints are computed once)."""
+        e = self.endpoints(scan, mount_pose)
+        return lambda poses: self.mean_log_likelihood_endpoints(poses, e)
+
     def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
                        reference: bool = False) -> tuple[np.ndarray, int]:
         """Scan log-likelihood of robot poses (N, 3): ((N,) float64, number of beams used K).

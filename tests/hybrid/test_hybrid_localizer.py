@@ -2,6 +2,7 @@
 resample-move, and injection from network outputs given to update()."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -155,8 +156,11 @@ def test_cold_start_is_verified_by_the_scan(lab_map_path):
     assert e.reason.startswith("init: uniform over free space (the first accepted network pose")
     assert "network_start_rejected" in e.flags and e.status != "uninitialized"
     assert bad.events[0]["pose"] is None
-    fit, level = bad._best_network_fit(scans[0], NetworkOutput(pred(flipped), True))
-    assert fit < level  # what the reason reports: the best refined hypothesis is below the lost level
+    m = re.search(r"best refined fit (-?[0-9.]+) < lost level (-?[0-9.]+) per beam", e.reason)
+    lf = bad.mcl.field_for(LIDAR.range_max_m)
+    assert m and float(m[1]) < float(m[2]) == pytest.approx(lf.fit_level(bad.mcl_params.lost.fit_fraction), abs=0.01)
+    # the truth's own fit is far above the level the flipped hypothesis missed
+    assert lf.fit_function(scans[0], LIDAR.mount_pose)(gt[:1])[0] > float(m[2]) + 1.0
     # init.verify off: the same output initializes as before, at the flipped pose
     blind = localizer(grid, init=InitParams(verify=False))
     e = blind.update(scans[0], gt[0], NetworkOutput(pred(flipped), True))
