@@ -100,7 +100,8 @@ class HybridLocalizer:
         self._last_est_odom: np.ndarray | None = None  # the odometry at _last_est
         self._moves_left = 0
         self._fed_network = False  # update() was given network outputs: the network exists, outside
-        self._waiting_scans = 0  # scans seen while uninitialized with no accepted network output
+        self._waiting_scans = 0  # scans seen while uninitialized with no confirmed network output
+        self._rejected = 0  # accepted network outputs the scan did not confirm, while uninitialized
 
     @property
     def status(self) -> str:
@@ -244,33 +245,33 @@ class HybridLocalizer:
         return net
 
     def _cold_start(self, scan: Scan | None, net: NetworkOutput | None, flags) -> bool:
-        """Initialize from the first accepted network output if the scan confirms it (``init.verify``), else
-        uniformly; uniformly too after ``init.uniform_after`` scans with no accepted output. True once
+        """Initialize from the first accepted network output the scan confirms (``init.verify``); uniformly
+        after ``init.uniform_after`` scans without one (none accepted, or none confirmed). True once
         initialized."""
         ip = self.params.init
         has_scan = scan is not None and scan.valid.any()
-        if net is None or not net.accepted:
-            self._waiting_scans += int(has_scan)
-            if ip.uniform_after > 0 and self._waiting_scans >= ip.uniform_after:
-                self._initialize_uniform(f"init: uniform over free space (no accepted network output in "
-                                         f"{self._waiting_scans} scans)")
+        if net is not None and net.accepted:
+            if not (ip.verify and has_scan and self._odom is not None):
+                self._initialize_from(net)
                 return True
-            return False
-        if not (ip.verify and has_scan and self._odom is not None):
-            self._initialize_from(net)
-            return True
-        lf = self.mcl.field_for(self.lidar.range_max_m)
-        fit = self.switch.best_of_components(self._components(net), lf.fit_function(scan, self.lidar.mount_pose))[1]
-        level = lf.fit_level(self.mcl_params.lost.fit_fraction)
-        if fit >= level:
-            self._initialize_from(net, f" (verified: a refined hypothesis fits the scan at {fit:.2f} per beam, "
-                                       f"lost level {level:.2f})")
-        else:
+            lf = self.mcl.field_for(self.lidar.range_max_m)
+            fit = self.switch.best_of_components(self._components(net), lf.fit_function(scan, self.lidar.mount_pose))[1]
+            level = lf.fit_level(self.mcl_params.lost.fit_fraction)
+            if fit >= level:
+                self._initialize_from(net, f" (verified: a refined hypothesis fits the scan at {fit:.2f} per beam, "
+                                           f"lost level {level:.2f})")
+                return True
             flags.append("network_start_rejected")
-            self._initialize_uniform(f"init: uniform over free space (the first accepted network pose, u_p="
-                                     f"{net.prediction.u_p:.3g} m2, is not confirmed by the scan: best refined fit "
-                                     f"{fit:.2f} < lost level {level:.2f} per beam)")
-        return True
+            self._rejected += 1
+            self.reason = (f"waiting for an accepted network pose the scan confirms (u_p={net.prediction.u_p:.3g} m2: "
+                           f"best refined fit {fit:.2f} < lost level {level:.2f} per beam)")
+        self._waiting_scans += int(has_scan)
+        if ip.uniform_after > 0 and self._waiting_scans >= ip.uniform_after:
+            why = f", {self._rejected} accepted but not confirmed by the scan" if self._rejected else ""
+            self._initialize_uniform(f"init: uniform over free space (no confirmed network output in "
+                                     f"{self._waiting_scans} scans{why})")
+            return True
+        return False
 
     def _initialize_uniform(self, reason: str) -> None:
         """Global localization: ``init.particles`` particles uniform over free space."""
@@ -387,8 +388,9 @@ class HybridLocalizer:
         timings["total_ms"] = sum(timings.values())
         return HybridEstimate(
             pose=pose, cov=cov, status="uninitialized", n_particles=0, ess=0.0, fit=0.0,
-            reason="waiting for an accepted network pose" if self.predictor is not None or self._fed_network
-            else "no network: call initialize()", flags=tuple(sorted(set(flags))), timings_ms=timings, stamp=stamp,
+            reason=("no network: call initialize()" if self.predictor is None and not self._fed_network
+                    else "waiting for an accepted network pose" if "network_start_rejected" not in flags
+                    else self.reason), flags=tuple(sorted(set(flags))), timings_ms=timings, stamp=stamp,
             network_pose=None if pred is None else np.asarray(pred.pose, float),
             network_accepted=bool(net is not None and net.accepted),
             u_p=float("nan") if pred is None else float(pred.u_p),

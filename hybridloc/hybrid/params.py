@@ -53,15 +53,16 @@ class InitParams:
         particles: particles spread at each (re-)initialization.
         inflation: the network's standard deviations are multiplied by this when spreading.
         pos_std_floor_m / yaw_std_floor_rad: lower bounds of the spread (m, rad).
-        verify: the cold start is checked against the scan: the first accepted network output initializes
-            the particles only if a hypothesis drawn around it and refined (the switch check's search,
-            ``switch.candidates``) fits the scan at least at the lost detector's level (``mcl.lost``); if
-            none does, the network's guess is not trusted for the start and the particles start uniform
-            over free space (global localization, as amcl does), while the network keeps proposing through
-            the mixture proposal and the switch check. False: the first accepted output initializes as is.
-        uniform_after: scans with no accepted network output after which the particles start uniform over
-            free space (0 = wait for an accepted output however long): a network that is never accepted
-            in this building must not leave the robot without an estimate.
+        verify: the cold start is checked against the scan: an accepted network output initializes the
+            particles only if a hypothesis drawn around it and refined (the switch check's search,
+            ``switch.candidates``) fits the scan at least at the lost detector's level (``mcl.lost``); an
+            output the scan does not confirm is passed over (flag ``network_start_rejected``) and the next
+            ones are tried. False: the first accepted output initializes as is.
+        uniform_after: scans with no confirmed network output (none accepted, or none the scan confirms)
+            after which the particles start uniform over free space: a global localization, as amcl's,
+            while the network keeps proposing through the mixture proposal and the switch check (0 = wait
+            for a confirmed output however long). A network that is never accepted, or never right, in
+            this building must not leave the robot without an estimate.
     """
 
     particles: int = 2000

@@ -141,29 +141,38 @@ def test_update_initializes_from_an_accepted_output_and_flags_bad_ones(lab_map_p
 
 
 def test_cold_start_is_verified_by_the_scan(lab_map_path):
-    """The first accepted network pose initializes only where the scan confirms it; a confident pose that the
-    scan contradicts (heading flipped: the walls are behind the robot) starts a global localization instead."""
+    """An accepted network pose initializes only where the scan confirms it. A confident pose that the scan
+    contradicts (heading flipped: the walls are behind the robot) is passed over; the next confirmed output
+    starts the filter, and after ``init.uniform_after`` scans without one the start is global."""
     grid = load_map(lab_map_path)
-    gt = path(3)
+    gt = path(6)
     scans = scans_along(grid, gt)
     good = localizer(grid)
     e = good.update(scans[0], gt[0], NetworkOutput(pred(gt[0]), True))
     assert "(verified: a refined hypothesis fits the scan at" in e.reason and "network_start_rejected" not in e.flags
     assert math.dist(e.pose[:2], gt[0][:2]) < 0.2
-    flipped = gt[0] + np.array([0.0, 0.0, math.pi])
-    bad = localizer(grid)
-    e = bad.update(scans[0], gt[0], NetworkOutput(pred(flipped), True))
-    assert e.reason.startswith("init: uniform over free space (the first accepted network pose")
-    assert "network_start_rejected" in e.flags and e.status != "uninitialized"
-    assert bad.events[0]["pose"] is None
+    flipped = [g + np.array([0.0, 0.0, math.pi]) for g in gt]
+    bad = localizer(grid, init=InitParams(uniform_after=3))
+    e = bad.update(scans[0], gt[0], NetworkOutput(pred(flipped[0]), True))
+    assert e.status == "uninitialized" and "network_start_rejected" in e.flags and not bad.events
     m = re.search(r"best refined fit (-?[0-9.]+) < lost level (-?[0-9.]+) per beam", e.reason)
     lf = bad.mcl.field_for(LIDAR.range_max_m)
     assert m and float(m[1]) < float(m[2]) == pytest.approx(lf.fit_level(bad.mcl_params.lost.fit_fraction), abs=0.01)
     # the truth's own fit is far above the level the flipped hypothesis missed
     assert lf.fit_function(scans[0], LIDAR.mount_pose)(gt[:1])[0] > float(m[2]) + 1.0
+    # the next output, right this time, starts the filter there
+    e = bad.update(scans[1], gt[1], NetworkOutput(pred(gt[1]), True))
+    assert "(verified:" in e.reason and math.dist(e.pose[:2], gt[1][:2]) < 0.2
+    # never confirmed: uniform after 3 scans (two rejected outputs and a scan with none accepted)
+    lost = localizer(grid, init=InitParams(uniform_after=3))
+    for k, out in enumerate([NetworkOutput(pred(flipped[0]), True), NetworkOutput(pred(flipped[1]), True), None]):
+        e = lost.update(scans[k], gt[k], out)
+        assert (e.status == "uninitialized") == (k < 2)
+    assert e.reason == "init: uniform over free space (no confirmed network output in 3 scans, 2 accepted but " \
+                       "not confirmed by the scan)" and lost.events[0]["pose"] is None
     # init.verify off: the same output initializes as before, at the flipped pose
     blind = localizer(grid, init=InitParams(verify=False))
-    e = blind.update(scans[0], gt[0], NetworkOutput(pred(flipped), True))
+    e = blind.update(scans[0], gt[0], NetworkOutput(pred(flipped[0]), True))
     assert e.reason == "init: first accepted network pose (u_p=0.08 m2)" and abs(abs(e.pose[2]) - math.pi) < 0.3
 
 
@@ -178,10 +187,10 @@ def test_no_accepted_output_starts_uniform_after_init_uniform_after_scans(lab_ma
         assert (e.status == "uninitialized") == (k < 4)
         assert w.status == "uninitialized"
     assert loc.events[0]["step"] == 5
-    assert loc.events[0]["reason"] == "init: uniform over free space (no accepted network output in 5 scans)"
+    assert loc.events[0]["reason"] == "init: uniform over free space (no confirmed network output in 5 scans)"
     # a frame without a scan does not count as a scan waited for
     late = localizer(grid, init=InitParams(uniform_after=2))
     assert late.update(None, gt[0], None).status == "uninitialized"
     assert late.update(scans[1], gt[1], None).status == "uninitialized"
     assert late.update(scans[2], gt[2], None).status != "uninitialized"
-    assert late.events[0]["reason"].endswith("(no accepted network output in 2 scans)")
+    assert late.events[0]["reason"].endswith("(no confirmed network output in 2 scans)")
