@@ -8,8 +8,7 @@ from pathlib import Path
 import pytest
 
 from hybridloc.bench.mcl_accuracy import global_localization_trials, tracking_accuracy
-from hybridloc.config import load_params
-from hybridloc.mcl import MCLParams
+from hybridloc.schema import load_config
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.slow
@@ -41,13 +40,13 @@ def restaurant(tmp_path_factory):
 @pytest.mark.parametrize("world", ["restaurant", "office"])
 def test_tracking_accuracy(world, restaurant, tmp_path_factory):
     seqs = restaurant if world == "restaurant" else _simulate(tmp_path_factory, world)
-    r = tracking_accuracy(seqs, load_params(MCLParams, ROOT / "configs/mcl/default.yaml"))
+    r = tracking_accuracy(seqs, load_config(ROOT / "configs/mcl/default.yaml").mcl)
     assert r["frames"] >= 200
     assert r["mean_pos_m"] <= 0.05, r
     assert r["mean_head_deg"] <= 1.0, r
 
 
 def test_global_localization_restaurant(restaurant):
-    g = global_localization_trials(restaurant, load_params(MCLParams, ROOT / "configs/mcl/global.yaml"),
+    g = global_localization_trials(restaurant, load_config(ROOT / "configs/mcl/global.yaml").mcl,
                                    trials=50, progress=False)
     assert g["rate"] >= 0.9, [r for r in g["records"] if not r["converged"]]
