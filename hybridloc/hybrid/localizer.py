@@ -145,11 +145,15 @@ class HybridLocalizer:
             self.mcl.init_gaussian(pose, cov, n=self.params.init.particles)  # also resets the lost detector
         else:
             self.mcl.init_gaussian_mixture(*mixture, n=self.params.init.particles)
+        self._started(reason, pose.tolist(), self.params.move.steps)
+
+    def _started(self, reason: str, pose, moves: int) -> None:
+        """The bookkeeping of every (re-)initialization: status, reason, resample-move steps, event."""
         self.status_machine.reinitialized()
         self.reason = reason
-        self._moves_left = self.params.move.steps
+        self._moves_left = moves
         self.switch.reset()
-        self.events.append({"step": self.n_steps, "reason": reason, "pose": pose.tolist()})
+        self.events.append({"step": self.n_steps, "reason": reason, "pose": pose})
 
     def step(self, img, scan, odom, stamp: float | None = None) -> HybridEstimate:
         """Process one frame.
@@ -276,11 +280,7 @@ class HybridLocalizer:
     def _initialize_uniform(self, reason: str) -> None:
         """Global localization: ``init.particles`` particles uniform over free space."""
         self.mcl.init_uniform(n=self.params.init.particles)
-        self.status_machine.reinitialized()
-        self.reason = reason
-        self._moves_left = 0
-        self.switch.reset()
-        self.events.append({"step": self.n_steps, "reason": reason, "pose": None})
+        self._started(reason, None, 0)  # no resample-move: the cloud is not around one hypothesis
 
     def _initialize_from(self, net: NetworkOutput, note: str = "") -> None:
         """Spread the particles over the accepted network output (over its accepted modes, by weight)."""
