@@ -14,7 +14,8 @@ measured range to the obstacle. The default, 0, clears up to the end cell (the s
 so). Measured on the Freiburg clinic, whose map keeps few walls (29 % of the beam end points at the
 ground-truth poses within 0.1 m of a mapped wall): α = 0.2 m raises that share but MCL tracking there
 still fails (64 % of the scans more than 0.5 m off from the 1,316 graph nodes' map, 87 % from all 6,917
-scans' map, against 64 % at α = 0), so α is an option, not a default.
+scans' map, against 64 % at α = 0; 36 % at best, from a one-off variant, docs/real_data.md), so α is an
+option, not a default.
 
 The rays walk the grid with the one shared walk (:mod:`hybridloc.raycast`, Amanatides & Woo) in the
 numba kernel :func:`integrate_rays`, beside its NumPy reference; the cell of the end point is not
