@@ -82,18 +82,20 @@ def test_scan_kernels_serial_equals_parallel_bit_for_bit(n, b):
         likelihood_codes_numba_serial,
         likelihood_field_numba,
         likelihood_field_numba_serial,
+        pad_field,
     )
 
     rng = np.random.default_rng(n + b)
     llf = np.log(0.05 / 12 + 0.95 * rng.random((120, 90))).astype(np.float32)
     poses = np.column_stack([rng.uniform(-2, 7, n), rng.uniform(-1, 7, n), rng.uniform(-4, 4, n)])  # some off-map
     bx, by = rng.uniform(-80, 80, b), rng.uniform(-80, 80, b)
-    args = (poses, bx, by, llf, -0.3, 0.2, 20.0, np.float32(math.log(0.05 / 12)))
+    off = np.float32(math.log(0.05 / 12))
+    args = (poses, bx, by, pad_field(llf, off), -0.3, 0.2, 20.0, off)
     serial, parallel = likelihood_field_numba_serial(*args), likelihood_field_numba(*args)
     np.testing.assert_array_equal(serial, parallel)
     assert n < 100 or np.ptp(serial) > 10  # many different cells, not a constant
     codes = rng.integers(0, 65535, (120, 90)).astype(np.uint16)
-    cargs = (poses, bx, by, codes, -0.3, 0.2, 20.0, -6.2, 1e-4)
+    cargs = (poses, bx, by, pad_field(codes, 0), -0.3, 0.2, 20.0, -6.2, 1e-4)
     np.testing.assert_array_equal(likelihood_codes_numba_serial(*cargs), likelihood_codes_numba(*cargs))
 
 

@@ -85,13 +85,17 @@ def cpp_reference(src: str, n: int, b: int) -> dict | None:
 
 
 def _cpp_like_input(n: int, b: int, seed: int = 0):
-    """The same kind of input as lf_ref.cpp: 1000² random grid, particles in [5, 45]² m, beams 0.5-10 m."""
+    """The same kind of input as lf_ref.cpp: 1000² random grid (padded for the kernels), particles in [5, 45]² m,
+    beams 0.5-10 m."""
+    from hybridloc.mcl.kernels import pad_field
+
     rng = np.random.default_rng(seed)
     llf = np.log(0.05 / 12 + 0.95 * rng.random((1000, 1000))).astype(np.float32)
     poses = np.column_stack([5 + 40 * rng.random(n), 5 + 40 * rng.random(n), 6.28 * rng.random(n)])
     a = 2 * math.pi * np.arange(b) / b
     r = 0.5 + 9.5 * rng.random(b)
-    return (poses, r * np.cos(a) / 0.05, r * np.sin(a) / 0.05, llf, 0.0, 0.0, 20.0, np.float32(math.log(0.05 / 12)))
+    off = np.float32(math.log(0.05 / 12))
+    return (poses, r * np.cos(a) / 0.05, r * np.sin(a) / 0.05, pad_field(llf, off), 0.0, 0.0, 20.0, off)
 
 
 def run(args) -> int:

@@ -10,11 +10,15 @@ per-cell log-likelihood ``llf[iy, ix]`` (float32, (H, W), row 0 at the smallest 
     out_i = sum_j  llf[floor(ey), floor(ex)]  if the endpoint is on the map else  off_map
 
 One sin/cos per particle; the sensor mounting pose is folded into (bx, by) once per scan by
-:class:`hybridloc.mcl.likelihood.LikelihoodField`. The arithmetic is float64 on both sides and in
-the same order, so the two agree to round-off of the float32 sum (tested in
-tests/mcl/test_kernels.py). The shape of the numba loop (prange over particles, an inner loop of
-gathers with one float compare for the bounds, no floor for in-map points since they are >= 0) is
-what ``hybridloc bench mcl`` measures against ``hybridloc/bench/lf_ref.cpp``.
+:class:`hybridloc.mcl.likelihood.LikelihoodField`. The arithmetic per beam is float32 (cos θ and sin θ in
+float32, the pose in cells computed in float64 and rounded once per particle), as in ``hybridloc/bench/lf_ref.cpp``,
+the C++ reference ``hybridloc bench mcl`` measures the kernel against (issue 18: float64 endpoints ran at
+0.5-0.6 of its speed; 5e-4 cells of float32 round-off on a 6,000-cell map are far below a cell). The grid is
+read **padded** (:func:`pad_field`: one row and one column of the off-map value below and left of the map),
+so that a single int32 truncation and two unsigned compares give floor() and the bounds test of every
+endpoint, with no float compare and no subtraction per beam. The NumPy references do the same float32
+arithmetic; the compiled kernels may fuse a multiply-add, so an endpoint within about 1e-6 cells of a cell
+boundary can land on the other side (tests/mcl/test_mcl_kernels.py bounds the difference that can make).
 
 Compact storage (``LikelihoodFieldParams.storage``: ``uint16`` / ``uint8``): the per-cell log-likelihood
 is kept as integer codes q = round((llf - lo) / step) with lo = the off-map floor and step = (peak - lo) /
@@ -31,7 +35,8 @@ import numba as nb
 import numpy as np
 
 __all__ = ["likelihood_field_numba", "likelihood_field_numba_serial", "likelihood_field_numpy", "log_likelihood_grid",
-           "log_likelihood_codes", "likelihood_codes_numba", "likelihood_codes_numba_serial", "likelihood_codes_numpy"]
+           "log_likelihood_codes", "pad_field", "likelihood_codes_numba", "likelihood_codes_numba_serial",
+           "likelihood_codes_numpy"]
 
 ROWS_PER_BLOCK = 256  # the per-cell fields are built in blocks of rows: no (H, W) float64 temporaries
 
@@ -75,28 +80,59 @@ def log_likelihood_codes(distance_m: np.ndarray, z_hit: float, z_rand: float, si
     return out
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
-def _pose_in_cells(poses, i, shape, origin_x, origin_y, inv_res):
-    """The per-particle set-up of both likelihood kernels: grid width and height (float), cos θ, sin θ and
-    the pose in cells (gx, gy)."""
-    H, W = shape
-    return (float(W), float(H), math.cos(poses[i, 2]), math.sin(poses[i, 2]), (poses[i, 0] - origin_x) * inv_res,
-            (poses[i, 1] - origin_y) * inv_res)
+def pad_field(grid: np.ndarray, fill) -> np.ndarray:
+    """The (H + 1, W + 1) C-contiguous copy of a per-cell grid (H, W) that the kernels read: row 0 and column
+    0 hold ``fill`` (the off-map value; code 0 for coded fields), map cell (iy, ix) is at [iy + 1, ix + 1]."""
+    grid = np.asarray(grid)
+    out = np.empty((grid.shape[0] + 1, grid.shape[1] + 1), dtype=grid.dtype)
+    out[0, :] = fill
+    out[:, 0] = fill
+    out[1:, 1:] = grid
+    return out
 
 
 @nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
-def _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map):
+def _pose_in_cells(poses, i, origin_x, origin_y, inv_res):
+    """The per-particle set-up of both likelihood kernels, float32: cos θ, sin θ (of θ rounded to float32) and
+    the pose in cells plus one (gx + 1, gy + 1, computed in float64 and rounded; the shift of the padded grid)."""
+    t = np.float32(poses[i, 2])
+    return (math.cos(t), math.sin(t), np.float32((poses[i, 0] - origin_x) * inv_res + 1.0),
+            np.float32((poses[i, 1] - origin_y) * inv_res + 1.0))
+
+
+@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+def _cell(gx1, gy1, c, s, bxj, byj, w1, h1):
+    """Flat index into the padded grid of one beam endpoint, or -1 when it is off the map (beyond the pad).
+
+    int32() truncates toward zero, which is floor for x + 1 >= 0; every endpoint in [-1, 0) cells lands on
+    the pad (row or column 0) and every one further below gives a negative int32, a huge uint32: off the map.
+    So the cell is floor(ex), floor(ey) as in the NumPy reference, for any finite endpoint under 2^31 cells."""
+    ux = nb.uint32(nb.int32(gx1 + (c * bxj - s * byj)))
+    uy = nb.uint32(nb.int32(gy1 + (s * bxj + c * byj)))
+    if ux < w1 and uy < h1:
+        return nb.int64(nb.uint64(uy) * nb.uint64(w1) + nb.uint64(ux))
+    return nb.int64(-1)
+
+
+@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+def _particle_sum(poses, i, bx, by, flat, w1, h1, origin_x, origin_y, inv_res, off_map):
     """Σ_j llf at the beam endpoints of particle i: one sin/cos, then a rotate + gather + add per beam."""
-    fw, fh, c, s, gx, gy = _pose_in_cells(poses, i, llf.shape, origin_x, origin_y, inv_res)
+    c, s, gx1, gy1 = _pose_in_cells(poses, i, origin_x, origin_y, inv_res)
     acc = np.float32(0.0)
     for j in range(bx.shape[0]):
-        ex = gx + (c * bx[j] - s * by[j])
-        ey = gy + (s * bx[j] + c * by[j])
-        if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
-            acc += llf[int(ey), int(ex)]  # int() truncates == floor for values >= 0
+        k = _cell(gx1, gy1, c, s, bx[j], by[j], w1, h1)
+        if k >= 0:
+            acc += flat[k]
         else:
             acc += off_map
     return acc
+
+
+@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+def _setup(bx, by, grid):
+    """The beams as float32 and the padded grid's flat view and width / height (uint32)."""
+    return (bx.astype(np.float32), by.astype(np.float32), grid.ravel(), nb.uint32(grid.shape[1]),
+            nb.uint32(grid.shape[0]))
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True, boundscheck=False)
@@ -105,14 +141,16 @@ def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
 
     Args:
         poses: (N, 3) float64 particle poses (m, m, rad); must be finite.
-        bx, by: (B,) float64 beam endpoints in the robot frame, in cells (metres / resolution).
-        llf: (H, W) float32 log-likelihood grid, llf[iy, ix].
+        bx, by: (B,) beam endpoints in the robot frame, in cells (metres / resolution); used as float32.
+        llf: (H + 1, W + 1) float32 padded log-likelihood grid (:func:`pad_field`): map cell (iy, ix) at
+            [iy + 1, ix + 1], row 0 and column 0 the off-map value. C-contiguous.
         origin_x, origin_y: map origin (m); inv_res: 1 / resolution (cells per m).
-        off_map: log-likelihood of an endpoint outside the map.
+        off_map: log-likelihood of an endpoint outside the map (float32).
     """
+    bx32, by32, flat, w1, h1 = _setup(bx, by, llf)
     out = np.empty(poses.shape[0])
     for i in nb.prange(poses.shape[0]):
-        out[i] = _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map)
+        out[i] = _particle_sum(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y, inv_res, off_map)
     return out
 
 
@@ -126,51 +164,55 @@ def likelihood_field_numba_serial(poses, bx, by, llf, origin_x, origin_y, inv_re
     on one thread (hybridloc bench mcl). The per-particle loop is the parallel kernel's, so the two return
     the same numbers bit for bit (tests/test_threadchoice.py).
     """
+    bx32, by32, flat, w1, h1 = _setup(bx, by, llf)
     out = np.empty(poses.shape[0])
     for i in range(poses.shape[0]):
-        out[i] = _particle_sum(poses, i, bx, by, llf, origin_x, origin_y, inv_res, off_map)
+        out[i] = _particle_sum(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y, inv_res, off_map)
     return out
 
 
 def _endpoint_cells_numpy(poses, bx, by, shape, origin_x, origin_y, inv_res):
-    """The NumPy references' common part: beam endpoints of every pose in cells, (N, B) each.
+    """The NumPy references' common part: beam endpoints of every pose as indices into the padded grid of
+    ``shape`` (H + 1, W + 1), (N, B) each, in the kernels' float32 arithmetic.
 
-    Returns (inside, ix, iy): bool mask of endpoints on the (H, W) grid ``shape``, and their integer
-    cell indices (0 where outside).
+    Returns (inside, ix, iy): bool mask of endpoints on the padded grid, and their indices (0 where outside).
     """
+    f = np.float32
     poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
-    bx = np.asarray(bx, dtype=np.float64)
-    by = np.asarray(by, dtype=np.float64)
-    H, W = shape
-    c = np.cos(poses[:, 2])[:, None]
-    s = np.sin(poses[:, 2])[:, None]
-    gx = ((poses[:, 0] - origin_x) * inv_res)[:, None]
-    gy = ((poses[:, 1] - origin_y) * inv_res)[:, None]
-    ex = gx + (c * bx[None, :] - s * by[None, :])
-    ey = gy + (s * bx[None, :] + c * by[None, :])
-    inside = (ex >= 0.0) & (ex < W) & (ey >= 0.0) & (ey < H)
-    ix = np.where(inside, ex, 0.0).astype(np.int64)
-    iy = np.where(inside, ey, 0.0).astype(np.int64)
+    t = poses[:, 2].astype(f)
+    c = np.cos(t)[:, None]
+    s = np.sin(t)[:, None]
+    gx = ((poses[:, 0] - origin_x) * inv_res + 1.0).astype(f)[:, None]
+    gy = ((poses[:, 1] - origin_y) * inv_res + 1.0).astype(f)[:, None]
+    bx = np.asarray(bx).astype(f)[None, :]
+    by = np.asarray(by).astype(f)[None, :]
+    ex = gx + (c * bx - s * by)
+    ey = gy + (s * bx + c * by)
+    h1, w1 = shape
+    inside = (ex > -1.0) & (ex < w1) & (ey > -1.0) & (ey < h1)  # int32 truncation in [0, w1) <=> x in (-1, w1)
+    ix = np.where(inside, np.trunc(np.where(inside, ex, 0.0)), 0.0).astype(np.int64)
+    iy = np.where(inside, np.trunc(np.where(inside, ey, 0.0)), 0.0).astype(np.int64)
     return inside, ix, iy
 
 
 def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
-    """Plain NumPy reference of :func:`likelihood_field_numba` (same arguments, same result)."""
+    """Plain NumPy reference of :func:`likelihood_field_numba` (same arguments, same result up to the order of
+    the float32 sum and the fused multiply-adds the compiler may form: an endpoint within about 1e-6 cells of a
+    cell boundary may land on either side)."""
     inside, ix, iy = _endpoint_cells_numpy(poses, bx, by, llf.shape, origin_x, origin_y, inv_res)
     vals = np.where(inside, llf[iy, ix], np.float32(off_map)).astype(np.float32)
     return vals.sum(axis=1, dtype=np.float64)
 
 
 @nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
-def _particle_codes(poses, i, bx, by, codes, origin_x, origin_y, inv_res):
+def _particle_codes(poses, i, bx, by, flat, w1, h1, origin_x, origin_y, inv_res):
     """Σ_j codes at the beam endpoints of particle i (int64, exact); off-map endpoints add code 0."""
-    fw, fh, c, s, gx, gy = _pose_in_cells(poses, i, codes.shape, origin_x, origin_y, inv_res)
+    c, s, gx1, gy1 = _pose_in_cells(poses, i, origin_x, origin_y, inv_res)
     acc = 0
     for j in range(bx.shape[0]):
-        ex = gx + (c * bx[j] - s * by[j])
-        ey = gy + (s * bx[j] + c * by[j])
-        if ex >= 0.0 and ex < fw and ey >= 0.0 and ey < fh:
-            acc += codes[int(ey), int(ex)]
+        k = _cell(gx1, gy1, c, s, bx[j], by[j], w1, h1)
+        if k >= 0:
+            acc += flat[k]
     return acc
 
 
@@ -178,28 +220,34 @@ def _particle_codes(poses, i, bx, by, codes, origin_x, origin_y, inv_res):
 def likelihood_codes_numba(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
     """Sum of per-beam log-likelihoods (N,) float64 from a coded field: K·lo + step·Σ_j code_j.
 
-    Args as :func:`likelihood_field_numba`, with ``codes`` (H, W) uint8 / uint16 instead of the float32
-    grid and ``lo`` (the value of code 0, also the off-map value) and ``step`` (the value of one code).
+    Args as :func:`likelihood_field_numba`, with ``codes`` the padded (H + 1, W + 1) uint8 / uint16 codes (pad
+    code 0) instead of the float32 grid and ``lo`` (the value of code 0, also the off-map value) and ``step``
+    (the value of one code).
     """
+    bx32, by32, flat, w1, h1 = _setup(bx, by, codes)
     out = np.empty(poses.shape[0])
     k = float(bx.shape[0])
     for i in nb.prange(poses.shape[0]):
-        out[i] = k * lo + step * float(_particle_codes(poses, i, bx, by, codes, origin_x, origin_y, inv_res))
+        out[i] = k * lo + step * float(_particle_codes(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y,
+                                                       inv_res))
     return out
 
 
 @nb.njit(cache=True, fastmath=True, boundscheck=False)
 def likelihood_codes_numba_serial(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
     """Single-threaded twin of :func:`likelihood_codes_numba` (same loop, same result)."""
+    bx32, by32, flat, w1, h1 = _setup(bx, by, codes)
     out = np.empty(poses.shape[0])
     k = float(bx.shape[0])
     for i in range(poses.shape[0]):
-        out[i] = k * lo + step * float(_particle_codes(poses, i, bx, by, codes, origin_x, origin_y, inv_res))
+        out[i] = k * lo + step * float(_particle_codes(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y,
+                                                       inv_res))
     return out
 
 
 def likelihood_codes_numpy(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
-    """Plain NumPy reference of :func:`likelihood_codes_numba` (same arguments, same result)."""
+    """Plain NumPy reference of :func:`likelihood_codes_numba` (same arguments, same result up to endpoints
+    within about 1e-6 cells of a cell boundary, as :func:`likelihood_field_numpy`)."""
     inside, ix, iy = _endpoint_cells_numpy(poses, bx, by, codes.shape, origin_x, origin_y, inv_res)
     q = np.where(inside, codes[iy, ix], 0).astype(np.int64).sum(axis=1)
     return float(bx.shape[0]) * lo + step * q.astype(np.float64)

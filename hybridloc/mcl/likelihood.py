@@ -33,6 +33,7 @@ from hybridloc.mcl.kernels import (
     likelihood_field_numpy,
     log_likelihood_codes,
     log_likelihood_grid,
+    pad_field,
 )
 from hybridloc.mcl.params import LikelihoodFieldParams
 from hybridloc.sensors import Scan
@@ -78,9 +79,10 @@ class LikelihoodField:
         range_max_m: the sensor's maximum range (m), the span of the uniform term with ``random_term: range``.
 
     Attributes:
-        llf: (H, W) float32 per-cell log-likelihood, ``llf[iy, ix]`` (``storage: float32``, else None).
+        llf: (H, W) float32 per-cell log-likelihood, ``llf[iy, ix]`` (``storage: float32``, else None): a view
+            of the padded grid the kernels read (:func:`~hybridloc.mcl.kernels.pad_field`).
         codes: (H, W) uint16 / uint8 codes of it (``storage: uint16`` / ``uint8``, else None): the value of
-            code q is ``off_map_log_lik + q * code_step`` (:mod:`hybridloc.mcl.kernels`).
+            code q is ``off_map_log_lik + q * code_step`` (:mod:`hybridloc.mcl.kernels`); also a padded view.
         code_step: the value of one code (0 for float32).
         random_span_m: the span of the uniform term (m).
         off_map_log_lik: value of an off-map endpoint, log(z_rand / span).
@@ -100,12 +102,14 @@ class LikelihoodField:
         self.llf = self.codes = None
         self.code_step = 0.0
         if p.storage == "float32":
-            self.llf = np.ascontiguousarray(log_likelihood_grid(*model))
+            self._padded = pad_field(log_likelihood_grid(*model), np.float32(self.off_map_log_lik))
+            self.llf = self._padded[1:, 1:]
             self._kernels = (likelihood_field_numpy, likelihood_field_numba_serial, likelihood_field_numba)
         else:
             dtype = np.dtype(p.storage)
             self.code_step = (self.peak_log_lik - self.off_map_log_lik) / float(np.iinfo(dtype).max)
-            self.codes = log_likelihood_codes(*model, self.off_map_log_lik, self.code_step, dtype)
+            self._padded = pad_field(log_likelihood_codes(*model, self.off_map_log_lik, self.code_step, dtype), 0)
+            self.codes = self._padded[1:, 1:]
             self._kernels = (likelihood_codes_numpy, likelihood_codes_numba_serial, likelihood_codes_numba)
         self._origin = (float(grid.origin[0]), float(grid.origin[1]))
         self._inv_res = 1.0 / grid.resolution
@@ -125,7 +129,7 @@ class LikelihoodField:
     @property
     def nbytes(self) -> int:
         """Bytes of the per-cell storage (the grid's cached distance field not included)."""
-        return int((self.llf if self.llf is not None else self.codes).nbytes)
+        return int(self._padded.nbytes)
 
     def fit_level(self, fraction: float) -> float:
         """The scan fit (mean per-beam log-likelihood) ``fraction`` of the way from the floor (0: beams the
@@ -147,13 +151,12 @@ class LikelihoodField:
     def _args(self, poses, endpoints_m):
         poses = np.ascontiguousarray(poses, dtype=np.float64).reshape(-1, 3)
         e = np.asarray(endpoints_m, dtype=np.float64).reshape(-1, 2)
-        bx = np.ascontiguousarray(e[:, 0] * self._inv_res)
-        by = np.ascontiguousarray(e[:, 1] * self._inv_res)
-        head = (poses, bx, by)
+        bx = np.ascontiguousarray(e[:, 0] * self._inv_res, dtype=np.float32)
+        by = np.ascontiguousarray(e[:, 1] * self._inv_res, dtype=np.float32)
+        head = (poses, bx, by, self._padded, self._origin[0], self._origin[1], self._inv_res)
         if self.llf is not None:
-            return head + (self.llf, self._origin[0], self._origin[1], self._inv_res, np.float32(self.off_map_log_lik))
-        return head + (self.codes, self._origin[0], self._origin[1], self._inv_res, self.off_map_log_lik,
-                       self.code_step)
+            return head + (np.float32(self.off_map_log_lik),)
+        return head + (self.off_map_log_lik, self.code_step)
 
     # ------------------------------------------------------------------ evaluation
     def scan_weight(self, endpoints_m) -> float:

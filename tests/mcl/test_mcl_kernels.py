@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from kernel_slack import boundary_beams, kernel_tolerance
 
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl import LikelihoodField, LikelihoodFieldParams, beam_subset
@@ -12,6 +13,7 @@ from hybridloc.mcl.kernels import (
     likelihood_field_numba_serial,
     likelihood_field_numpy,
     log_likelihood_grid,
+    pad_field,
 )
 from hybridloc.sensors import Scan
 
@@ -76,22 +78,37 @@ def test_mount_pose_is_honoured():
 def test_numba_equals_numpy_on_seeded_random_input():
     rng = np.random.default_rng(7)
     llf = np.log(0.05 / 12 + 0.95 * rng.random((120, 90))).astype(np.float32)
+    off = np.float32(math.log(0.05 / 12))
     n, b = 3000, 97
     # poses partly off the map (x in [-2, 7] m on a 4.5 m wide map), any heading
     poses = np.column_stack([rng.uniform(-2, 7, n), rng.uniform(-1, 7, n), rng.uniform(-4, 4, n)])
     bx, by = rng.uniform(-80, 80, b), rng.uniform(-80, 80, b)
-    args = (poses, bx, by, llf, -0.3, 0.2, 20.0, np.float32(math.log(0.05 / 12)))
+    args = (poses, bx, by, pad_field(llf, off), -0.3, 0.2, 20.0, off)
     fast = likelihood_field_numba(*args)
     serial = likelihood_field_numba_serial(*args)
     ref = likelihood_field_numpy(*args)
     assert fast.shape == (n,) and np.all(np.isfinite(fast))
-    # a float32 running sum of b terms errs by at most (b - 1) u sum|x_j| (u = 2^-24; Higham, Accuracy and
-    # Stability, eq. 4.4); how far below that bound it stays depends on the machine's vector code
-    bound = (b - 1) * 2.0**-24 * b * float(np.abs(llf).max())
-    np.testing.assert_allclose(fast, ref, rtol=0, atol=bound)
-    assert bound < 4e-3 and np.median(np.abs(fast - ref)) < bound / 10
+    near = boundary_beams(poses, bx, by, -0.3, 0.2, 20.0)
+    tol = kernel_tolerance(np.append(llf, off), b, near)
+    assert np.all(np.abs(fast - ref) <= tol)
+    assert tol.min() < 4e-3 and np.mean(near > 0) < 0.15  # the tight bound applies to most particles
+    assert np.median(np.abs(fast - ref)) < tol.min() / 10
     np.testing.assert_array_equal(serial, fast)  # the same loop per particle: bit for bit (hybridloc.threadchoice)
     assert np.ptp(ref) > 10  # the input spans many different cells
+
+
+def test_floor_and_bounds_at_the_map_edges():
+    """Endpoints just inside and just outside each edge of a 5 x 5 map (1 m cells), in the padded kernel."""
+    llf = np.arange(25, dtype=np.float32).reshape(5, 5)  # cell (iy, ix) holds 5 iy + ix
+    off = np.float32(-100.0)
+    pose = np.array([[0.0, 0.0, 0.0]])
+    pts = [(0.0, 0.0, 0.0), (0.999, 0.5, 0.0), (-0.001, 2.5, off), (-0.999, 2.5, off), (-1.5, 2.5, off),
+           (4.999, 4.999, 24.0), (5.0, 2.5, off), (2.5, 5.0, off), (2.5, -0.001, off), (3.2, 1.7, 8.0),
+           (-1e6, 3.0, off), (1e6, 3.0, off)]
+    for x, y, want in pts:
+        args = (pose, np.array([x]), np.array([y]), pad_field(llf, off), 0.0, 0.0, 1.0, off)
+        for kernel in (likelihood_field_numba, likelihood_field_numba_serial, likelihood_field_numpy):
+            assert kernel(*args)[0] == want, (kernel.__name__, x, y)
 
 
 def test_off_map_particle_gets_floor_per_beam():
