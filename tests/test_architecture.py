@@ -130,10 +130,11 @@ def test_torch_only_where_needed():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     assert out.stdout.strip() == "False"
     users = sorted(m for m, p in MODULES.items() if not m.startswith(("hybridloc.net", "hybridloc.bench"))
+                   and m != "hybridloc.mcl.torch_field"  # the opt-in torch scan backend, imported only when chosen
                    and any(isinstance(n, (ast.Import, ast.ImportFrom)) and "torch" in
                            ([a.name.split(".")[0] for a in n.names] if isinstance(n, ast.Import)
                             else [(n.module or "").split(".")[0]]) for n in ast.walk(ast.parse(p.read_text()))))
-    assert users == []  # torch only in hybridloc.net (and the benchmarks that time it)
+    assert users == []  # torch only in hybridloc.net, the torch scan backend and the benchmarks that time it
 
 
 @pytest.mark.parametrize("tree", ["hybridloc", "tests"])

@@ -98,6 +98,33 @@ def _cpp_like_input(n: int, b: int, seed: int = 0):
     return (poses, r * np.cos(a) / 0.05, r * np.sin(a) / 0.05, pad_field(llf, off), 0.0, 0.0, 20.0, off)
 
 
+def _bench_torch(args, repeat: int) -> None:
+    """The torch scan update (``likelihood.backend: torch``) on the lf_ref.cpp-like input, beside numba: on the
+    CPU, and on CUDA when torch sees a GPU (then also 1M particles x 180 beams)."""
+    try:
+        import torch
+    except ImportError:
+        print("\ntorch scan update: torch not installed, skipped")
+        return
+    from hybridloc.mcl.kernels import likelihood_field_numba
+    from hybridloc.mcl.torch_field import TorchScanKernel
+
+    devices = ["cpu"] + (["cuda"] if torch.cuda.is_available() else [])
+    print(f"\ntorch scan update (hybridloc.mcl.torch_field, likelihood.backend: torch; torch {torch.__version__}, "
+          f"{torch.get_num_threads()} CPU threads) against numba, same input; devices: {', '.join(devices)}")
+    for dev in devices:
+        sizes = [(5000, 180), (100000, 60)] + ([(1_000_000, 180)] if dev == "cuda" else [])
+        for n, b in sizes:
+            a = _cpp_like_input(n, b, args.seed)
+            kern = TorchScanKernel(a[3], coded=False, device=dev)
+            sync = torch.cuda.synchronize if dev == "cuda" else (lambda: None)
+            ms_t = _median_ms(lambda k=kern, a=a, s=sync: (k(*a), s()), max(3, repeat // 3))
+            ms_n = _median_ms(lambda a=a: likelihood_field_numba(*a), max(3, repeat // 3))
+            diff = float(np.max(np.abs(kern(*a) - likelihood_field_numba(*a))))
+            print(f"  {dev:5s} {n:>8} x {b:>3}: torch {ms_t:9.3f} ms ({n * b / ms_t / 1e3:7.1f} M/s)   numba "
+                  f"{ms_n:8.3f} ms   max |torch - numba| {diff:.2e} (per-particle sums)")
+
+
 def run(args) -> int:
     from tqdm import tqdm
 
@@ -177,6 +204,9 @@ def run(args) -> int:
               f"  hybridloc as chosen ({chosen}) {ms_pol:.3f} ms / C++ speed = {ratio:.2f}"
               + f"   [goal >= 1.0: {'met' if ratio >= 1.0 else 'NOT met'}]")
 
+    # ---------------------------------------------------------------- torch backend
+    _bench_torch(args, repeat)
+
     # ---------------------------------------------------------------- resamplers
     print("\nsystematic resampling: hybridloc (numba merge) vs filterpy (Python loop), same uniform")
     import filterpy.monte_carlo.resampling as fp
@@ -226,9 +256,11 @@ def run(args) -> int:
                  if n == 100000 and start == "tracking" else ""))
     print("\nthread choices measured in this run (hybridloc.threadchoice; best times of the trials):")
     from hybridloc.hybrid.proposal import KDE_THREADS
+    from hybridloc.mcl.cluster import TRIG_THREADS
+    from hybridloc.mcl.motion import MOTION_THREADS
     from hybridloc.raycast import RAY_THREADS
 
-    for tc in (THREADS[False], THREADS[True], KDE_THREADS, RAY_THREADS):
+    for tc in (THREADS[False], THREADS[True], MOTION_THREADS, TRIG_THREADS, KDE_THREADS, RAY_THREADS):
         for r in tc.report():
             print(f"  {r['kernel']:34s} {r['sizes'][0]:>10,}-{r['sizes'][1]:<11,} serial {r['serial_ms']:8.3f} ms  "
                   f"parallel {r['parallel_ms']:8.3f} ms  -> {r['choice']}")

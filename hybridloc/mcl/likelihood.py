@@ -111,6 +111,11 @@ class LikelihoodField:
             self._padded = pad_field(log_likelihood_codes(*model, self.off_map_log_lik, self.code_step, dtype), 0)
             self.codes = self._padded[1:, 1:]
             self._kernels = (likelihood_codes_numpy, likelihood_codes_numba_serial, likelihood_codes_numba)
+        self._torch = None
+        if p.backend == "torch":
+            from hybridloc.mcl.torch_field import TorchScanKernel
+
+            self._torch = TorchScanKernel(self._padded, coded=self.llf is None, device=p.device)
         self._origin = (float(grid.origin[0]), float(grid.origin[1]))
         self._inv_res = 1.0 / grid.resolution
 
@@ -178,6 +183,8 @@ class LikelihoodField:
             return np.zeros(args[0].shape[0])
         if reference:
             return self._kernels[0](*args)
+        if self._torch is not None:
+            return self._torch(*args)
         size = args[0].shape[0] * args[1].shape[0]
         fixed = self.params.parallel_min_evals
         if fixed is None:

@@ -27,6 +27,7 @@ __all__ = [
 
 RESAMPLERS = ("systematic", "stratified", "residual", "multinomial")
 FIELD_STORAGES = ("float32", "uint16", "uint8")
+SCAN_BACKENDS = ("numba", "torch")
 
 
 def _check(cond: bool, where: str, msg: str) -> None:
@@ -129,6 +130,10 @@ class LikelihoodFieldParams:
             field takes 136 MB as float32, 68 MB as uint16. The coded scan update is slower: 1.6 ms against
             0.9 ms at 10k particles x 60 beams on one thread (tiled intel map, shared 2-core machine), so
             float32 stays the default where memory allows.
+        backend: ``"numba"`` (the default: the compiled CPU kernels) or ``"torch"``: the same scan update in
+            PyTorch (:mod:`hybridloc.mcl.torch_field`), on ``device``; the same sums up to float round-off
+            and endpoints within about 1e-6 cells of a cell edge.
+        device: the torch device of the ``torch`` backend (``"cpu"``, ``"cuda"``, ``"cuda:1"``, ...).
     """
 
     z_hit: float = 0.95
@@ -141,6 +146,8 @@ class LikelihoodFieldParams:
     correlation_length_m: float = 0.75
     parallel_min_evals: int | None = None
     storage: str = "float32"
+    backend: str = "numba"
+    device: str = "cpu"
 
     def __post_init__(self):
         _finite_nonneg(self, ("z_hit", "z_rand", "beam_weight", "correlation_length_m"), "likelihood")
@@ -154,6 +161,10 @@ class LikelihoodFieldParams:
                f"must be 'distance' or 'range', got {self.random_term!r}")
         _check(self.storage in FIELD_STORAGES, "likelihood.storage",
                f"must be one of {FIELD_STORAGES}, got {self.storage!r}")
+        _check(self.backend in SCAN_BACKENDS, "likelihood.backend",
+               f"must be one of {SCAN_BACKENDS}, got {self.backend!r}")
+        _check(isinstance(self.device, str) and bool(self.device), "likelihood.device",
+               f"must be a torch device name such as 'cpu' or 'cuda', got {self.device!r}")
         _check(self.sigma_hit_m > 0, "likelihood.sigma_hit_m", f"must be > 0, got {self.sigma_hit_m}")
         _check(self.max_distance_m > 0, "likelihood.max_distance_m", "must be > 0")
         _check(isinstance(self.max_beams, int) and self.max_beams >= 0, "likelihood.max_beams",
