@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import time
+from functools import partial
 
 import numpy as np
 
@@ -27,7 +28,7 @@ from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
 from hybridloc.mcl.likelihood import LikelihoodField
 from hybridloc.mcl.lost import LostDetector
 from hybridloc.mcl.motion import MotionBuffers, move_particles
-from hybridloc.mcl.move import metropolis_moves
+from hybridloc.mcl.move import resample_move
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
 from hybridloc.mcl.resampling import RESAMPLERS, normalize_log_weights, resample_set
@@ -251,21 +252,19 @@ class MonteCarloLocalizer:
         self._normalize()
 
     def move(self, iterations: int = 2, pos_std_m: float = 0.05, yaw_std_rad: float = 0.02) -> int:
-        """Resample-move on the last scan (:mod:`hybridloc.mcl.move`): resample to equal weights, then
-        ``iterations`` random-walk Metropolis–Hastings steps per particle (Gaussian steps of
-        ``pos_std_m`` / ``yaw_std_rad``) whose target is the scan likelihood of the last
-        :meth:`correct` (beam_weight applied); proposals off free space are refused. Returns the number
-        of accepted moves. Draws come from the localizer's generator.
-        """
+        """Resample-move on the last scan (:mod:`hybridloc.mcl.move`): resample to equal weights, then ``iterations``
+        random-walk Metropolis–Hastings steps per particle (Gaussian steps of ``pos_std_m`` / ``yaw_std_rad``)
+        whose target is the scan likelihood of the last :meth:`correct` (beam_weight applied); proposals off free
+        space are refused. Returns the number of accepted moves. Draws come from the localizer's generator."""
         lf_e = self._last_endpoints
         if not self.initialized or lf_e is None or lf_e[1].shape[0] == 0 or iterations < 1:
             return 0
         lf, e = lf_e
-        pick = RESAMPLERS[self.params.resampling.method]
-        self._poses = np.ascontiguousarray(self._poses[pick(np.exp(self._log_w), self.rng, self.n)])
+        target = partial(lf.log_likelihood_endpoints, endpoints_m=e, weight=lf.scan_weight(e))
+        pick, std = RESAMPLERS[self.params.resampling.method], np.array([pos_std_m, pos_std_m, yaw_std_rad])
+        self._poses, accepted = resample_move(self._poses, np.exp(self._log_w), pick, self.rng, target,
+                                              self.grid.is_free, iterations, std)
         self._log_w = np.full(self.n, -math.log(self.n))
-        accepted = metropolis_moves(self._poses, lambda x: lf.log_likelihood_endpoints(x, e), self.grid.is_free,
-                                    self.rng, iterations, np.array([pos_std_m, pos_std_m, yaw_std_rad]))
         self._ess = float(self.n)
         self._flag("moved")
         self._refresh_estimate(same_step=True)
