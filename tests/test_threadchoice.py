@@ -119,6 +119,42 @@ def test_kde_and_ray_builds_agree_bit_for_bit():
     np.testing.assert_array_equal(rays, rc.cast_rays_parallel(cells, th, 200.0, occ))
 
 
+def test_motion_kernel_builds_agree_bit_for_bit():
+    from hybridloc.mcl.motion import move_particles_kernel, move_particles_kernel_parallel
+
+    rng = np.random.default_rng(4)
+    n = 30000
+    start = np.column_stack([rng.uniform(0, 10, n), rng.uniform(0, 8, n), rng.uniform(-3.1, 3.1, n)])
+    z, u = rng.standard_normal((3, n)), rng.random(n)
+    step = (0.3, 0.25, -0.2, 0.05, 0.02, 0.04, 0.5, 0.5, 9.5, 7.5)  # rot1 trans rot2, their std, bounds
+    a, b = start.copy(), start.copy()
+    move_particles_kernel(a, z, u, 0.05, 5.0, *step[:6], *step[6:])
+    move_particles_kernel_parallel(b, z, u, 0.05, 5.0, *step[:6], *step[6:])
+    np.testing.assert_array_equal(a, b)
+    assert np.abs(a - start).max() > 0.1 and a[:, 0].min() == 0.5 and a[:, 1].max() == 7.5  # moved, and clipped
+
+
+def test_estimate_trig_builds_agree_bit_for_bit(monkeypatch):
+    from hybridloc.mcl.cluster import _sincos_parallel, _sincos_serial, heaviest_cluster
+
+    rng = np.random.default_rng(6)
+    poses = np.column_stack([rng.normal(3, 0.2, 40000), rng.normal(2, 0.2, 40000), rng.normal(3.0, 0.3, 40000)])
+    members = rng.random(40000) < 0.7
+    a, b = np.zeros((2, 40000)), np.zeros((2, 40000))
+    _sincos_serial(poses, members, a[0], a[1])
+    _sincos_parallel(poses, members, b[0], b[1])
+    np.testing.assert_array_equal(a, b)
+    assert np.all(a[:, ~members] == 0) and np.allclose(a[0, members], np.sin(poses[members, 2]))
+    w = rng.random(40000)
+    runs = []
+    for force in ("serial", "parallel"):
+        monkeypatch.setenv("HYBRIDLOC_THREADS", force)
+        runs.append(heaviest_cluster(poses, w))
+    np.testing.assert_array_equal(runs[0].pose, runs[1].pose)
+    np.testing.assert_array_equal(runs[0].cov, runs[1].cov)
+    assert abs(runs[0].pose[2] - (3.0 - 2 * np.pi)) < 0.05 or abs(runs[0].pose[2] - 3.0) < 0.05  # wraps at ±π
+
+
 def test_likelihood_field_measured_choice_equals_both_fixed_choices(monkeypatch):
     """LikelihoodField with the default (measured) choice returns what the fixed serial and the fixed parallel
     switch return, on every call, while the choice is measured and after."""

@@ -16,6 +16,7 @@ import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff, circular_mean
+from hybridloc.threadchoice import ThreadChoice
 
 __all__ = ["ClusterEstimate", "heaviest_cluster", "weighted_mean_cov"]
 
@@ -135,9 +136,35 @@ def _bins(poses, bin_xy_m, bin_theta_rad, n_theta):
     return out, lo, hi
 
 
+@nb.njit(cache=True, inline="always")
+def _sincos_one(poses, members, i, sn, cs):
+    if members[i]:
+        sn[i] = math.sin(poses[i, 2])
+        cs[i] = math.cos(poses[i, 2])
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _sincos_serial(poses, members, sn, cs):
+    """sin θ, cos θ of the members (N,) into sn, cs (others untouched): the trig of :func:`_member_stats`."""
+    for i in range(poses.shape[0]):
+        _sincos_one(poses, members, i, sn, cs)
+
+
+@nb.njit(cache=True, boundscheck=False, parallel=True)
+def _sincos_parallel(poses, members, sn, cs):
+    """Multi-threaded twin of :func:`_sincos_serial` (each value by the same call: bit-identical)."""
+    for i in nb.prange(poses.shape[0]):
+        _sincos_one(poses, members, i, sn, cs)
+
+
+#: the measured serial / parallel choice of the estimate's trig pass (from 20k particles; below, one thread)
+TRIG_THREADS = ThreadChoice("estimate sin/cos", floor=20_000)
+
+
 @nb.njit(cache=True)
-def _member_stats(poses, w, lab, best):
-    """Weighted mean (circular θ) and covariance of the particles with lab == best."""
+def _member_stats(poses, w, lab, best, sn, cs):
+    """Weighted mean (circular θ) and covariance of the particles with lab == best; sn, cs (N,) hold sin θ and
+    cos θ of those particles."""
     sw = 0.0
     sx = 0.0
     sy = 0.0
@@ -150,8 +177,8 @@ def _member_stats(poses, w, lab, best):
             sw += wi
             sx += wi * poses[i, 0]
             sy += wi * poses[i, 1]
-            ss += wi * math.sin(poses[i, 2])
-            sc += wi * math.cos(poses[i, 2])
+            ss += wi * sn[i]
+            sc += wi * cs[i]
             cnt += 1
     uniform = not (sw > 0.0)
     if uniform:  # all member weights zero: equal weights
@@ -164,8 +191,8 @@ def _member_stats(poses, w, lab, best):
             if lab[i] == best:
                 sx += poses[i, 0]
                 sy += poses[i, 1]
-                ss += math.sin(poses[i, 2])
-                sc += math.cos(poses[i, 2])
+                ss += sn[i]
+                sc += cs[i]
     mean = np.empty(3)
     mean[0] = sx / sw
     mean[1] = sy / sw
@@ -222,8 +249,11 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     bin_label = _label_bins(uniq, n_theta)
     _, bin_label = np.unique(bin_label, return_inverse=True)
     n_lab = int(bin_label.max()) + 1
-    best, tot_best, members, mean, cov = _heaviest_stats(poses, w, np.ascontiguousarray(bin_label.reshape(-1)),
-                                                          np.ascontiguousarray(inv), n_lab)
+    best, tot_best, members, lab = _heaviest_label(w, np.ascontiguousarray(bin_label.reshape(-1)),
+                                                   np.ascontiguousarray(inv), n_lab)
+    sn, cs = np.empty(poses.shape[0]), np.empty(poses.shape[0])
+    TRIG_THREADS.run(poses.shape[0], _sincos_serial, _sincos_parallel, poses, members, sn, cs)
+    mean, cov = _member_stats(poses, w, lab, best, sn, cs)
     cov = 0.5 * (cov + cov.T)
     s = float(w.sum())
     frac = float(tot_best / s) if s > 0 else float(members.mean())
@@ -265,10 +295,10 @@ def _dense_index(cells, lo, shape):
 
 
 @nb.njit(cache=True, boundscheck=False)
-def _heaviest_stats(poses, w, bin_label, inv, n_lab):
-    """The heaviest cluster of labelled bins: its label, total weight, member mask (N,) and weighted mean /
-    covariance (:func:`_member_stats`). Weights are summed per label in particle order (as np.bincount)."""
-    n = poses.shape[0]
+def _heaviest_label(w, bin_label, inv, n_lab):
+    """The heaviest cluster of labelled bins: its label, total weight, member mask (N,) and every particle's
+    label (N,). Weights are summed per label in particle order (as np.bincount)."""
+    n = w.shape[0]
     lab = np.empty(n, dtype=np.int64)
     tot = np.zeros(n_lab)
     for i in range(n):
@@ -281,5 +311,4 @@ def _heaviest_stats(poses, w, bin_label, inv, n_lab):
     members = np.empty(n, dtype=np.bool_)
     for i in range(n):
         members[i] = lab[i] == best
-    mean, cov = _member_stats(poses, w, lab, best)
-    return best, tot[best], members, mean, cov
+    return best, tot[best], members, lab

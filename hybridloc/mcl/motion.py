@@ -18,8 +18,9 @@ noise), and a backward motion uses the smaller of |rot1| and |π - rot1| in the 
 reversing is not treated as a half turn.
 
 The filter's path is :func:`move_particles`: the normals and the outlier uniforms are drawn into reused
-buffers, then one serial numba kernel scales the outliers, moves, wraps θ and clips to the map in place
-(no N-sized temporary per step); :func:`move_particles_reference` is its NumPy twin.
+buffers, then one numba kernel (one or two threads, chosen by timing both: :data:`MOTION_THREADS`) scales the
+outliers, moves, wraps θ and clips to the map in place (no N-sized temporary per step);
+:func:`move_particles_reference` is its NumPy twin.
 """
 
 from __future__ import annotations
@@ -32,9 +33,11 @@ import numpy as np
 from hybridloc.errors import InputError
 from hybridloc.geometry import angle_diff, relative, wrap_angle
 from hybridloc.mcl.params import MotionParams
+from hybridloc.threadchoice import ThreadChoice
 
 __all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "move_particles", "MotionBuffers",
-           "move_particles_kernel", "move_particles_reference", "apply_motion", "apply_motion_reference"]
+           "move_particles_kernel", "move_particles_kernel_parallel", "MOTION_THREADS", "move_particles_reference",
+           "apply_motion", "apply_motion_reference"]
 
 
 def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
@@ -132,8 +135,27 @@ def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
     frac = float(params.outlier_fraction)
     if frac > 0:
         rng.random(out=buffers.uniforms)
-    move_particles_kernel(poses, buffers.normals, buffers.uniforms, frac, float(params.outlier_scale), rot1, trans,
-                          rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y)
+    MOTION_THREADS.run(n, move_particles_kernel, move_particles_kernel_parallel, poses, buffers.normals,
+                       buffers.uniforms, frac, float(params.outlier_scale), rot1, trans, rot2, s_r1, s_t, s_r2, lo_x,
+                       lo_y, hi_x, hi_y)
+
+
+@nb.njit(cache=True, boundscheck=False, inline="always")
+def _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y):
+    """PR table 5.6 lines 5-10 for particle i, in place (the loop body of both motion kernel builds)."""
+    f = scale if frac > 0.0 and u[i] < frac else 1.0
+    h = poses[i, 2] + (rot1 - s_r1 * (z[0, i] * f))
+    t = trans - s_t * (z[1, i] * f)
+    x = poses[i, 0] + t * math.cos(h)
+    y = poses[i, 1] + t * math.sin(h)
+    a = h + (rot2 - s_r2 * (z[2, i] * f))
+    while a > math.pi:
+        a -= 2.0 * math.pi
+    while a <= -math.pi:
+        a += 2.0 * math.pi
+    poses[i, 0] = min(max(x, lo_x), hi_x)
+    poses[i, 1] = min(max(y, lo_y), hi_y)
+    poses[i, 2] = a
 
 
 @nb.njit(cache=True, boundscheck=False)
@@ -149,24 +171,23 @@ def move_particles_kernel(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t
 
     The arithmetic is that of the former unfused kernel term for term (no fastmath), so the result equals
     the unfused path (scale the outliers' normals, move, clip) bit for bit (tests/mcl/test_mcl_motion_fused.py
-    keeps that kernel). Serial on purpose: a 2-thread OpenMP region measured 5x slower whenever the two
-    cores are shared with other processes (``hybridloc bench mcl``).
+    keeps that kernel). This is the serial build; :func:`move_particles_kernel_parallel` runs the same body
+    over two threads, and :data:`MOTION_THREADS` picks the faster by timing both (same result).
     """
-    two_pi = 2.0 * math.pi
     for i in range(poses.shape[0]):
-        f = scale if frac > 0.0 and u[i] < frac else 1.0
-        h = poses[i, 2] + (rot1 - s_r1 * (z[0, i] * f))
-        t = trans - s_t * (z[1, i] * f)
-        x = poses[i, 0] + t * math.cos(h)
-        y = poses[i, 1] + t * math.sin(h)
-        a = h + (rot2 - s_r2 * (z[2, i] * f))
-        while a > math.pi:
-            a -= two_pi
-        while a <= -math.pi:
-            a += two_pi
-        poses[i, 0] = min(max(x, lo_x), hi_x)
-        poses[i, 1] = min(max(y, lo_y), hi_y)
-        poses[i, 2] = a
+        _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y)
+
+
+@nb.njit(cache=True, boundscheck=False, parallel=True)
+def move_particles_kernel_parallel(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x,
+                                   hi_y):
+    """Multi-threaded twin of :func:`move_particles_kernel` (each particle by the same code: bit-identical)."""
+    for i in nb.prange(poses.shape[0]):
+        _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y)
+
+
+#: the measured serial / parallel choice of the motion kernel (from 20k particles; below, one thread)
+MOTION_THREADS = ThreadChoice("motion model", floor=20_000)
 
 
 def move_particles_reference(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo, hi) -> np.ndarray:
