@@ -117,11 +117,10 @@ def add_arguments(p) -> None:
 
 
 def run(a) -> int:
-    from hybridloc.config import load_params
-    from hybridloc.mcl import MCLParams
+    from hybridloc.schema import load_config
 
     out = {}
-    track = load_params(MCLParams, a.tracking_config)
+    track = load_config(a.tracking_config).mcl  # configs/mcl/*.yaml hold an ``mcl:`` section of the one schema
     for name, path in (("restaurant", a.restaurant), ("office", a.office)):
         if not Path(path).is_dir():
             print(f"{name}: no dataset at {path} (run hybridloc simulate first)")
@@ -133,7 +132,7 @@ def run(a) -> int:
               f"(RMSE {r['rmse_pos_m'] * 100:.2f}, max {r['max_pos_m'] * 100:.2f}), mean heading error "
               f"{r['mean_head_deg']:.3f} deg  [goal 5 cm / 1 deg: {'met' if ok else 'NOT met'}]")
     if Path(a.restaurant).is_dir() and a.trials > 0:
-        g = global_localization_trials(dataset_sequences(a.restaurant), load_params(MCLParams, a.global_config),
+        g = global_localization_trials(dataset_sequences(a.restaurant), load_config(a.global_config).mcl,
                                        trials=a.trials)
         out["global_restaurant"] = g
         print(f"global localization restaurant: {g['converged']}/{g['trials']} converged ({g['rate'] * 100:.0f} %, "
