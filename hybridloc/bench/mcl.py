@@ -120,9 +120,10 @@ def _bench_torch(args, repeat: int) -> None:
             sync = torch.cuda.synchronize if dev == "cuda" else (lambda: None)
             ms_t = _median_ms(lambda k=kern, a=a, s=sync: (k(*a), s()), max(3, repeat // 3))
             ms_n = _median_ms(lambda a=a: likelihood_field_numba(*a), max(3, repeat // 3))
-            diff = float(np.max(np.abs(kern(*a) - likelihood_field_numba(*a))))
+            diff = np.abs(kern(*a) - likelihood_field_numba(*a))
             print(f"  {dev:5s} {n:>8} x {b:>3}: torch {ms_t:9.3f} ms ({n * b / ms_t / 1e3:7.1f} M/s)   numba "
-                  f"{ms_n:8.3f} ms   max |torch - numba| {diff:.2e} (per-particle sums)")
+                  f"{ms_n:8.3f} ms   |torch - numba| median {np.median(diff):.1e}, {np.mean(diff > 1e-3) * 100:.2f} % "
+                  "of the particles over 1e-3 (an endpoint on a cell edge, rounded to the other side)")
 
 
 def run(args) -> int:

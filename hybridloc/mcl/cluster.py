@@ -199,25 +199,33 @@ def _member_stats(poses, w, lab, best, sn, cs):
     mean[2] = math.atan2(ss, sc) if (ss != 0.0 or sc != 0.0) else 0.0
     if mean[2] <= -math.pi:
         mean[2] = math.pi
-    cov = np.zeros((3, 3))
-    d = np.empty(3)
+    # the nine sums of wi * d[r] * d[c] in particle order, each in scalars (the same operations as a 3 x 3 loop)
+    m0, m1, m2 = mean[0], mean[1], mean[2]
+    c00 = c01 = c02 = c10 = c11 = c12 = c20 = c21 = c22 = 0.0
     for i in range(poses.shape[0]):
         if lab[i] == best:
             wi = 1.0 if uniform else w[i]
-            d[0] = poses[i, 0] - mean[0]
-            d[1] = poses[i, 1] - mean[1]
-            a = poses[i, 2] - mean[2]
+            d0 = poses[i, 0] - m0
+            d1 = poses[i, 1] - m1
+            a = poses[i, 2] - m2
             while a > math.pi:
                 a -= 2.0 * math.pi
             while a <= -math.pi:
                 a += 2.0 * math.pi
-            d[2] = a
-            for r in range(3):
-                for c in range(3):
-                    cov[r, c] += wi * d[r] * d[c]
-    for r in range(3):
-        for c in range(3):
-            cov[r, c] /= sw
+            w0, w1, w2 = wi * d0, wi * d1, wi * a
+            c00 += w0 * d0
+            c01 += w0 * d1
+            c02 += w0 * a
+            c10 += w1 * d0
+            c11 += w1 * d1
+            c12 += w1 * a
+            c20 += w2 * d0
+            c21 += w2 * d1
+            c22 += w2 * a
+    cov = np.empty((3, 3))
+    cov[0, 0], cov[0, 1], cov[0, 2] = c00 / sw, c01 / sw, c02 / sw
+    cov[1, 0], cov[1, 1], cov[1, 2] = c10 / sw, c11 / sw, c12 / sw
+    cov[2, 0], cov[2, 1], cov[2, 2] = c20 / sw, c21 / sw, c22 / sw
     return mean, cov
 
 
