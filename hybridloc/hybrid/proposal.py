@@ -12,7 +12,10 @@ an OpenMP region costs more than the work); above it the serial or the parallel 
 chosen per size by timing both (:data:`KDE_THREADS`, :mod:`hybridloc.threadchoice`; at 20k particles x 64
 kernels the parallel one took the injection step from 26 to 19 ms on 2 cores in ``hybridloc bench
 hybrid``). Each pose's value is computed by the same operations in the same order either way, so both
-give bit-identical results.
+give bit-identical results. Per pair the kernel multiplies by 1 / h and wraps the heading difference by one
+add or subtract (both angles are in [-π, π]); with a modulo and three divisions per pair the serial kernel
+took 23 ms at 20k x 64, now 9.7 ms. The exp per pair is what is left, and the parallel build gains little
+over it (8.3 ms): this machine's two vCPUs do not double compute-bound arithmetic, only memory-bound gathers.
 """
 
 from __future__ import annotations
@@ -42,16 +45,22 @@ NEAR_NATS = 12.0
 
 
 @nb.njit(cache=True, inline="always")
-def _row(x, i, ref, ref_logw, h, norm, terms):
+def _row(x, i, ref, ref_logw, inv_h, norm, terms):
+    """log Σ_j exp(terms_j) + norm for pose i, terms_j = log w_j - |(x_i - ref_j) / h|² / 2 (θ difference wrapped
+    into [-π, π) by one add or subtract: both angles lie in [-π, π], so the difference is within (-2π, 2π))."""
     k = ref.shape[0]
     two_pi = 2.0 * math.pi
     m = -np.inf
+    xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
     for j in range(k):
-        dx = (x[i, 0] - ref[j, 0]) / h[0]
-        dy = (x[i, 1] - ref[j, 1]) / h[1]
-        da = x[i, 2] - ref[j, 2]
-        da = (da + math.pi) % two_pi - math.pi
-        da /= h[2]
+        dx = (xi0 - ref[j, 0]) * inv_h[0]
+        dy = (xi1 - ref[j, 1]) * inv_h[1]
+        da = xi2 - ref[j, 2]
+        if da >= math.pi:
+            da -= two_pi
+        elif da < -math.pi:
+            da += two_pi
+        da *= inv_h[2]
         t = ref_logw[j] - 0.5 * (dx * dx + dy * dy + da * da)
         terms[j] = t
         if t > m:
@@ -70,8 +79,9 @@ def _log_kde_serial(x, ref, ref_logw, h):
     out = np.empty(n)
     norm = -(math.log(h[0]) + math.log(h[1]) + math.log(h[2])) - 1.5 * math.log(2.0 * math.pi)
     terms = np.empty(ref.shape[0])
+    inv_h = 1.0 / h
     for i in range(n):
-        out[i] = _row(x, i, ref, ref_logw, h, norm, terms)
+        out[i] = _row(x, i, ref, ref_logw, inv_h, norm, terms)
     return out
 
 
@@ -80,9 +90,12 @@ def _log_kde_parallel(x, ref, ref_logw, h):
     n = x.shape[0]
     out = np.empty(n)
     norm = -(math.log(h[0]) + math.log(h[1]) + math.log(h[2])) - 1.5 * math.log(2.0 * math.pi)
-    for i in nb.prange(n):
+    inv_h = 1.0 / h
+    chunk = 256  # rows per work item: one scratch row per item, not one heap allocation per pose
+    for c in nb.prange((n + chunk - 1) // chunk):
         terms = np.empty(ref.shape[0])
-        out[i] = _row(x, i, ref, ref_logw, h, norm, terms)
+        for i in range(c * chunk, min(n, (c + 1) * chunk)):
+            out[i] = _row(x, i, ref, ref_logw, inv_h, norm, terms)
     return out
 
 
