@@ -11,6 +11,8 @@ through free space, a 360-beam 12 m scan ray-cast from the map with 2 cm noise, 
 * one full update (motion + scan + resample, resampling forced every step) at 1M, 100k and 10k particles
   x 60 beams, tracking, with each stage's median, for the float32 and the uint16 field;
 * the memory of the filter state at the largest count;
+* the ``amcl`` method (the shipped config's KLD bounds and augmented injection) replayed from a known start
+  over ``--amcl-steps`` scans: step median / p95 / max;
 * global localization from ``init_uniform`` with KLD sampling (1M particles at most): the steps and the
   filter time until converged (estimate within 0.5 m and 0.2 rad of the truth, heaviest cluster >= 90 %
   of the weight, three steps in a row), or that it did not converge within ``--global-steps`` steps.
@@ -42,6 +44,7 @@ def add_arguments(p) -> None:
     p.add_argument("--beams", type=int, default=60, help="beams used per scan (of 360)")
     p.add_argument("--global-particles", type=int, default=1_000_000, help="init_uniform count = KLD maximum")
     p.add_argument("--global-steps", type=int, default=80, help="give up global localization after this many")
+    p.add_argument("--amcl-steps", type=int, default=300, help="scans of the amcl method's replay")
     p.add_argument("--quick", action="store_true", help="3 x 3 tiles, 100k / 10k particles, 30 global steps")
     p.add_argument("--seed", type=int, default=0)
 
@@ -111,6 +114,43 @@ def simulate_run(grid, lidar, steps: int, rng: np.random.Generator):
     return gt, np.array(odom), np.clip(ranges, 0.0, RANGE_MAX_M).astype(np.float32)
 
 
+def amcl_replay(grid, lidar, gt, odom, ranges, seed: int) -> dict:
+    """The ``amcl`` method as ``replay`` and ``kidnap`` build it (the shipped config's ``amcl`` parameters: KLD
+    sampling within its bounds, augmented injection) from the first true pose along a run on ``grid``; prints
+    and returns the step times (median, p95, max ms), particle counts, injections and the position error."""
+    from hybridloc.eval.methods import make_method
+    from hybridloc.schema import load_config
+    from hybridloc.sensors import Scan
+
+    cfg = load_config(None)
+    ap = cfg.amcl_params()
+    t_build = time.perf_counter()
+    m = make_method("amcl", grid, lidar, np.random.default_rng(seed), mcl_params=cfg.mcl, amcl_params=ap,
+                    start_pose=gt[0])
+    build_s = time.perf_counter() - t_build
+    ms, counts, errs, injected = [], [], [], 0
+    for k in range(gt.shape[0]):
+        t = time.perf_counter()
+        out = m.step(gt[k], None, Scan.from_spec(ranges[k], lidar, stamp=0.5 * k), odom[k], 0.5 * k)
+        ms.append((time.perf_counter() - t) * 1e3)
+        counts.append(m.mcl.n)
+        injected += "injected" in m.mcl.estimate().flags
+        errs.append(math.hypot(*(out.pose[:2] - gt[k, :2])))
+    ms_a = np.array(ms[1:])  # the first step initializes
+    res = {"median_ms": float(np.median(ms_a)), "p95_ms": float(np.percentile(ms_a, 95)), "max_ms": float(ms_a.max()),
+           "first_ms": ms[0], "particles": (min(counts), max(counts)), "injected_steps": injected,
+           "error_median_m": float(np.median(errs)), "error_max_m": float(np.max(errs))}
+    print(f"\namcl method (shipped config: KLD {ap.kld.min_particles}..{ap.kld.max_particles}, augmented "
+          f"{'on' if ap.augmented.enabled else 'off'}, {ap.likelihood.max_beams} beams), known start, {gt.shape[0]} "
+          f"scans on this map: step median {res['median_ms']:.1f} ms, p95 {res['p95_ms']:.1f} ms, max "
+          f"{res['max_ms']:.1f} ms [goal p95 <= 20 ms: {'met' if res['p95_ms'] <= 20 else 'NOT met'}]; localizer "
+          f"(its likelihood field) built in {build_s:.1f} s, first step (init) {ms[0]:.0f} ms; particles "
+          f"{res['particles'][0]:,}..{res['particles'][1]:,}; steps with injection {injected}; position error "
+          f"median {res['error_median_m']:.2f} m, max "
+          f"{res['error_max_m']:.2f} m")
+    return res
+
+
 def run(args) -> int:
     import os
 
@@ -170,7 +210,8 @@ def run(args) -> int:
 
     # ---------------------------------------------------------------- the simulated run
     chunks = [(n, 2 + (4 if n >= 500_000 else 10)) for n in particles]
-    n_steps = sum(c for _, c in chunks) + g_steps
+    amcl_steps = 60 if args.quick else args.amcl_steps
+    n_steps = sum(c for _, c in chunks) + amcl_steps + g_steps
     t0 = time.perf_counter()
     gt, odom, ranges = simulate_run(grid, lidar, n_steps, rng)
     print(f"simulated run: {n_steps} scans of 360 beams ({time.perf_counter() - t0:.1f} s to ray-cast)")
@@ -207,12 +248,16 @@ def run(args) -> int:
     print(f"filter state at N = {n_max:,}: {state_mb[n_max]:.1f} MB (poses (N, 3) + log-weights (N,) + the motion "
           f"model's (3, N) normals, float64); peak RSS so far {peak_rss_mb():.0f} MB")
 
+    # ---------------------------------------------------------------- the amcl method, replayed
+    k0 = sum(c for _, c in chunks)
+    amcl_replay(grid, lidar, gt[k0:k0 + amcl_steps], odom[k0:k0 + amcl_steps], ranges[k0:k0 + amcl_steps], args.seed)
+
     # ---------------------------------------------------------------- global localization
     loc = locs["uint16"]
     kld = KLDParams(enabled=True, min_particles=min(2000, n_global), max_particles=n_global)
     loc.params = replace(loc.params, n_particles=n_global, kld=kld,
                          resampling=ResamplingParams())  # the default ESS rule
-    k0 = sum(c for _, c in chunks)
+    k0 = sum(c for _, c in chunks) + amcl_steps
     t0 = time.perf_counter()
     loc.init_uniform()
     ms = (time.perf_counter() - t0) * 1e3

@@ -56,7 +56,7 @@ def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
     lo = cells.min(axis=0)
     c = cells - lo
     shape = tuple(int(v) for v in c.max(axis=0) + 1)
-    if math.prod(shape) > _DENSE_MAX_BINS:  # a sparse set spread far apart: a dense volume would not fit in memory
+    if not _dense_pays(math.prod(shape), cells.shape[0]):  # a sparse set spread far apart: label the graph
         return _label_bins_sparse(cells, n_theta)
     vol = np.zeros(shape, dtype=bool)
     vol[c[:, 0], c[:, 1], c[:, 2]] = True
@@ -230,14 +230,26 @@ def _member_stats(poses, w, lab, best, sn, cs):
 
 
 _DENSE_MAX_BINS = 8_000_000
+#: the dense volume is used only while it holds at most this many bins per particle (or occupied bin): a few
+#: particles spread over a building (augmented MCL's uniform injection) would otherwise cost a pass over every
+#: bin of the map each step (10 ms at 500 particles on a 116 x 108 m map), whatever their number
+_DENSE_BINS_PER_ITEM = 64
+
+
+def _dense_pays(size: int, items: int) -> bool:
+    """True when a dense bin volume of ``size`` bins is the cheaper way for ``items`` particles or bins."""
+    return size <= _DENSE_MAX_BINS and size <= _DENSE_BINS_PER_ITEM * max(1, items)
 
 
 def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0.5,
                      bin_theta_rad: float = math.radians(10.0)) -> ClusterEstimate:
     """Cluster poses (N, 3) with weights (N,) >= 0 and return the heaviest cluster's estimate.
 
-    The occupied bins are found with a dense bin count over their bounding box (no sort) when
-    that box has at most 8 M bins (a 140 × 140 m map at 0.5 m × 10°), else with a sort.
+    The occupied bins are found with a dense bin count over their bounding box (no sort) when that box has at
+    most 8 M bins (a 140 × 140 m map at 0.5 m × 10°) and at most 64 bins a particle, else with a sort; they
+    are labelled the same way (a dense volume, or a neighbour graph of the occupied bins), so no step costs
+    work in proportion to the map's size. Which path runs can only matter for clusters of exactly equal weight
+    (then the first label wins, and the paths number the labels differently).
     """
     poses = np.ascontiguousarray(poses, dtype=np.float64)
     w = np.ascontiguousarray(weights, dtype=np.float64)
@@ -245,7 +257,7 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     cells, lo, hi = _bins(poses, float(bin_xy_m), float(bin_theta_rad), n_theta)
     shape = hi - lo + 1
     size = int(shape[0]) * int(shape[1]) * int(shape[2])
-    if size <= _DENSE_MAX_BINS:
+    if _dense_pays(size, poses.shape[0]):
         inv, uniq = _dense_index(cells, lo, shape)
     else:
         ox, oy = int(lo[0]), int(lo[1])

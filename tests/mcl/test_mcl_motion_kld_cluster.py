@@ -217,3 +217,25 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         m_ref, c_ref = weighted_mean_cov(p[members], w[members])
         np.testing.assert_allclose(mean, m_ref, rtol=0, atol=1e-12)
         np.testing.assert_allclose(cov, c_ref, rtol=0, atol=1e-12)
+
+
+def test_a_few_particles_spread_over_a_building_take_the_sparse_path(monkeypatch):
+    """500 tracking particles plus 25 injected over 100 x 100 m: the sort + graph path (the dense box would hold
+    1.4 M bins) gives the dense path's estimate, and the dense path is not taken."""
+    from hybridloc.mcl import cluster as C
+
+    rng = np.random.default_rng(9)
+    p = np.vstack([np.column_stack([rng.normal(40, 0.1, 500), rng.normal(60, 0.1, 500), rng.normal(1, 0.03, 500)]),
+                   np.column_stack([rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(-3, 3, 25)])])
+    w = np.r_[np.full(500, 1.0), np.full(25, 0.5)]
+    calls, dense_index = [], C._dense_index
+    monkeypatch.setattr(C, "_dense_index", lambda *a: calls.append(1) or dense_index(*a))
+    sparse = C.heaviest_cluster(p, w)
+    assert calls == []  # the box of 200 x 200 x 36 bins was not scanned
+    monkeypatch.undo()
+    monkeypatch.setattr(C, "_DENSE_BINS_PER_ITEM", 10**9)
+    dense = C.heaviest_cluster(p, w)
+    np.testing.assert_allclose(sparse.pose, dense.pose, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(sparse.cov, dense.cov, rtol=0, atol=1e-12)
+    assert sparse.weight == pytest.approx(dense.weight) and sparse.n_clusters == dense.n_clusters >= 20
+    assert abs(sparse.pose[0] - 40) < 0.05 and sparse.weight > 0.9
