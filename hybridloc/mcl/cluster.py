@@ -50,14 +50,23 @@ def weighted_mean_cov(poses: np.ndarray, weights: np.ndarray) -> tuple[np.ndarra
 
 
 def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
-    """Connected-component label (K,) of the occupied bins ``cells`` (K, 3) = (ix, iy, it)."""
+    """Connected-component label (K,) of the occupied bins ``cells`` (K, 3) = (ix, iy, it): a dense volume when it
+    pays (:func:`_dense_pays`), else the union-find over the occupied bins alone (the same partition)."""
+    lo = cells.min(axis=0)
+    shape = tuple(int(v) for v in cells.max(axis=0) - lo + 1)
+    if not _dense_pays(math.prod(shape), cells.shape[0]):  # a sparse set spread far apart: label the graph
+        return _label_bins_sparse(cells, n_theta)
+    return _label_bins_dense(cells, n_theta)
+
+
+def _label_bins_dense(cells: np.ndarray, n_theta: int) -> np.ndarray:
+    """:func:`_label_bins` by scipy.ndimage.label over the bounding box of the bins (26-neighbourhood; across
+    θ = ±π only the same (x, y) bin joins)."""
     from scipy import ndimage
 
     lo = cells.min(axis=0)
     c = cells - lo
     shape = tuple(int(v) for v in c.max(axis=0) + 1)
-    if not _dense_pays(math.prod(shape), cells.shape[0]):  # a sparse set spread far apart: label the graph
-        return _label_bins_sparse(cells, n_theta)
     vol = np.zeros(shape, dtype=bool)
     vol[c[:, 0], c[:, 1], c[:, 2]] = True
     lab, n = ndimage.label(vol, structure=np.ones((3, 3, 3), dtype=bool))
@@ -84,35 +93,71 @@ def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
 
 
 def _label_bins_sparse(cells: np.ndarray, n_theta: int) -> np.ndarray:
-    """Same labels as :func:`_label_bins` (up to numbering) from a neighbour graph of the K occupied bins."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
+    """Same labels as :func:`_label_bins_dense` (up to numbering) from a union-find over the K occupied bins
+    (:func:`_union_find_bins`): O(K) after one sort, whatever the extent (1M bins spread over a 450 m building
+    in 0.1 s, where a neighbour graph with 27 binary searches took 1.5 s)."""
     c = cells - cells.min(axis=0)
     ny = int(c[:, 1].max()) + 3
+    t = np.ascontiguousarray(cells[:, 2], dtype=np.int64)
+    keys = ((c[:, 0] + 1) * ny + (c[:, 1] + 1)) * n_theta + t
+    if keys.shape[0] > 1 and not np.all(keys[1:] > keys[:-1]):  # the callers pass bins in key order already
+        order = np.argsort(keys, kind="stable")
+        lab = np.empty(keys.shape[0], dtype=np.int64)
+        lab[order] = _union_find_bins(np.ascontiguousarray(keys[order]), np.ascontiguousarray(t[order]), n_theta,
+                                      ny)
+        return lab + 1
+    return _union_find_bins(np.ascontiguousarray(keys), t, n_theta, ny) + 1
 
-    def key(x, y, t):
-        return ((x + 1) * ny + (y + 1)) * n_theta + t
 
-    k0 = key(c[:, 0], c[:, 1], cells[:, 2])
-    order = np.argsort(k0)
-    sk = k0[order]
-    rows, cols = [], []
-    for dx in (-1, 0, 1):
-        for dy in (-1, 0, 1):
-            for dt in (-1, 0, 1):
-                t = cells[:, 2] + dt
-                kq = key(c[:, 0] + dx, c[:, 1] + dy, t % n_theta)
-                pos = np.minimum(np.searchsorted(sk, kq), sk.shape[0] - 1)
-                hit = sk[pos] == kq
-                if dx or dy:  # as the dense labelling: across θ = ±π only the same (x, y) bin joins
-                    hit &= (t >= 0) & (t < n_theta)
-                rows.append(np.nonzero(hit)[0])
-                cols.append(order[pos[hit]])
-    r, q = np.concatenate(rows), np.concatenate(cols)
-    k = cells.shape[0]
-    _, lab = connected_components(coo_matrix((np.ones(r.shape[0]), (r, q)), shape=(k, k)), directed=False)
-    return lab + 1
+@nb.njit(cache=True, boundscheck=False)
+def _find(parent, i):
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]
+        i = parent[i]
+    return i
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _union_find_bins(keys, t, n_theta, ny):
+    """Root index (K,) of each bin's component. ``keys`` (K,) strictly increasing, key = ((x + 1) ny + (y + 1))
+    n_theta + t; ``t`` (K,) the θ bins. Each of the 13 forward neighbour offsets (dx, dy, dt) is a constant key
+    step, so one merge pass per offset finds every neighbour pair (the targets rise with i); a neighbour across
+    θ = ±π joins only the same (x, y) bin (as the dense labelling), in a 14th pass."""
+    k = keys.shape[0]
+    parent = np.arange(k)
+    for dx in range(2):
+        for dy in range(-1, 2):
+            for dt in range(-1, 2):
+                if dx == 0 and (dy < 0 or (dy == 0 and dt <= 0)):
+                    continue  # the backward half: the same pairs seen from the other bin
+                delta = (dx * ny + dy) * n_theta + dt
+                j = 0
+                for i in range(k):
+                    tt = t[i] + dt
+                    if tt < 0 or tt >= n_theta:
+                        continue  # the key would step into the neighbouring (x, y) bin: no such neighbour
+                    target = keys[i] + delta
+                    while j < k and keys[j] < target:
+                        j += 1
+                    if j < k and keys[j] == target:
+                        a, b = _find(parent, i), _find(parent, j)
+                        if a != b:
+                            parent[max(a, b)] = min(a, b)
+    j = 0
+    for i in range(k):  # θ = ±π: the top θ bin of an (x, y) joins its bottom one
+        if t[i] != n_theta - 1:
+            continue
+        target = keys[i] - (n_theta - 1)
+        while j < k and keys[j] < target:
+            j += 1
+        if j < k and keys[j] == target:
+            a, b = _find(parent, i), _find(parent, j)
+            if a != b:
+                parent[max(a, b)] = min(a, b)
+    out = np.empty(k, dtype=np.int64)
+    for i in range(k):
+        out[i] = _find(parent, i)
+    return out
 
 
 @nb.njit(cache=True)
@@ -266,18 +311,18 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
         ukeys, inv = np.unique(keys, return_inverse=True)
         inv = inv.reshape(-1)
         uniq = np.column_stack([ukeys // (ny * n_theta) + ox, (ukeys // n_theta) % ny + oy, ukeys % n_theta])
-    bin_label = _label_bins(uniq, n_theta)
-    _, bin_label = np.unique(bin_label, return_inverse=True)
+    # labels as they come (not renumbered: a sort of K bins), so ties still go to the lowest label
+    bin_label = np.ascontiguousarray(_label_bins(uniq, n_theta), dtype=np.int64).reshape(-1)
     n_lab = int(bin_label.max()) + 1
-    best, tot_best, members, lab = _heaviest_label(w, np.ascontiguousarray(bin_label.reshape(-1)),
-                                                   np.ascontiguousarray(inv), n_lab)
+    n_clusters = int(np.count_nonzero(np.bincount(bin_label, minlength=n_lab)))
+    best, tot_best, members, lab = _heaviest_label(w, bin_label, np.ascontiguousarray(inv), n_lab)
     sn, cs = np.empty(poses.shape[0]), np.empty(poses.shape[0])
     TRIG_THREADS.run(poses.shape[0], _sincos_serial, _sincos_parallel, poses, members, sn, cs)
     mean, cov = _member_stats(poses, w, lab, best, sn, cs)
     cov = 0.5 * (cov + cov.T)
     s = float(w.sum())
     frac = float(tot_best / s) if s > 0 else float(members.mean())
-    return ClusterEstimate(mean, cov, frac, members, n_lab)
+    return ClusterEstimate(mean, cov, frac, members, n_clusters)
 
 
 @nb.njit(cache=True, boundscheck=False)
@@ -316,17 +361,20 @@ def _dense_index(cells, lo, shape):
 
 @nb.njit(cache=True, boundscheck=False)
 def _heaviest_label(w, bin_label, inv, n_lab):
-    """The heaviest cluster of labelled bins: its label, total weight, member mask (N,) and every particle's
-    label (N,). Weights are summed per label in particle order (as np.bincount)."""
+    """The heaviest cluster of labelled bins (labels in [0, n_lab), not necessarily all used): its label, total
+    weight, member mask (N,) and every particle's label (N,). Weights are summed per label in particle order (as
+    np.bincount)."""
     n = w.shape[0]
     lab = np.empty(n, dtype=np.int64)
     tot = np.zeros(n_lab)
+    cnt = np.zeros(n_lab, dtype=np.int64)
     for i in range(n):
         lab[i] = bin_label[inv[i]]
         tot[lab[i]] += w[i]
-    best = 0
-    for c in range(1, n_lab):
-        if tot[c] > tot[best]:
+        cnt[lab[i]] += 1
+    best = -1  # labels need not be contiguous: the heaviest of those that hold particles, ties to the lowest
+    for c in range(n_lab):
+        if cnt[c] > 0 and (best < 0 or tot[c] > tot[best]):
             best = c
     members = np.empty(n, dtype=np.bool_)
     for i in range(n):

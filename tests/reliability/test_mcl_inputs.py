@@ -247,7 +247,7 @@ def test_sparse_cluster_labels_equal_dense_ones(n, sigma, seed):
     poses[:, 2] = np.angle(np.exp(3j * poses[:, 2]))
     cells, _, _ = C._bins(poses, 0.5, math.radians(10), 36)
     uniq = np.unique(cells, axis=0)
-    _, a = np.unique(C._label_bins(uniq, 36), return_inverse=True)
+    _, a = np.unique(C._label_bins_dense(uniq, 36), return_inverse=True)
     _, b = np.unique(C._label_bins_sparse(uniq, 36), return_inverse=True)
     pairs = set(zip(a.ravel().tolist(), b.ravel().tolist()))
     assert len(pairs) == len(set(a.ravel().tolist())) == len(set(b.ravel().tolist()))
