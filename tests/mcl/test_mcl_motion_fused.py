@@ -106,7 +106,10 @@ def test_no_n_sized_temporaries():
     p = start_poses(n)
     buf = MotionBuffers(n)
     params = MotionParams()
-    move_particles(p, [0, 0, 0], [0.2, 0.0, 0.1], params, np.random.default_rng(0), buf)  # compile / warm
+    from hybridloc.mcl.motion import MOTION_THREADS
+
+    for _ in range(2 * MOTION_THREADS.trials + 1):  # compile / load both builds, and let the thread choice settle
+        move_particles(p, [0, 0, 0], [0.2, 0.0, 0.1], params, np.random.default_rng(0), buf)
     tracemalloc.start()
     move_particles(p, [0.2, 0.0, 0.1], [0.4, 0.05, 0.2], params, np.random.default_rng(1), buf)
     _, peak = tracemalloc.get_traced_memory()
