@@ -45,6 +45,8 @@ def add_arguments(p) -> None:
     p.add_argument("--global-particles", type=int, default=1_000_000, help="init_uniform count = KLD maximum")
     p.add_argument("--global-steps", type=int, default=80, help="give up global localization after this many")
     p.add_argument("--amcl-steps", type=int, default=300, help="scans of the amcl method's replay")
+    p.add_argument("--anneal", type=float, default=None,
+                   help="anneal_ess_fraction of the global start (default: MCLParams'; 0 = off)")
     p.add_argument("--quick", action="store_true", help="3 x 3 tiles, 100k / 10k particles, 30 global steps")
     p.add_argument("--seed", type=int, default=0)
 
@@ -163,6 +165,7 @@ def run(args) -> int:
         MonteCarloLocalizer,
         ResamplingParams,
     )
+    from hybridloc.mcl.anneal import GlobalAnneal
     from hybridloc.sensors import LidarSpec, Scan
 
     size = (100.0, 100.0) if args.quick else tuple(args.size_m)
@@ -255,14 +258,17 @@ def run(args) -> int:
     # ---------------------------------------------------------------- global localization
     loc = locs["uint16"]
     kld = KLDParams(enabled=True, min_particles=min(2000, n_global), max_particles=n_global)
-    loc.params = replace(loc.params, n_particles=n_global, kld=kld,
+    anneal = MCLParams().anneal_ess_fraction if args.anneal is None else args.anneal
+    loc.params = replace(loc.params, n_particles=n_global, kld=kld, anneal_ess_fraction=anneal,
                          resampling=ResamplingParams())  # the default ESS rule
+    loc.anneal = GlobalAnneal(anneal)
     k0 = sum(c for _, c in chunks) + amcl_steps
     t0 = time.perf_counter()
     loc.init_uniform()
     ms = (time.perf_counter() - t0) * 1e3
     print(f"\nglobal localization: init_uniform of {n_global:,} particles in {ms:.0f} ms; "
-          f"KLD {kld.min_particles:,}..{kld.max_particles:,}, uint16 field, {args.beams} beams")
+          f"KLD {kld.min_particles:,}..{kld.max_particles:,}, uint16 field, {args.beams} beams, "
+          f"anneal_ess_fraction {anneal}")
     total_ms, run_of, done, counts, times = 0.0, 0, None, [], []
     for j in range(g_steps):
         e, ms = step(loc, k0 + j)

@@ -22,6 +22,7 @@ from hybridloc.errors import InputError
 from hybridloc.geometry import compose, wrap_angle
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl import initialization as initial
+from hybridloc.mcl.anneal import GlobalAnneal
 from hybridloc.mcl.augmented import AugmentedTracker
 from hybridloc.mcl.cluster import heaviest_cluster
 from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
@@ -76,6 +77,7 @@ class MonteCarloLocalizer:
         self.odometry = OdometryTracker(self.params.motion)
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
+        self.anneal = GlobalAnneal(self.params.anneal_ess_fraction)  # tempering of a global start's first scans
         self._stamp_last: float | None = None
         self._force = False
         self._reason: str | None = None
@@ -132,6 +134,7 @@ class MonteCarloLocalizer:
         self._est = None
         self.lost.reset()
         self.augmented.reset()
+        self.anneal.stop()
         self._ess = self.n_eff()
 
     def init_gaussian(self, mean, cov, n: int | None = None) -> None:
@@ -155,14 +158,13 @@ class MonteCarloLocalizer:
         """Global localization: n particles uniform over free space (area-uniform, θ uniform)."""
         self._set(initial.uniform_free_poses(self.grid, self.rng, self._n(n), self.params.init_clearance_m), None,
                   "init_uniform")
+        self.anneal.start()
 
     def propose(self, poses, log_weights) -> None:
-        """Replace the particle set by a proposal step's output (same count), keeping the filter state.
-
-        For mixture proposals (the hybrid localizer): unlike :meth:`inject`, nothing is reset — not the
-        w_slow / w_fast averages, not the update schedule, not ``Estimate.reason``. Poses (N, 3) must be
-        finite; they are clipped to the map bounds. Log-weights (N,) are normalized (NaN counts as -inf).
-        """
+        """Replace the particle set by a proposal step's output (same count), keeping the filter state: for mixture
+        proposals (the hybrid localizer). Unlike :meth:`inject`, nothing is reset — not the w_slow / w_fast
+        averages, not the update schedule, not ``Estimate.reason``. Poses (N, 3) must be finite; they are clipped
+        to the map bounds. Log-weights (N,) are normalized (NaN counts as -inf)."""
         if log_weights is None:
             raise InputError("propose: log_weights (N,) are required")
         p, lw = initial.particles_in(poses, log_weights, "propose", n=self.n)
@@ -172,13 +174,10 @@ class MonteCarloLocalizer:
         self._normalize()
 
     def inject(self, poses, log_weights=None, replace: bool = False) -> None:
-        """Add particles (M, 3) with log-weights (M,), or replace the whole set with them.
-
-        Added particles' log-weights are in the same units as :attr:`log_weights` (normalized
-        log-weights of the current set); by default each gets the mean current weight, log(1/N).
-        With ``replace=True`` they become the set (default: uniform weights). Poses are clipped to
-        the map bounds. The particle count returns to the target at the next resampling.
-        """
+        """Add particles (M, 3) with log-weights (M,), or replace the whole set with them. Added particles'
+        log-weights are in the units of :attr:`log_weights` (normalized log-weights of the current set); by default
+        each gets the mean current weight, log(1/N). With ``replace=True`` they become the set (default: uniform
+        weights). Poses are clipped to the map bounds. The count returns to the target at the next resampling."""
         p, lw = initial.particles_in(poses, log_weights, "inject")
         p[:, :2] = np.clip(p[:, :2], self._lo, self._hi)
         if replace or not self.initialized:
@@ -236,7 +235,7 @@ class MonteCarloLocalizer:
         w = lf.scan_weight(e)
         ll = lf.log_likelihood_endpoints(self._poses, e, weight=w)
         self.augmented.update(self._log_w, ll, w * e.shape[0])
-        self._log_w = self._log_w + ll
+        self._log_w = self._log_w + self.anneal.apply(self._log_w, ll, self._flag)
         self._normalize()
         self._force = False
 

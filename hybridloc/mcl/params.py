@@ -270,6 +270,9 @@ class MCLParams:
             network-disagreement rule the hybrid localizer feeds it.
         init_clearance_m: uniform / Gaussian initialization keeps poses in free cells at least this
             far from obstacles (the Gaussian falls back to any free cell, then to the map bounds).
+        anneal_ess_fraction: after a global start (``init_uniform``) each scan's log-likelihood is scaled by
+            the largest β <= 1 that keeps the effective sample size at least this fraction of its value before
+            the scan, until a scan is taken whole (:mod:`hybridloc.mcl.anneal`); 0 = off (the book).
     """
 
     n_particles: int = 2000
@@ -281,8 +284,10 @@ class MCLParams:
     cluster: ClusterParams = field(default_factory=ClusterParams)
     lost: LostParams = field(default_factory=LostParams)
     init_clearance_m: float = 0.1
+    anneal_ess_fraction: float = 0.5
 
     def __post_init__(self):
         _check(isinstance(self.n_particles, int) and self.n_particles >= 1, "n_particles",
                f"must be an integer >= 1, got {self.n_particles!r}")
         _check(self.init_clearance_m >= 0, "init_clearance_m", "must be >= 0")
+        _check(0 <= self.anneal_ess_fraction < 1, "anneal_ess_fraction", "must be in [0, 1)")

@@ -1,0 +1,83 @@
+"""Tempering of a global start's scans (hybridloc.mcl.anneal): the hand-solved β, when it starts and stops, and
+that it keeps a uniform cloud from collapsing onto the first scan's best few particles."""
+
+import math
+
+import numpy as np
+import pytest
+from mcl_simhelp import LIDAR, lab_grid, noisy_odometry, scans, trajectory
+
+from hybridloc.errors import ConfigError
+from hybridloc.mcl import MCLParams, MonteCarloLocalizer
+from hybridloc.mcl.anneal import BETA_MIN, GlobalAnneal, ess_tempered, tempering_beta
+from hybridloc.sensors import Scan
+
+
+def test_beta_hand_solved():
+    """Four equal weights, log-likelihoods (0, -L, -L, -L): with x = exp(-βL), ESS = (1 + 3x)² / (1 + 3x²); half of
+    the ESS of 4 is reached at 3x² + 6x - 1 = 0, x = (√48 - 6) / 6 = 0.15470, βL = 1.8663."""
+    lw = np.full(4, -math.log(4))
+    for big_l in (10.0, 100.0, 1e4):
+        ll = np.array([0.0, -big_l, -big_l, -big_l])
+        beta = tempering_beta(lw, ll, 0.5)
+        assert beta * big_l == pytest.approx(-math.log((math.sqrt(48) - 6) / 6), rel=1e-3)
+        assert ess_tempered(lw, ll, beta) >= 2.0 - 1e-9 > ess_tempered(lw, ll, 1.01 * beta)
+    assert tempering_beta(lw, np.array([0.0, -1.0, -1.0, -1.0]), 0.5) == 1.0  # a mild scan is taken whole
+    assert tempering_beta(lw, np.array([0.0, -1e12, -1e12, -1e12]), 0.5) == pytest.approx(BETA_MIN)  # the floor
+    nan = tempering_beta(lw, np.array([0.0, np.nan, -100.0, -100.0]), 0.5)  # NaN counts as -inf
+    assert 0 < nan < 1 and ess_tempered(lw, np.array([0.0, -np.inf, -100.0, -100.0]), nan) >= 2.0 - 1e-9
+
+
+def test_ess_tempered_equals_the_formula():
+    rng = np.random.default_rng(0)
+    lw, ll = rng.normal(0, 2, 500), rng.normal(-50, 10, 500)
+    for beta in (0.0, 0.03, 1.0):
+        w = np.exp(lw + beta * ll - np.max(lw + beta * ll))
+        assert ess_tempered(lw, ll, beta) == pytest.approx(w.sum() ** 2 / (w ** 2).sum(), rel=1e-12)
+    assert ess_tempered(np.full(3, -np.inf), np.zeros(3), 0.5) == 0.0
+
+
+def test_starts_with_init_uniform_and_stops_when_a_scan_is_taken_whole():
+    grid, gt = lab_grid(), trajectory()
+    odom = noisy_odometry(gt, np.random.default_rng(1))
+    ranges = scans(grid, gt, LIDAR, np.random.default_rng(2))
+    loc = MonteCarloLocalizer(grid, MCLParams(n_particles=4000), np.random.default_rng(3), LIDAR)
+    loc.init_uniform()
+    assert loc.anneal.active
+    flags, betas = [], []
+    for i in range(60):
+        e = loc.update(odom[i], Scan.from_spec(ranges[i], LIDAR, stamp=0.1 * i))
+        flags.append("annealed" in e.flags)
+        betas.append(loc.anneal.beta)
+        if not loc.anneal.active:
+            break
+    assert flags[0] and betas[0] < 0.2  # the first scan of a uniform cloud is tempered
+    assert not loc.anneal.active and betas[-1] == 1.0 and not flags[-1]  # ... until one is taken whole
+    assert math.hypot(*(e.pose[:2] - gt[i, :2])) < 0.3  # and the cloud converged on the truth by then
+    loc.init_uniform()
+    assert loc.anneal.active
+    loc.init_gaussian(gt[0], np.diag([0.01, 0.01, 0.01]))  # a pose start: plain MCL at once
+    assert not loc.anneal.active
+    off = MonteCarloLocalizer(grid, MCLParams(anneal_ess_fraction=0.0), np.random.default_rng(3), LIDAR)
+    off.init_uniform()
+    assert not off.anneal.active
+
+
+def test_a_uniform_cloud_keeps_half_its_sample_size_through_the_first_scan():
+    grid, gt = lab_grid(), trajectory()
+    r = scans(grid, gt[:1], LIDAR, np.random.default_rng(2))[0]
+    ess = {}
+    for frac in (0.0, 0.5):
+        loc = MonteCarloLocalizer(grid, MCLParams(n_particles=4000, anneal_ess_fraction=frac), np.random.default_rng(3),
+                                  LIDAR)
+        loc.init_uniform()
+        loc.correct(Scan.from_spec(r, LIDAR))
+        ess[frac] = loc.n_eff()
+    assert ess[0.5] >= 0.5 * 4000 * (1 - 1e-6)  # the bisection stops on the safe side
+    assert ess[0.0] < 50  # the book's update: a few particles carry the weight
+
+
+def test_bad_fraction_is_a_config_error():
+    with pytest.raises(ConfigError, match="anneal_ess_fraction"):
+        MCLParams(anneal_ess_fraction=1.0)
+    assert GlobalAnneal(0.0).apply(np.zeros(3), np.ones(3), lambda f: None).tolist() == [1.0, 1.0, 1.0]
