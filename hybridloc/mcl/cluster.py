@@ -118,6 +118,25 @@ def _find(parent, i):
 
 
 @nb.njit(cache=True, boundscheck=False)
+def _merge_join(keys, t, parent, delta, dt, n_theta, wrap):
+    """Union every bin i with the bin of key keys[i] + delta, if there is one: one merge pass (the targets rise
+    with i). Only bins whose θ bin plus dt stays in [0, n_theta) take part (else the key would step into the
+    next (x, y) bin), or with ``wrap`` only the top θ bins."""
+    k = keys.shape[0]
+    j = 0
+    for i in range(k):
+        if (t[i] != n_theta - 1) if wrap else (t[i] + dt < 0 or t[i] + dt >= n_theta):
+            continue
+        target = keys[i] + delta
+        while j < k and keys[j] < target:
+            j += 1
+        if j < k and keys[j] == target:
+            a, b = _find(parent, i), _find(parent, j)
+            if a != b:
+                parent[max(a, b)] = min(a, b)
+
+
+@nb.njit(cache=True, boundscheck=False)
 def _union_find_bins(keys, t, n_theta, ny):
     """Root index (K,) of each bin's component. ``keys`` (K,) strictly increasing, key = ((x + 1) ny + (y + 1))
     n_theta + t; ``t`` (K,) the θ bins. Each of the 13 forward neighbour offsets (dx, dy, dt) is a constant key
@@ -130,30 +149,8 @@ def _union_find_bins(keys, t, n_theta, ny):
             for dt in range(-1, 2):
                 if dx == 0 and (dy < 0 or (dy == 0 and dt <= 0)):
                     continue  # the backward half: the same pairs seen from the other bin
-                delta = (dx * ny + dy) * n_theta + dt
-                j = 0
-                for i in range(k):
-                    tt = t[i] + dt
-                    if tt < 0 or tt >= n_theta:
-                        continue  # the key would step into the neighbouring (x, y) bin: no such neighbour
-                    target = keys[i] + delta
-                    while j < k and keys[j] < target:
-                        j += 1
-                    if j < k and keys[j] == target:
-                        a, b = _find(parent, i), _find(parent, j)
-                        if a != b:
-                            parent[max(a, b)] = min(a, b)
-    j = 0
-    for i in range(k):  # θ = ±π: the top θ bin of an (x, y) joins its bottom one
-        if t[i] != n_theta - 1:
-            continue
-        target = keys[i] - (n_theta - 1)
-        while j < k and keys[j] < target:
-            j += 1
-        if j < k and keys[j] == target:
-            a, b = _find(parent, i), _find(parent, j)
-            if a != b:
-                parent[max(a, b)] = min(a, b)
+                _merge_join(keys, t, parent, (dx * ny + dy) * n_theta + dt, dt, n_theta, False)
+    _merge_join(keys, t, parent, -(n_theta - 1), 0, n_theta, True)  # θ = ±π: an (x, y)'s top θ bin, its bottom one
     out = np.empty(k, dtype=np.int64)
     for i in range(k):
         out[i] = _find(parent, i)
