@@ -11,9 +11,13 @@ filter of Deutscher et al. 2000) takes the evidence in slices instead: each scan
 by the largest β in (0, 1] that keeps the effective sample size at least ``fraction`` of its value before
 the scan. The cloud narrows by at most that factor per scan, resampling keeps many distinct particles, and
 the robot's motion between scans (which moves look-alike places apart) gets a say. The first scan taken
-whole (β = 1) ends the global start; from then on the filter is plain MCL. β is found by bisection in log β
-on the ESS of all particles (a subsample misses the few particles that carry the weight and overstates the
-ESS), one fused pass per try: 16 tries, about 0.1 ms per 1,000 particles, only while the global start lasts.
+whole (β = 1), or an estimate whose heaviest cluster holds 90 % of the weight and fits the scan, ends the
+global start; from then on the filter is plain MCL. (Without the second rule a set small for the scan's
+information stays tempered for good: with 200 particles a full scan halves the ESS even while tracking.)
+The hybrid's uniform start does not temper (``HybridLocalizer._initialize_uniform``, docs/hybrid_params.md).
+β is found by bisection in log β on the ESS of all particles (a subsample misses the few particles that carry
+the weight and overstates the ESS), one fused pass per try: 16 tries, about 0.1 ms per 1,000 particles, only
+while the global start lasts.
 """
 
 from __future__ import annotations
@@ -23,8 +27,9 @@ import math
 import numba as nb
 import numpy as np
 
-__all__ = ["GlobalAnneal", "tempering_beta", "ess_tempered", "BETA_MIN"]
+__all__ = ["GlobalAnneal", "tempering_beta", "ess_tempered", "BETA_MIN", "CONVERGED_WEIGHT"]
 
+CONVERGED_WEIGHT = 0.9  # the heaviest cluster's share of the weight that ends a global start
 BETA_MIN = 1e-9  # the smallest scale searched: a scan counts for at least this share of itself
 _BISECTIONS = 16  # in log β over [BETA_MIN, 1]: β to within a factor 1.00032
 
@@ -83,6 +88,15 @@ class GlobalAnneal:
 
     def stop(self) -> None:
         self.active = False
+
+    def observe_cluster(self, weight: float, fits: bool) -> None:
+        """End the global start once the heaviest cluster holds :data:`CONVERGED_WEIGHT` of the weight and its
+        estimate ``fits`` the scan (at the lost detector's level): with one place left there is no multi-modal
+        cloud to protect, and a set too small for the scan's information would otherwise stay tempered for good
+        (every full scan halves its ESS). The fit matters: on a small map a uniform cloud is one connected
+        cluster of bins, whose mean pose fits nothing."""
+        if self.active and fits and weight >= CONVERGED_WEIGHT:
+            self.active = False
 
     def apply(self, log_w: np.ndarray, log_lik: np.ndarray, flag) -> np.ndarray:
         """The scan log-likelihoods (N,) to add to the log-weights (N,): scaled by β while a global start lasts

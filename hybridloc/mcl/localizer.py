@@ -314,8 +314,9 @@ class MonteCarloLocalizer:
         c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
         lf = self._last_endpoints[0] if self._last_endpoints is not None else None  # no scan yet: no fit to judge
-        self.lost.observe_fit(self._fit, -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction),
-                              same_step=same_step)
+        level = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)
+        self.lost.observe_fit(self._fit, level, same_step=same_step)
+        self.anneal.observe_cluster(c.weight, lf is not None and self._fit >= level)  # converged: plain MCL
         if self.lost.low_fit:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:

@@ -188,6 +188,7 @@ def test_no_accepted_output_starts_uniform_after_init_uniform_after_scans(lab_ma
         assert w.status == "uninitialized"
     assert loc.events[0]["step"] == 5
     assert loc.events[0]["reason"] == "init: uniform over free space (no confirmed network output in 5 scans)"
+    assert not loc.mcl.anneal.active and loc.mcl.params.anneal_ess_fraction > 0  # whole scans (docs/hybrid_params.md)
     # a frame without a scan does not count as a scan waited for
     late = localizer(grid, init=InitParams(uniform_after=2))
     assert late.update(None, gt[0], None).status == "uninitialized"

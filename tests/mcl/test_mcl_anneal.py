@@ -9,7 +9,7 @@ from mcl_simhelp import LIDAR, lab_grid, noisy_odometry, scans, trajectory
 
 from hybridloc.errors import ConfigError
 from hybridloc.mcl import MCLParams, MonteCarloLocalizer
-from hybridloc.mcl.anneal import BETA_MIN, GlobalAnneal, ess_tempered, tempering_beta
+from hybridloc.mcl.anneal import BETA_MIN, CONVERGED_WEIGHT, GlobalAnneal, ess_tempered, tempering_beta
 from hybridloc.sensors import Scan
 
 
@@ -37,7 +37,7 @@ def test_ess_tempered_equals_the_formula():
     assert ess_tempered(np.full(3, -np.inf), np.zeros(3), 0.5) == 0.0
 
 
-def test_starts_with_init_uniform_and_stops_when_a_scan_is_taken_whole():
+def test_starts_with_init_uniform_and_stops_when_converged():
     grid, gt = lab_grid(), trajectory()
     odom = noisy_odometry(gt, np.random.default_rng(1))
     ranges = scans(grid, gt, LIDAR, np.random.default_rng(2))
@@ -52,8 +52,16 @@ def test_starts_with_init_uniform_and_stops_when_a_scan_is_taken_whole():
         if not loc.anneal.active:
             break
     assert flags[0] and betas[0] < 0.2  # the first scan of a uniform cloud is tempered
-    assert not loc.anneal.active and betas[-1] == 1.0 and not flags[-1]  # ... until one is taken whole
-    assert math.hypot(*(e.pose[:2] - gt[i, :2])) < 0.3  # and the cloud converged on the truth by then
+    # ... until a scan is taken whole or one cluster holds 90 % of the weight
+    assert not loc.anneal.active and (betas[-1] == 1.0 or e.cluster_weight >= CONVERGED_WEIGHT)
+    assert 3 <= i < 60 and math.hypot(*(e.pose[:2] - gt[i, :2])) < 0.3  # converged on the truth by then
+    g = GlobalAnneal(0.5)
+    g.start()
+    g.observe_cluster(0.89, True)
+    g.observe_cluster(0.99, False)  # one cluster whose mean fits nothing: a uniform cloud on a small map
+    assert g.active
+    g.observe_cluster(0.9, True)
+    assert not g.active
     loc.init_uniform()
     assert loc.anneal.active
     loc.init_gaussian(gt[0], np.diag([0.01, 0.01, 0.01]))  # a pose start: plain MCL at once
