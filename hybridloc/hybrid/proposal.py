@@ -15,7 +15,7 @@ hybrid``). Each pose's value is computed by the same operations in the same orde
 give bit-identical results. Per pair the kernel multiplies by 1 / h and wraps the heading difference by one
 add or subtract (both angles are in [-π, π]); with a modulo and three divisions per pair the serial kernel
 took 23 ms at 20k x 64, now 9.7 ms. The exp per pair is what is left, and the parallel build gains little
-over it (8.3 ms): this machine's two vCPUs do not double compute-bound arithmetic, only memory-bound gathers.
+over it (8.3 ms; a bare exp-sum loop scales as little on this 2-core VM, where the scan's gathers gain 1.9x).
 """
 
 from __future__ import annotations
