@@ -44,6 +44,8 @@ def add_arguments(p) -> None:
     p.add_argument("--beams", type=int, default=60, help="beams used per scan (of 360)")
     p.add_argument("--global-particles", type=int, default=1_000_000, help="init_uniform count = KLD maximum")
     p.add_argument("--global-steps", type=int, default=80, help="give up global localization after this many")
+    p.add_argument("--global-trials", type=int, default=1,
+                   help="global localization trials (the first continues the run above, the others start anew)")
     p.add_argument("--amcl-steps", type=int, default=300, help="scans of the amcl method's replay")
     p.add_argument("--anneal", type=float, default=None,
                    help="anneal_ess_fraction of the global start (default: MCLParams'; 0 = off)")
@@ -153,10 +155,44 @@ def amcl_replay(grid, lidar, gt, odom, ranges, seed: int) -> dict:
     return res
 
 
+def global_trial(loc, lidar, gt, odom, ranges, steps: int, trial: int):
+    """Global localization from ``init_uniform`` along one run: prints the trial's line; (step, filter ms) of
+    convergence, or None."""
+    from hybridloc.geometry import angle_diff
+    from hybridloc.sensors import Scan
+
+    t0 = time.perf_counter()
+    loc.init_uniform()
+    init_ms = (time.perf_counter() - t0) * 1e3
+    total_ms, run_of, done, counts, times = 0.0, 0, None, [], []
+    for j in range(min(steps, gt.shape[0])):
+        t = time.perf_counter()
+        e = loc.update(odom[j], Scan.from_spec(ranges[j], lidar, stamp=0.5 * j))
+        ms = (time.perf_counter() - t) * 1e3
+        total_ms += ms
+        counts.append(e.n_particles)
+        times.append(ms)
+        err = math.hypot(*(e.pose[:2] - gt[j, :2]))
+        ok = err < 0.5 and abs(float(angle_diff(e.pose[2], gt[j, 2]))) < 0.2 and e.cluster_weight >= 0.9
+        run_of = run_of + 1 if ok else 0
+        if run_of == 3:
+            done = (j - 2, total_ms - sum(times[-2:]))
+            break
+    shown = ", ".join(f"{c:,}" for c in counts[:: max(1, len(counts) // 8)])
+    head = (f"  trial {trial}: init {init_ms:.0f} ms; particles {shown}, ... {counts[-1]:,}; step time first "
+            f"{times[0]:.0f} ms, median {np.median(times):.0f} ms, last {times[-1]:.0f} ms; ")
+    if done is None:
+        print(head + f"did NOT converge within {len(times)} steps ({total_ms / 1e3:.1f} s of filter time; last "
+              f"error {err:.2f} m, heaviest cluster {e.cluster_weight:.2f})")
+    else:
+        print(head + f"converged at step {done[0] + 1} after {done[1] / 1e3:.1f} s of filter time "
+              f"({STEP_M * (done[0] + 1):.1f} m of travel at most), {counts[done[0]]:,} particles then")
+    return done
+
+
 def run(args) -> int:
     import os
 
-    from hybridloc.geometry import angle_diff
     from hybridloc.mcl import (
         KLDParams,
         LikelihoodField,
@@ -256,39 +292,26 @@ def run(args) -> int:
     amcl_replay(grid, lidar, gt[k0:k0 + amcl_steps], odom[k0:k0 + amcl_steps], ranges[k0:k0 + amcl_steps], args.seed)
 
     # ---------------------------------------------------------------- global localization
-    loc = locs["uint16"]
     kld = KLDParams(enabled=True, min_particles=min(2000, n_global), max_particles=n_global)
     anneal = MCLParams().anneal_ess_fraction if args.anneal is None else args.anneal
-    loc.params = replace(loc.params, n_particles=n_global, kld=kld, anneal_ess_fraction=anneal,
-                         resampling=ResamplingParams())  # the default ESS rule
-    loc.anneal = GlobalAnneal(anneal)
+    gp = replace(locs["uint16"].params, n_particles=n_global, kld=kld, anneal_ess_fraction=anneal,
+                 resampling=ResamplingParams())  # the default ESS rule
     k0 = sum(c for _, c in chunks) + amcl_steps
-    t0 = time.perf_counter()
-    loc.init_uniform()
-    ms = (time.perf_counter() - t0) * 1e3
-    print(f"\nglobal localization: init_uniform of {n_global:,} particles in {ms:.0f} ms; "
-          f"KLD {kld.min_particles:,}..{kld.max_particles:,}, uint16 field, {args.beams} beams, "
-          f"anneal_ess_fraction {anneal}")
-    total_ms, run_of, done, counts, times = 0.0, 0, None, [], []
-    for j in range(g_steps):
-        e, ms = step(loc, k0 + j)
-        total_ms += ms
-        counts.append(e.n_particles)
-        times.append(ms)
-        err = math.hypot(*(e.pose[:2] - gt[k0 + j, :2]))
-        ok = err < 0.5 and abs(float(angle_diff(e.pose[2], gt[k0 + j, 2]))) < 0.2 and e.cluster_weight >= 0.9
-        run_of = run_of + 1 if ok else 0
-        if run_of == 3:
-            done = (j - 2, total_ms - sum(times[-2:]))
-            break
-    shown = ", ".join(f"{c:,}" for c in counts[:: max(1, len(counts) // 8)])
-    print(f"  particle count after each step: {shown}, ... {counts[-1]:,}; step time first {times[0]:.0f} ms, "
-          f"median {np.median(times):.0f} ms, last {times[-1]:.0f} ms")
-    if done is None:
-        print(f"  did NOT converge within {g_steps} steps ({total_ms / 1e3:.1f} s of filter time; last error "
-              f"{err:.2f} m, heaviest cluster {e.cluster_weight:.2f})")
-    else:
-        print(f"  converged at step {done[0] + 1} after {done[1] / 1e3:.1f} s of filter time "
-              f"({STEP_M * (done[0] + 1):.1f} m of travel at most); {counts[done[0]]:,} particles then")
+    print(f"\nglobal localization: init_uniform of {n_global:,} particles, KLD {kld.min_particles:,}.."
+          f"{kld.max_particles:,}, uint16 field, {args.beams} beams, anneal_ess_fraction {anneal}; converged = "
+          "within 0.5 m and 0.2 rad, heaviest cluster >= 90 %, three steps in a row")
+    found = []
+    for trial in range(max(1, args.global_trials)):
+        if trial == 0:  # the rest of the run above
+            loc, run = locs["uint16"], (gt[k0:], odom[k0:], ranges[k0:])
+            loc.params, loc.anneal = gp, GlobalAnneal(anneal)
+        else:  # a fresh walk from another random start, a fresh localizer
+            loc = MonteCarloLocalizer(grid, gp, np.random.default_rng(args.seed + trial), lidar)
+            run = simulate_run(grid, lidar, g_steps, np.random.default_rng(args.seed + 1000 + trial))
+        found.append(global_trial(loc, lidar, *run, g_steps, trial))
+    hits = [f for f in found if f is not None]
+    summary = (f"median step {np.median([f[0] for f in hits]) + 1:.0f}, median filter time "
+               f"{np.median([f[1] for f in hits]) / 1e3:.1f} s" if hits else "none")
+    print(f"  converged in {len(hits)} of {len(found)} trial(s) within {g_steps} steps; {summary}")
     print(f"peak RSS of the run: {peak_rss_mb():.0f} MB")
     return 0
