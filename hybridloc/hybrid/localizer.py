@@ -280,8 +280,7 @@ class HybridLocalizer:
     def _initialize_uniform(self, reason: str) -> None:
         """``init.particles`` particles uniform over free space, with whole scans (no tempering: in the soak's mirror
         room it tracked the mirror pose longer in 2 of 4 uniform starts; docs/hybrid_params.md)."""
-        self.mcl.init_uniform(n=self.params.init.particles)
-        self.mcl.anneal.stop()
+        self.mcl.init_uniform(n=self.params.init.particles, temper=False)
         self._started(reason, None, 0)  # no resample-move: the cloud is not around one hypothesis
 
     def _initialize_from(self, net: NetworkOutput, note: str = "") -> None:

@@ -124,7 +124,7 @@ class MonteCarloLocalizer:
     def _n(self, n) -> int:
         return initial.particle_count(self.params.n_particles if n is None else n)
 
-    def _set(self, poses: np.ndarray, log_w: np.ndarray | None, reason: str) -> None:
+    def _set(self, poses: np.ndarray, log_w: np.ndarray | None, reason: str, temper: bool = False) -> None:
         self._poses = np.ascontiguousarray(poses, dtype=np.float64)
         self._poses[:, 2] = wrap_angle(self._poses[:, 2])
         self._log_w = np.full(self.n, -math.log(self.n)) if log_w is None else np.asarray(log_w, float)
@@ -134,7 +134,7 @@ class MonteCarloLocalizer:
         self._est = None
         self.lost.reset()
         self.augmented.reset()
-        self.anneal.stop()
+        (self.anneal.start if temper else self.anneal.stop)()  # only a global start is tempered
         self._ess = self.n_eff()
 
     def init_gaussian(self, mean, cov, n: int | None = None) -> None:
@@ -154,11 +154,11 @@ class MonteCarloLocalizer:
         poses[:, :2] = np.clip(poses[:, :2], self._lo, self._hi)
         self._set(poses, None, "init_gaussian")
 
-    def init_uniform(self, n: int | None = None) -> None:
-        """Global localization: n particles uniform over free space (area-uniform, θ uniform)."""
+    def init_uniform(self, n: int | None = None, temper: bool = True) -> None:
+        """Global localization: n particles uniform over free space (area-uniform, θ uniform); ``temper``: the first
+        scans are tempered (``anneal_ess_fraction``, :mod:`hybridloc.mcl.anneal`), False: taken whole."""
         self._set(initial.uniform_free_poses(self.grid, self.rng, self._n(n), self.params.init_clearance_m), None,
-                  "init_uniform")
-        self.anneal.start()
+                  "init_uniform", temper)
 
     def propose(self, poses, log_weights) -> None:
         """Replace the particle set by a proposal step's output (same count), keeping the filter state: for mixture

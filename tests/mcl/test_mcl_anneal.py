@@ -66,6 +66,8 @@ def test_starts_with_init_uniform_and_stops_when_converged():
     assert loc.anneal.active
     loc.init_gaussian(gt[0], np.diag([0.01, 0.01, 0.01]))  # a pose start: plain MCL at once
     assert not loc.anneal.active
+    loc.init_uniform(temper=False)  # a caller may ask for whole scans (the hybrid's uniform start does)
+    assert not loc.anneal.active
     off = MonteCarloLocalizer(grid, MCLParams(anneal_ess_fraction=0.0), np.random.default_rng(3), LIDAR)
     off.init_uniform()
     assert not off.anneal.active
@@ -88,4 +90,11 @@ def test_a_uniform_cloud_keeps_half_its_sample_size_through_the_first_scan():
 def test_bad_fraction_is_a_config_error():
     with pytest.raises(ConfigError, match="anneal_ess_fraction"):
         MCLParams(anneal_ess_fraction=1.0)
-    assert GlobalAnneal(0.0).apply(np.zeros(3), np.ones(3), lambda f: None).tolist() == [1.0, 1.0, 1.0]
+    g = GlobalAnneal(0.0)
+    g.start()  # fraction 0: a global start is not tempered at all
+    assert not g.active
+    lw, ll = np.full(4, -math.log(4)), np.array([0.0, -100.0, -100.0, -100.0])  # would be tempered at 0.5
+    assert g.apply(lw, ll, lambda f: None) is ll
+    on = GlobalAnneal(0.5)
+    on.start()
+    assert on.apply(lw, ll, lambda f: None)[1] > -100.0 * 0.1
