@@ -27,7 +27,7 @@ import numpy as np
 
 from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["PARALLEL_MIN_RAYS", "RAY_THREADS",
+__all__ = ["PARALLEL_MIN_RAYS", "RAY_THREADS", "FAN_THREADS",
            "Walk", "walk_start", "walk_step", "walk_cells", "walk_reference", "enter_box",
            "cast", "cast_rays", "cast_fans", "cast_rays_serial", "cast_rays_parallel", "cast_fans_serial",
            "cast_fans_parallel", "cast_rays_reference", "cast_fans_reference"]
@@ -38,10 +38,12 @@ ENTRY_NUDGE = 1e-9  # a ray entering the map from outside starts this far (cells
 
 # Below this many rays the serial kernels run: on a busy 2-core machine an OpenMP region costs more than
 # the work (one pose x 1150 beams: 21 ms parallel against 1 ms serial, measured by the simulator). From
-# there on the serial or the parallel build is chosen per size by timing both (RAY_THREADS; each ray is
-# computed the same way in both, so the ranges are the same bit for bit).
+# there on the serial or the parallel build is chosen per size by timing both (RAY_THREADS for cast_rays,
+# FAN_THREADS for cast_fans: two kernels, two records; each ray is computed the same way in both builds, so
+# the ranges are the same bit for bit).
 PARALLEL_MIN_RAYS = 20_000
-RAY_THREADS = ThreadChoice("ray casting", floor=PARALLEL_MIN_RAYS)
+RAY_THREADS = ThreadChoice("ray casting (rays)", floor=PARALLEL_MIN_RAYS)
+FAN_THREADS = ThreadChoice("ray casting (fans)", floor=PARALLEL_MIN_RAYS)
 
 
 class Walk(NamedTuple):
@@ -243,9 +245,9 @@ def cast_rays(cells, angles, t_max, occ) -> np.ndarray:
 
 
 def cast_fans(cells, theta, beams, t_max, occ) -> np.ndarray:
-    """Ranges (N, B) in cells: serial below ``PARALLEL_MIN_RAYS`` rays (N * B), else the build RAY_THREADS
+    """Ranges (N, B) in cells: serial below ``PARALLEL_MIN_RAYS`` rays (N * B), else the build FAN_THREADS
     measured faster."""
-    return RAY_THREADS.run(cells.shape[0] * beams.shape[0], cast_fans_serial, cast_fans_parallel, cells, theta,
+    return FAN_THREADS.run(cells.shape[0] * beams.shape[0], cast_fans_serial, cast_fans_parallel, cells, theta,
                            beams, t_max, occ)
 
 

@@ -14,8 +14,9 @@ kernels the parallel one took the injection step from 26 to 19 ms on 2 cores in 
 hybrid``). Each pose's value is computed by the same operations in the same order either way, so both
 give bit-identical results. Per pair the kernel multiplies by 1 / h and wraps the heading difference by one
 add or subtract (both angles are in [-π, π]); with a modulo and three divisions per pair the serial kernel
-took 23 ms at 20k x 64, now 9.7 ms. The exp per pair is what is left, and the parallel build gains little
-over it (8.3 ms; a bare exp-sum loop scales as little on this 2-core VM, where the scan's gathers gain 1.9x).
+took 23-37 ms at 20k x 64 (two runs), now 9.7-9.8 ms. The exp per pair is what is left, and the parallel
+build gains little over it (8.3 ms; a bare exp-sum loop scales as little on this 2-core VM, where the scan's
+gathers gain 1.9x).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ __all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection
            "KDE_THREADS", "NEAR_NATS"]
 
 PARALLEL_MIN_PAIRS = 400_000
-#: the measured serial / parallel choice of :func:`log_kde_se2` from PARALLEL_MIN_PAIRS pairs on
+#: the serial / parallel choice of :func:`log_kde_se2`, measured from PARALLEL_MIN_PAIRS pairs on (serial below)
 KDE_THREADS = ThreadChoice("mixture-proposal KDE", floor=PARALLEL_MIN_PAIRS)
 
 #: The correction is evaluated exactly only where log q is within this many nats of its maximum (and at
