@@ -54,7 +54,7 @@ def _label_bins(cells: np.ndarray, n_theta: int) -> np.ndarray:
     pays (:func:`_dense_pays`), else the union-find over the occupied bins alone (the same partition)."""
     lo = cells.min(axis=0)
     shape = tuple(int(v) for v in cells.max(axis=0) - lo + 1)
-    if not _dense_pays(math.prod(shape), cells.shape[0]):  # a sparse set spread far apart: label the graph
+    if not _dense_pays(math.prod(shape), cells.shape[0]):  # a sparse set spread far apart: the union-find
         return _label_bins_sparse(cells, n_theta)
     return _label_bins_dense(cells, n_theta)
 
@@ -94,8 +94,8 @@ def _label_bins_dense(cells: np.ndarray, n_theta: int) -> np.ndarray:
 
 def _label_bins_sparse(cells: np.ndarray, n_theta: int) -> np.ndarray:
     """Same labels as :func:`_label_bins_dense` (up to numbering) from a union-find over the K occupied bins
-    (:func:`_union_find_bins`): O(K) after one sort, whatever the extent (1M bins spread over a 450 m building
-    in 0.1 s, where a neighbour graph with 27 binary searches took 1.5 s)."""
+    (:func:`_union_find_bins`): O(K) once the bins are in key order, whatever the extent (970k bins of 1M
+    particles spread over a 450 m building: 0.17 s, where a neighbour graph with 27 binary searches took 1.54 s)."""
     c = cells - cells.min(axis=0)
     ny = int(c[:, 1].max()) + 3
     t = np.ascontiguousarray(cells[:, 2], dtype=np.int64)

@@ -17,8 +17,10 @@ the C++ reference ``hybridloc bench mcl`` measures the kernel against (issue 18:
 read **padded** (:func:`pad_field`: one row and one column of the off-map value below and left of the map),
 so that a single int32 truncation and two unsigned compares give floor() and the bounds test of every
 endpoint, with no float compare and no subtraction per beam. The NumPy references do the same float32
-arithmetic; the compiled kernels may fuse a multiply-add, so an endpoint within about 1e-6 cells of a cell
-boundary can land on the other side (tests/mcl/test_mcl_kernels.py bounds the difference that can make).
+arithmetic, but the compiled kernels may fuse a multiply-add and NumPy's float32 cos / sin may differ from the
+C library's by an ulp, so an endpoint within a few float32 ulps of a cell boundary (about 1e-5 cells at 100 cells
+from the pose) can land on the other side (tests/mcl/test_mcl_kernels.py allows 2e-4 cells and bounds the
+difference that can make).
 
 Compact storage (``LikelihoodFieldParams.storage``: ``uint16`` / ``uint8``): the per-cell log-likelihood
 is kept as integer codes q = round((llf - lo) / step) with lo = the off-map floor and step = (peak - lo) /
@@ -197,8 +199,8 @@ def _endpoint_cells_numpy(poses, bx, by, shape, origin_x, origin_y, inv_res):
 
 def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
     """Plain NumPy reference of :func:`likelihood_field_numba` (same arguments, same result up to the order of
-    the float32 sum and the fused multiply-adds the compiler may form: an endpoint within about 1e-6 cells of a
-    cell boundary may land on either side)."""
+    the float32 sum, the fused multiply-adds the compiler may form and an ulp of float32 cos / sin: an endpoint
+    within a few float32 ulps of a cell boundary may land on either side; see the module docstring)."""
     inside, ix, iy = _endpoint_cells_numpy(poses, bx, by, llf.shape, origin_x, origin_y, inv_res)
     vals = np.where(inside, llf[iy, ix], np.float32(off_map)).astype(np.float32)
     return vals.sum(axis=1, dtype=np.float64)
@@ -247,7 +249,7 @@ def likelihood_codes_numba_serial(poses, bx, by, codes, origin_x, origin_y, inv_
 
 def likelihood_codes_numpy(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
     """Plain NumPy reference of :func:`likelihood_codes_numba` (same arguments, same result up to endpoints
-    within about 1e-6 cells of a cell boundary, as :func:`likelihood_field_numpy`)."""
+    within a few float32 ulps of a cell boundary, as :func:`likelihood_field_numpy`)."""
     inside, ix, iy = _endpoint_cells_numpy(poses, bx, by, codes.shape, origin_x, origin_y, inv_res)
     q = np.where(inside, codes[iy, ix], 0).astype(np.int64).sum(axis=1)
     return float(bx.shape[0]) * lo + step * q.astype(np.float64)

@@ -132,7 +132,8 @@ class LikelihoodFieldParams:
             float32 stays the default where memory allows.
         backend: ``"numba"`` (the default: the compiled CPU kernels) or ``"torch"``: the same scan update in
             PyTorch (:mod:`hybridloc.mcl.torch_field`), on ``device``; the same sums up to float round-off
-            and endpoints within about 1e-6 cells of a cell edge.
+            and endpoints within a few float32 ulps of a cell edge (0.1-0.4 % of the particles differ by more
+            than 1e-3 in ``hybridloc bench mcl``).
         device: the torch device of the ``torch`` backend (``"cpu"``, ``"cuda"``, ``"cuda:1"``, ...).
     """
 
@@ -272,7 +273,8 @@ class MCLParams:
             far from obstacles (the Gaussian falls back to any free cell, then to the map bounds).
         anneal_ess_fraction: after a global start (``init_uniform``) each scan's log-likelihood is scaled by
             the largest β <= 1 that keeps the effective sample size at least this fraction of its value before
-            the scan, until a scan is taken whole (:mod:`hybridloc.mcl.anneal`); 0 = off (the book).
+            the scan, until a scan is taken whole or one cluster holding 90 % of the weight fits the scan
+            (:mod:`hybridloc.mcl.anneal`); 0 = off (the book). 0.5 is the resampling rule's ESS fraction.
     """
 
     n_particles: int = 2000

@@ -6,7 +6,7 @@ the code kernels) and returns the same (N,) float64 sums. It does the numba kern
 vectorized over particles × beams: cos θ and sin θ of θ in float32, the pose in cells plus one computed in
 float64 and rounded, the endpoint rotated and truncated toward zero into the padded grid
 (:func:`~hybridloc.mcl.kernels.pad_field`), a gather, and the sum over the beams in float64. It agrees with
-the numba kernel to the order of the float32 sum and to endpoints within about 1e-6 cells of a cell edge
+the numba kernel to the order of the float32 sum and to endpoints within a few float32 ulps of a cell edge
 (``tests/mcl/test_mcl_torch_field.py``).
 
 The padded grid is copied to the device once per field (``nbytes`` of the field again, on the device);
