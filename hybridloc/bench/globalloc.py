@@ -45,7 +45,8 @@ def add_arguments(p) -> None:
     p.add_argument("--global-particles", type=int, default=1_000_000, help="init_uniform count = KLD maximum")
     p.add_argument("--global-steps", type=int, default=80, help="give up global localization after this many")
     p.add_argument("--global-trials", type=int, default=1,
-                   help="global localization trials (the first continues the run above, the others start anew)")
+                   help="global localization trials, each with a fresh localizer (the first on the rest of the run "
+                        "above, the others on fresh walks)")
     p.add_argument("--amcl-steps", type=int, default=300, help="scans of the amcl method's replay")
     p.add_argument("--anneal", type=float, default=None,
                    help="anneal_ess_fraction of the global start (default: MCLParams'; 0 = off)")
@@ -201,7 +202,6 @@ def run(args) -> int:
         MonteCarloLocalizer,
         ResamplingParams,
     )
-    from hybridloc.mcl.anneal import GlobalAnneal
     from hybridloc.sensors import LidarSpec, Scan
 
     size = (100.0, 100.0) if args.quick else tuple(args.size_m)
@@ -302,12 +302,10 @@ def run(args) -> int:
           "within 0.5 m and 0.2 rad, heaviest cluster >= 90 %, three steps in a row")
     found = []
     for trial in range(max(1, args.global_trials)):
-        if trial == 0:  # the rest of the run above
-            loc, run = locs["uint16"], (gt[k0:], odom[k0:], ranges[k0:])
-            loc.params, loc.anneal = gp, GlobalAnneal(anneal)
-        else:  # a fresh walk from another random start, a fresh localizer
-            loc = MonteCarloLocalizer(grid, gp, np.random.default_rng(args.seed + trial), lidar)
-            run = simulate_run(grid, lidar, g_steps, np.random.default_rng(args.seed + 1000 + trial))
+        # the first trial on the rest of the run above, the others on fresh walks from other random starts
+        run = ((gt[k0:], odom[k0:], ranges[k0:]) if trial == 0
+               else simulate_run(grid, lidar, g_steps, np.random.default_rng(args.seed + 1000 + trial)))
+        loc = MonteCarloLocalizer(grid, gp, np.random.default_rng(args.seed + trial), lidar)
         found.append(global_trial(loc, lidar, *run, g_steps, trial))
     hits = [f for f in found if f is not None]
     summary = (f"median step {np.median([f[0] for f in hits]) + 1:.0f}, median filter time "
