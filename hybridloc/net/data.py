@@ -34,13 +34,13 @@ import numpy as np
 import torch
 
 from hybridloc.errors import InputError, SequenceError
+from hybridloc.net.inputs import IMG_MEAN, IMG_STD, resize_images  # noqa: F401  (resize_images: torch-free, re-exported)
 from hybridloc.net.mapscans import map_scan_batch  # noqa: F401  (torch-free; re-exported here)
 from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["PoseNormalizer", "FrameArrays", "resize_images", "image_tensor", "scan_tensor", "pose_targets",
            "augment_batch", "rotate_batch", "rotation_ok", "map_scan_batch", "load_split"]
 
-_IMG_MEAN, _IMG_STD = 0.5, 0.25
 
 
 @dataclass
@@ -74,31 +74,9 @@ class PoseNormalizer:
         return np.asarray(xy_n, dtype=np.float64) * self.scale + self.mean
 
 
-def resize_images(images, width_px: int, height_px: int, index=None, progress: bool = False) -> np.ndarray:
-    """Resize (N, H, W, 3) uint8 RGB images (array or memmap; rows ``index`` only, read one at a time)
-    to (len, height_px, width_px, 3) uint8 (INTER_AREA)."""
-    import cv2
-
-    index = np.arange(len(images)) if index is None else np.asarray(index)
-    n = len(index)
-    out = np.empty((n, height_px, width_px, 3), dtype=np.uint8)
-    it = range(n)
-    if progress:
-        from tqdm import tqdm
-
-        it = tqdm(it, desc="resize images", unit="img", leave=False)
-    for i in it:
-        im = np.asarray(images[index[i]])
-        if im.ndim != 3 or im.shape[2] != 3 or im.dtype != np.uint8:
-            raise InputError(f"images[{int(index[i])}]: expected (H, W, 3) uint8, got {im.shape} {im.dtype}")
-        out[i] = im if im.shape[:2] == (height_px, width_px) else cv2.resize(
-            im, (width_px, height_px), interpolation=cv2.INTER_AREA)
-    return out
-
-
 def image_tensor(images_u8: torch.Tensor) -> torch.Tensor:
     """(N, h, w, 3) uint8 → (N, 3, h, w) float32 normalized."""
-    return (images_u8.permute(0, 3, 1, 2).float() / 255.0 - _IMG_MEAN) / _IMG_STD
+    return (images_u8.permute(0, 3, 1, 2).float() / 255.0 - IMG_MEAN) / IMG_STD
 
 
 def scan_tensor(ranges: torch.Tensor, range_min_m: float, range_max_m: float) -> torch.Tensor:
@@ -124,7 +102,7 @@ def augment_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, tp, g: to
     """
     n = ranges.shape[0]
     if images_f is not None:
-        x = images_f * _IMG_STD + _IMG_MEAN  # back to [0, 1]
+        x = images_f * IMG_STD + IMG_MEAN  # back to [0, 1]
         if tp.jitter_brightness > 0:
             b = 1 + (torch.rand(n, 1, 1, 1, generator=g) * 2 - 1) * tp.jitter_brightness
             x = x * b
@@ -136,7 +114,7 @@ def augment_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, tp, g: to
             s = 1 + (torch.rand(n, 1, 1, 1, generator=g) * 2 - 1) * tp.jitter_saturation
             gray = x.mean(dim=1, keepdim=True)
             x = (x - gray) * s + gray
-        images_f = (x.clamp(0, 1) - _IMG_MEAN) / _IMG_STD
+        images_f = (x.clamp(0, 1) - IMG_MEAN) / IMG_STD
     r = ranges.clone()
     if tp.scan_noise_m > 0:
         r = r + torch.randn(r.shape, generator=g) * tp.scan_noise_m

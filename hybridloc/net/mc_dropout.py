@@ -28,6 +28,7 @@ from torch import nn
 
 from hybridloc.errors import InputError
 from hybridloc.net.model import FusionLocNet, MaskedDropout, MixtureOutput, NetOutput
+from hybridloc.net.moments import mixture_moments, moments
 
 __all__ = ["mc_dropout_mode", "sample_cached", "sample_naive", "mc_moments", "mc_mixture_moments", "draw_masks",
            "as_mixture"]
@@ -73,24 +74,19 @@ def sample_naive(model: FusionLocNet, image, scan, masks: torch.Tensor) -> NetOu
     return type(outs[0])(*(torch.stack([o[i] for o in outs]) for i in range(len(outs[0]))))
 
 
+def _numpy64(a):
+    return (a.detach().cpu() if isinstance(a, torch.Tensor) else torch.as_tensor(a)).to(torch.float64).numpy()
+
+
 def mc_moments(p_t, s_p_t, q_t, s_q_t) -> dict:
-    """Moments of T samples (dim 0).
+    """Moments of T samples (dim 0): :func:`hybridloc.net.moments.moments` (the one implementation, NumPy) on
+    tensors.
 
     Args: p_t (T, N, 2), s_p_t (T, N), q_t (T, N, 2), s_q_t (T, N) (any float tensors/arrays).
-    Returns dict of tensors: p_star (N,2), q_star (N,2), u_p, u_p_epistemic, u_p_aleatoric,
+    Returns dict of float64 tensors: p_star (N,2), q_star (N,2), u_p, u_p_epistemic, u_p_aleatoric,
     u_q, u_q_epistemic, u_q_aleatoric (each (N,)), all in the units of the inputs.
     """
-    p_t, s_p_t, q_t, s_q_t = (torch.as_tensor(a, dtype=torch.float64) for a in (p_t, s_p_t, q_t, s_q_t))
-    out = {}
-    for name, x, s in (("p", p_t, s_p_t), ("q", q_t, s_q_t)):
-        mean = x.mean(0)
-        epi = ((x - mean) ** 2).mean(0).sum(-1).clamp_min(0.0)
-        ale = torch.exp(s).mean(0)
-        out[f"{name}_star"] = mean
-        out[f"u_{name}_epistemic"] = epi
-        out[f"u_{name}_aleatoric"] = ale
-        out[f"u_{name}"] = epi + ale
-    return out
+    return {k: torch.from_numpy(v) for k, v in moments(*(_numpy64(a) for a in (p_t, s_p_t, q_t, s_q_t))).items()}
 
 
 def as_mixture(out) -> MixtureOutput:
@@ -104,24 +100,13 @@ def as_mixture(out) -> MixtureOutput:
 
 
 def mc_mixture_moments(p_t, s_p_t, q_t, s_q_t, logits_t) -> dict:
-    """Per-mode moments of T samples of a mixture head (dim 0 = sample, dim 2 = mode slot).
+    """Per-mode moments of T samples of a mixture head (dim 0 = sample, dim 2 = mode slot):
+    :func:`hybridloc.net.moments.mixture_moments` on tensors.
 
     Args: p_t (T, N, K, 2), s_p_t (T, N, K), q_t (T, N, K, 2), s_q_t (T, N, K), logits_t (T, N, K).
     Returns dict of float64 tensors: p_star, q_star (N, K, 2); u_p, u_p_epistemic, u_p_aleatoric, u_q,
     u_q_epistemic, u_q_aleatoric (N, K), each :func:`mc_moments` of that mode's slot; weight (N, K) =
     1/T Σ_t softmax(logits_t) (sums to 1 over K; NaN logits give NaN weights, passed through).
     """
-    p_t, s_p_t, q_t, s_q_t, logits_t = (torch.as_tensor(a, dtype=torch.float64)
-                                        for a in (p_t, s_p_t, q_t, s_q_t, logits_t))
-    if p_t.ndim != 4 or p_t.shape[-1] != 2:
-        raise InputError(f"mc_mixture_moments: p_t expected (T, N, K, 2), got {tuple(p_t.shape)}")
-    t, n, k = p_t.shape[:3]
-    for name, a, shape in (("q_t", q_t, (t, n, k, 2)), ("s_p_t", s_p_t, (t, n, k)), ("s_q_t", s_q_t, (t, n, k)),
-                           ("logits_t", logits_t, (t, n, k))):
-        if tuple(a.shape) != shape:
-            raise InputError(f"mc_mixture_moments: {name} expected {shape}, got {tuple(a.shape)}")
-    flat = mc_moments(p_t.reshape(t, n * k, 2), s_p_t.reshape(t, n * k), q_t.reshape(t, n * k, 2),
-                      s_q_t.reshape(t, n * k))
-    out = {key: v.reshape(n, k, *v.shape[1:]) for key, v in flat.items()}
-    out["weight"] = torch.softmax(logits_t, dim=-1).mean(0)
-    return out
+    args = (_numpy64(a) for a in (p_t, s_p_t, q_t, s_q_t, logits_t))
+    return {k: torch.from_numpy(v) for k, v in mixture_moments(*args).items()}

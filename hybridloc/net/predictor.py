@@ -39,19 +39,17 @@ import numpy as np
 import torch
 
 from hybridloc.errors import CheckpointError, HybridlocError, InputError
-from hybridloc.geometry import wrap_angle
 from hybridloc.net.checkpoint import checkpoint_modes, load_checkpoint, read_run_config
-from hybridloc.net.data import PoseNormalizer, image_tensor, resize_images, scan_tensor
-from hybridloc.net.mc_dropout import draw_masks, mc_mixture_moments, mc_moments, sample_cached
+from hybridloc.net.data import PoseNormalizer, image_tensor, scan_tensor
+from hybridloc.net.inputs import check_ranges, model_images
+from hybridloc.net.mc_dropout import draw_masks, sample_cached
 from hybridloc.net.model import FusionLocNet
+from hybridloc.net.moments import finish_arrays, new_arrays, predictions, store_moments
 from hybridloc.net.params import NetParams
-from hybridloc.net.prediction import UNCERTAINTY_FIELDS, ModePrediction, Prediction, select_top
-from hybridloc.sensors import CameraSpec, LidarSpec, valid_returns
+from hybridloc.net.prediction import ModePrediction, Prediction
+from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["Prediction", "ModePrediction", "Predictor"]
-
-_U_KEYS = ("u_p", "u_q", "u_p_epistemic", "u_p_aleatoric", "u_q_epistemic", "u_q_aleatoric")
-
 
 class Predictor:
     """A trained network with its normalization and sensors.
@@ -130,41 +128,6 @@ class Predictor:
                                   f"{ckpt['normalizer']}")
         return cls(model, params, norm, lidar, camera, mc_samples, seed)
 
-    # ------------------------------------------------------------------ input checks
-    def _check_images(self, images, n: int) -> np.ndarray | None:
-        if self.mode == "scan":
-            return None
-        if images is None:
-            raise InputError(f"this network (mode '{self.mode}') needs an image; got None "
-                             "(use a scan-only run for robots without a camera)")
-        a = np.asarray(images) if not isinstance(images, np.ndarray) else images
-        if a.dtype != np.uint8:
-            raise InputError(f"image: expected uint8 RGB, got dtype {a.dtype} (convert with "
-                             "np.clip(x * 255, 0, 255).astype(np.uint8) for float images in [0, 1])")
-        cam = self.camera
-        want = (n, cam.height_px, cam.width_px, 3) if cam is not None else None
-        if a.ndim != 4 or a.shape[0] != n or a.shape[3] != 3 or (want is not None and a.shape != want):
-            raise InputError(f"image: expected shape {want[1:] if want else '(H, W, 3)'} per frame "
-                             f"for this camera, got {a.shape[1:] if a.ndim == 4 else a.shape}")
-        return a
-
-    def _check_ranges(self, ranges) -> np.ndarray:
-        r = np.asarray(ranges)
-        if r.ndim == 1:
-            r = r[None]
-        if r.ndim != 2 or r.shape[1] != self.lidar.num_beams:
-            raise InputError(f"ranges: expected {self.lidar.num_beams} beams per scan for this network, "
-                             f"got shape {np.asarray(ranges).shape}")
-        if not (np.issubdtype(r.dtype, np.floating) or np.issubdtype(r.dtype, np.integer)):
-            raise InputError(f"ranges: expected numbers, got dtype {r.dtype}")
-        r = r.astype(np.float32)
-        if self.mode == "scan":
-            nvalid = valid_returns(r, self.lidar.range_min_m, self.lidar.range_max_m).sum(1)
-            if np.any(nvalid == 0):
-                raise InputError(f"ranges: scan {int(np.argmax(nvalid == 0))} has no valid return; a scan-only "
-                                 "network cannot localize from it")
-        return r
-
     # ------------------------------------------------------------------ prediction
     def predict(self, image, ranges) -> Prediction:
         """One frame: image (H, W, 3) uint8 or None, ranges (B,) → Prediction."""
@@ -173,15 +136,7 @@ class Predictor:
 
     def predict_batch(self, images, ranges, batch_size: int = 64, progress: bool = False) -> list[Prediction]:
         """N frames: images (N, H, W, 3) uint8 or None, ranges (N, B) → list of N Predictions."""
-        a = self.predict_arrays(images, ranges, batch_size, progress)
-        out = []
-        for i in range(a["pose"].shape[0]):
-            modes = tuple(ModePrediction(a["mode_pose"][i, k].copy(), *(float(a[f"mode_{f}"][i, k])
-                                                                         for f in UNCERTAINTY_FIELDS),
-                                         weight=float(a["mode_weight"][i, k])) for k in range(self.modes))
-            out.append(Prediction(a["pose"][i].copy(), *(float(a[k][i]) for k in UNCERTAINTY_FIELDS), modes=modes,
-                                  top_mode=int(a["top_mode"][i])))
-        return out
+        return predictions(self.predict_arrays(images, ranges, batch_size, progress), self.modes)
 
     def predict_arrays(self, images, ranges, batch_size: int = 64, progress: bool = False,
                        resized: bool = False) -> dict:
@@ -191,20 +146,11 @@ class Predictor:
 
         ``resized=True`` accepts images already resized to the model input (as data.load_split gives).
         """
-        r = self._check_ranges(ranges)
+        r = check_ranges(ranges, self.lidar, self.mode)
         n = r.shape[0]
         mp = self.params.model
-        if resized and self.mode != "scan":
-            imgs = np.asarray(images)
-            if imgs.shape != (n, mp.image_height_px, mp.image_width_px, 3) or imgs.dtype != np.uint8:
-                raise InputError(f"resized images: expected ({n}, {mp.image_height_px}, {mp.image_width_px}, 3) "
-                                 f"uint8, got {imgs.shape} {imgs.dtype}")
-        else:
-            imgs = self._check_images(images, n)
-        k = self.modes
-        res = {f"mode_{f}": np.empty((n, k)) for f in _U_KEYS}
-        res["mode_pose"] = np.empty((n, k, 3))
-        res["mode_weight"] = np.ones((n, k))
+        imgs = model_images(images, n, self.mode, self.camera, mp.image_width_px, mp.image_height_px, resized)
+        res = new_arrays(n, self.modes)
         it = range(0, n, batch_size)
         if progress:
             from tqdm import tqdm
@@ -212,41 +158,12 @@ class Predictor:
             it = tqdm(it, desc=f"predict (T={self.mc_samples})", unit="batch", leave=False)
         for i0 in it:
             i1 = min(n, i0 + batch_size)
-            img_t = None
-            if imgs is not None:
-                chunk = imgs[i0:i1]
-                if not resized:
-                    chunk = resize_images(chunk, mp.image_width_px, mp.image_height_px)
-                img_t = image_tensor(torch.from_numpy(np.ascontiguousarray(chunk)))
+            img_t = None if imgs is None else image_tensor(torch.from_numpy(np.ascontiguousarray(imgs[i0:i1])))
             scan_t = scan_tensor(torch.from_numpy(r[i0:i1]), self.lidar.range_min_m, self.lidar.range_max_m)
             masks = draw_masks(self.model, self.mc_samples, i1 - i0, self.generator)
-            self._store_moments(sample_cached(self.model, img_t, scan_t, masks), res, slice(i0, i1))
-        res["mode_heading_var_rad2"] = res["mode_u_q"].copy()
-        finite = np.all(np.isfinite(res["mode_pose"]), axis=2)
-        if not np.all(finite.any(axis=1) if k > 1 else finite):
-            raise InputError("network produced a non-finite pose (corrupt weights or input)")
-        top = np.zeros(n, dtype=np.int64) if k == 1 else select_top(res["mode_pose"], res["mode_weight"])
-        res["top_mode"] = top
-        rows = np.arange(n)
-        res["pose"] = res["mode_pose"][rows, top]
-        for f in UNCERTAINTY_FIELDS:
-            res[f] = res[f"mode_{f}"][rows, top]
-        return res
-
-    def _store_moments(self, o, res: dict, sl: slice) -> None:
-        """Moments of one batch's T samples (NetOutput or MixtureOutput) into the mode arrays of ``res``."""
-        s2 = self.normalizer.scale ** 2
-        if len(o) == 4:  # K = 1: the paper's moments, one mode of weight 1
-            m = {key: v.unsqueeze(1) for key, v in mc_moments(*o).items()}
-        else:
-            m = mc_mixture_moments(*o)
-            res["mode_weight"][sl] = m["weight"].numpy()
-        res["mode_pose"][sl, :, :2] = self.normalizer.denormalize(m["p_star"].numpy())
-        q = m["q_star"].numpy()
-        res["mode_pose"][sl, :, 2] = wrap_angle(np.arctan2(q[..., 1], q[..., 0]))
-        for key in _U_KEYS:
-            v = m[key].numpy()
-            res[f"mode_{key}"][sl] = v * s2 if key.startswith("u_p") else v
+            o = sample_cached(self.model, img_t, scan_t, masks)
+            store_moments([x.numpy() for x in o], res, slice(i0, i1), self.normalizer.scale, self.normalizer.mean)
+        return finish_arrays(res, self.modes)
 
     def __repr__(self):
         k = f", K={self.modes}" if self.modes > 1 else ""
