@@ -126,6 +126,7 @@ def test_no_private_names_across_modules():
 
 def test_torch_only_where_needed():
     code = "import hybridloc.mcl, hybridloc.hybrid, hybridloc.schema, hybridloc.net.params, sys; " \
+           "import hybridloc.net.onnx_predictor, hybridloc.net.runtime, hybridloc.net.inputs, hybridloc.net.moments; " \
            "print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     assert out.stdout.strip() == "False"

@@ -11,7 +11,8 @@ def register(sub) -> None:
                                    "layout.")
     p.add_argument("--run", required=True, help="trained run folder")
     p.add_argument("--out", required=True, help="output .onnx file")
-    p.add_argument("--opset", type=int, default=17)
+    p.add_argument("--opset", type=int, default=18,
+                   help="ONNX opset (18: the lowest that torch's exporter writes without a conversion)")
     p.set_defaults(func=cmd_export)
 
 

@@ -3,7 +3,8 @@
 ``from hybridloc.net import Predictor, Prediction, ModePrediction, Gate``; training in :mod:`hybridloc.net.train`;
 the mixture of K poses (``model.modes``) in docs/network_modes.md.
 The torch-free parts (:mod:`~hybridloc.net.params`, :mod:`~hybridloc.net.gate`, :mod:`~hybridloc.net.prediction`,
-:mod:`~hybridloc.net.mixture`) import without torch:
+:mod:`~hybridloc.net.mixture`, and the ONNX runtime path: :mod:`~hybridloc.net.onnx_predictor`,
+:mod:`~hybridloc.net.runtime`, :mod:`~hybridloc.net.inputs`, :mod:`~hybridloc.net.moments`) import without torch:
 the names below are loaded on first use.
 """
 
@@ -11,9 +12,10 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["Predictor", "Prediction", "ModePrediction", "Gate"]
+__all__ = ["Predictor", "OnnxPredictor", "Prediction", "ModePrediction", "Gate", "load_predictor"]
 
 _WHERE = {"Predictor": "hybridloc.net.predictor", "Prediction": "hybridloc.net.prediction",
+          "OnnxPredictor": "hybridloc.net.onnx_predictor", "load_predictor": "hybridloc.net.runtime",
           "ModePrediction": "hybridloc.net.prediction",
           "Gate": "hybridloc.net.gate"}
 

@@ -14,7 +14,10 @@ Graph inputs (all float32; one frame per call, N = 1; the number of samples ``T`
 Outputs (normalized units, leading dims (T, N)): ``p`` (T, N, 2), ``s_p`` (T, N), ``q`` (T, N, 2),
 ``s_q`` (T, N). :func:`hybridloc.net.mc_dropout.mc_moments` turns them into pose*, u_p, u_q; the
 position scale and centre are stored as metadata properties ``position_scale`` and
-``position_center_x/_y`` of the ONNX model (pose = p · scale + centre, u_p · scale²).
+``position_center_x/_y`` of the ONNX model (pose = p · scale + centre, u_p · scale²). The properties
+``lidar`` and ``camera`` (the sensors' JSON) and ``image_width_px`` / ``image_height_px`` (the model input)
+make the file complete for :class:`hybridloc.net.onnx_predictor.OnnxPredictor`, which runs it with
+onnxruntime and NumPy only (no torch on the robot).
 
 A mixture network (K = ``model.modes`` > 1) keeps all its modes: ``p`` (T, N, K, 2), ``s_p`` (T, N, K),
 ``q`` (T, N, K, 2), ``s_q`` (T, N, K) and a fifth output ``logits`` (T, N, K) (mode k = output slot k
@@ -25,6 +28,7 @@ K = 1). A K = 1 network exports the same graph as before.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import torch
@@ -71,7 +75,7 @@ def example_inputs(predictor, n: int = 2, t: int = 4, generator: torch.Generator
     return tuple(ins)
 
 
-def export_onnx(run_dir, out, opset: int = 17) -> Path:
+def export_onnx(run_dir, out, opset: int = 18) -> Path:
     """Export RUN's best checkpoint to ``out`` (ONNX, written atomically); returns the path."""
     try:
         import onnx
@@ -102,7 +106,12 @@ def export_onnx(run_dir, out, opset: int = 17) -> Path:
                 "position_center_x": repr(float(pred.normalizer.mean[0])),
                 "position_center_y": repr(float(pred.normalizer.mean[1])),
                 "dropout_p": repr(pred.model.dropout.p), "z_dim": str(pred.model.z_dim), "modes": str(pred.modes),
-                "range_min_m": repr(pred.lidar.range_min_m), "range_max_m": repr(pred.lidar.range_max_m)}
+                "range_min_m": repr(pred.lidar.range_min_m), "range_max_m": repr(pred.lidar.range_max_m),
+                # what a torch-free runtime needs besides the graph (hybridloc.net.onnx_predictor)
+                "lidar": json.dumps(pred.lidar.to_dict()),
+                "camera": json.dumps(pred.camera.to_dict() if pred.camera is not None else None),
+                "image_width_px": str(pred.params.model.image_width_px),
+                "image_height_px": str(pred.params.model.image_height_px)}
         for k, v in meta.items():
             p = m.metadata_props.add()
             p.key, p.value = k, v
