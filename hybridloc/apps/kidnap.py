@@ -46,16 +46,18 @@ def experiment_sequences(data, split: str, map_path=None) -> tuple[list, Path]:
     return seqs, Path(map_path)
 
 
-def _prediction_cache(model, seqs, methods, gate_percentile: float, mc_samples: int, seed: int, progress: bool):
+def _prediction_cache(model, seqs, methods, gate_percentile: float, mc_samples: int, seed: int, progress: bool,
+                      runtime: str = "torch"):
     from hybridloc.eval.methods import NEEDS_NETWORK, PredictionCache
 
     if not set(methods) & NEEDS_NETWORK:
         return None
     if not model:
         raise ConfigError(f"methods {sorted(set(methods) & NEEDS_NETWORK)} need --model RUN")
-    from hybridloc.net import Gate, Predictor
+    from hybridloc.net import Gate
+    from hybridloc.net.runtime import load_predictor
 
-    pred = Predictor.load(model, mc_samples=mc_samples, seed=seed)
+    pred = load_predictor(model, runtime, mc_samples=mc_samples, seed=seed)
     gate = Gate.load(model, percentile=int(gate_percentile))
     refs = np.array([(s, i) for s, seq in enumerate(seqs) for i in range(len(seq))])
     return PredictionCache.build(pred, gate, seqs, refs, progress=progress)
@@ -86,13 +88,15 @@ def _write_report(out: Path, data, model, cfg: KidnapConfig, results: list, summ
 
 
 def kidnap(data, out, *, model=None, split: str = "test", map_path=None, config=None, mc_samples: int = 32,
-           workers: int = 2, backend: str = "process", progress: bool = True, **settings) -> KidnapReport:
+           workers: int = 2, backend: str = "process", progress: bool = True, runtime: str = "torch",
+           **settings) -> KidnapReport:
     """Run the kidnapping experiment on ``split`` of dataset ``data`` and write the report to ``out``.
 
     Args:
         model: trained run folder (needed by the network methods); config: a config file
             (:mod:`hybridloc.schema`; None: configs/hybrid/default.yaml); mc_samples: T, MC-dropout samples
-            per frame; workers / backend: see :func:`hybridloc.eval.backends.run_tasks`.
+            per frame; workers / backend: see :func:`hybridloc.eval.backends.run_tasks`; runtime: the network's
+            runtime, ``torch`` or ``onnx`` (RUN/model.onnx, :mod:`hybridloc.net.runtime`).
         settings: any :class:`~hybridloc.eval.kidnap.KidnapConfig` field except ``mcl``, ``amcl``, ``hybrid``
             (methods, trials, kidnaps_per_trial, segment_s, budget_s, seed, cold_start, ...); the
             dataclass gives the defaults.
@@ -106,7 +110,7 @@ def kidnap(data, out, *, model=None, split: str = "test", map_path=None, config=
     lc = load_config(config)
     cfg = KidnapConfig(**settings, mcl=lc.mcl, hybrid=lc.hybrid, amcl=lc.amcl)
     cache = _prediction_cache(model, seqs, cfg.methods, lc.hybrid.gate.percentile, mc_samples, cfg.seed,
-                              progress)
+                              progress, runtime)
     results = run_experiment(cfg, mp, seqs, cache, seqs[0].lidar, workers=workers, backend=backend,
                              progress=progress)
     summary = summarize(results, cfg)

@@ -77,11 +77,13 @@ def _siblings(seq):
 
 def replay(sequence, out, method: str | None = None, map_path=None, model=None, config=None, kidnaps: int = 0,
            seed: int = 0, mc_samples: int = 32, animate: bool = False, progress: bool = True,
-           figures: bool = True, relations=None, tolerance_s: float = 0.002, bag=None) -> ReplayReport:
+           figures: bool = True, relations=None, tolerance_s: float = 0.002, bag=None,
+           runtime: str = "torch") -> ReplayReport:
     """Replay ``sequence`` (path or SequenceReader) through ``method`` and write the report to ``out``.
 
     ``relations``: a Kümmerle .relations file whose error goes into the metrics (stamps matched to scans
-    within ``tolerance_s``); ``bag``: a path for the ROS 2 result bag (must not exist).
+    within ``tolerance_s``); ``bag``: a path for the ROS 2 result bag (must not exist); ``runtime``: the network's
+    runtime, ``torch`` or ``onnx`` (RUN/model.onnx, :mod:`hybridloc.net.runtime`).
     """
     if bag is not None and Path(bag).exists():
         raise ConfigError(f"{bag}: exists; refusing to overwrite a bag")
@@ -116,9 +118,10 @@ def replay(sequence, out, method: str | None = None, map_path=None, model=None, 
     if method in NEEDS_NETWORK:
         if model is None:
             raise ConfigError(f"method {method!r} needs --model RUN (a trained network)")
-        from hybridloc.net import Gate, Predictor
+        from hybridloc.net import Gate
+        from hybridloc.net.runtime import load_predictor
 
-        pred = Predictor.load(model, mc_samples=mc_samples, seed=seed)
+        pred = load_predictor(model, runtime, mc_samples=mc_samples, seed=seed)
         gate = Gate.load(model, percentile=int(hybrid_params.gate.percentile))
         cache = PredictionCache.build(pred, gate, stream.sequences, stream.refs, progress=progress)
     m = make_method(method, grid, seq.lidar, rng, cache=cache, mcl_params=mcl_params, hybrid_params=hybrid_params,

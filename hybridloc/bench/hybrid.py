@@ -12,20 +12,24 @@ from __future__ import annotations
 import numpy as np
 
 
-def bench(model, sequence, particles, beams: int = 180, steps: int = 200, mc_samples: int = 32, seed: int = 0):
-    import torch
+def bench(model, sequence, particles, beams: int = 180, steps: int = 200, mc_samples: int = 32, seed: int = 0,
+          runtime: str = "torch"):
 
     from hybridloc.formats import read_sequence
     from hybridloc.grid import load_map
     from hybridloc.hybrid import HybridLocalizer, HybridParams, InitParams
     from hybridloc.mcl import LikelihoodFieldParams, MCLParams
-    from hybridloc.net import Gate, Predictor
+    from hybridloc.net import Gate
+    from hybridloc.net.runtime import load_predictor
 
-    torch.set_num_threads(2)
+    if runtime == "torch":
+        import torch
+
+        torch.set_num_threads(2)
     seq = read_sequence(sequence)
     grid = load_map(seq.map_path)
-    pred = Predictor.load(model, mc_samples=mc_samples, seed=seed)
-    gate = Gate.load(model, percentile=70)
+    pred = load_predictor(_with_onnx(model) if runtime == "onnx" else model, runtime, mc_samples=mc_samples, seed=seed)
+    gate = Gate.load(model, percentile=70)  # the run's gate.json, whichever runtime predicts
     rows = []
     for n in particles:
         mp = MCLParams(n_particles=n, likelihood=LikelihoodFieldParams(max_beams=beams))
@@ -49,6 +53,24 @@ def bench(model, sequence, particles, beams: int = 180, steps: int = 200, mc_sam
     return rows
 
 
+def _with_onnx(model):
+    """The run folder if it holds model.onnx, else a temporary folder with the run's export (printed)."""
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    from hybridloc.net.export import export_onnx
+    from hybridloc.net.onnx_predictor import ONNX_FILE
+
+    if (Path(model) / ONNX_FILE).is_file():
+        return model
+    tmp = Path(tempfile.mkdtemp(prefix="hybridloc-onnx-"))
+    export_onnx(model, tmp / ONNX_FILE)
+    shutil.copy(Path(model) / "gate.json", tmp / "gate.json")
+    print(f"exported {model} to {tmp / ONNX_FILE} (no {ONNX_FILE} in the run folder)")
+    return tmp
+
+
 HELP = "HybridLocalizer.step() latency and its breakdown at 2k / 20k particles"
 
 
@@ -59,6 +81,8 @@ def add_arguments(ap) -> None:
     ap.add_argument("--beams", type=int, default=180)
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--mc-samples", type=int, default=32)
+    ap.add_argument("--runtime", choices=["torch", "onnx"], nargs="+", default=["torch"],
+                    help="network runtime(s), each timed in this run (onnx: RUN/model.onnx, from 'hybridloc export')")
 
 
 def run(a) -> int:
@@ -68,7 +92,9 @@ def run(a) -> int:
 
     model = a.model or shipped_model()
     seq = a.sequence or demo_sequence(Path("reports/demo/data"))
-    for n, med, p95, stages in bench(model, seq, a.particles, a.beams, a.steps, a.mc_samples):
-        print(f"N={n:6d} beams={a.beams} T={a.mc_samples}: step median {med:.1f} ms, p95 {p95:.1f} ms")
-        print("   breakdown (median ms): " + ", ".join(f"{k}={v:.2f}" for k, v in stages.items() if k != "total_ms"))
+    for rt in a.runtime:
+        for n, med, p95, stages in bench(model, seq, a.particles, a.beams, a.steps, a.mc_samples, runtime=rt):
+            print(f"N={n:6d} beams={a.beams} T={a.mc_samples} {rt:5s}: step median {med:.1f} ms, p95 {p95:.1f} ms")
+            print("   breakdown (median ms): " + ", ".join(f"{k}={v:.2f}" for k, v in stages.items()
+                                                        if k != "total_ms"))
     return 0

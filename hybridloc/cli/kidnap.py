@@ -39,6 +39,8 @@ def register(sub) -> None:
     p.add_argument("--no-cold-start", action="store_true", help="skip the cold-start runs")
     p.add_argument("--seed", type=int, default=d["seed"])
     p.add_argument("--mc-samples", type=int, default=d["mc_samples"])
+    p.add_argument("--runtime", choices=["torch", "onnx"], default="torch",
+                   help="network runtime: torch (the checkpoint) or onnx (RUN/model.onnx from 'hybridloc export')")
     p.add_argument("--workers", type=int, default=d["workers"], help="processes (local backend)")
     p.add_argument("--backend", choices=list(BACKENDS), default=d["backend"])
     p.add_argument("--out", required=True)
@@ -49,7 +51,7 @@ def cmd_kidnap(args) -> int:
     from hybridloc.apps.kidnap import kidnap
 
     rep = kidnap(args.data, args.out, model=args.model, split=args.split, map_path=args.map, config=args.config,
-                 mc_samples=args.mc_samples, workers=args.workers, backend=args.backend,
+                 mc_samples=args.mc_samples, workers=args.workers, backend=args.backend, runtime=args.runtime,
                  methods=tuple(args.methods), trials=args.trials, kidnaps_per_trial=args.kidnaps,
                  segment_s=args.segment_s, budget_s=args.budget_s, seed=args.seed,
                  cold_start=not args.no_cold_start)

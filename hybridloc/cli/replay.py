@@ -16,6 +16,8 @@ def register(sub) -> None:
                                                   "(default: hybrid with --model, else mcl)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--mc-samples", type=int, default=32, help="T, MC-dropout samples per frame")
+    p.add_argument("--runtime", choices=["torch", "onnx"], default="torch",
+                   help="network runtime: torch (the checkpoint) or onnx (RUN/model.onnx from 'hybridloc export')")
     p.add_argument("--animate", action="store_true", help="also write particles.gif")
     p.add_argument("--relations", help="Kümmerle .relations file: relation error in metrics.json and the summary")
     p.add_argument("--tolerance-s", type=float, default=0.002, help="relation stamps match scans within this (s)")
@@ -39,7 +41,8 @@ def cmd_replay(args) -> int:
     out = Path(args.out or f"reports/replay-{Path(args.sequence).name}")
     res = replay(args.sequence, out, method=args.method, map_path=args.map, model=args.model, config=args.config,
                  kidnaps=args.kidnap, seed=args.seed, mc_samples=args.mc_samples, animate=args.animate,
-                 progress=not args.quiet, relations=args.relations, tolerance_s=args.tolerance_s, bag=args.bag)
+                 progress=not args.quiet, relations=args.relations, tolerance_s=args.tolerance_s, bag=args.bag,
+                 runtime=args.runtime)
     print(res.summary_text())
     print(f"report: {out}")
     return 0

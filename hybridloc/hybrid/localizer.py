@@ -110,12 +110,13 @@ class HybridLocalizer:
 
     @classmethod
     def from_config(cls, map_path, run_dir=None, config=None, seed: int = 0,
-                    mc_samples: int | None = None) -> HybridLocalizer:
+                    mc_samples: int | None = None, runtime: str = "torch") -> HybridLocalizer:
         """Build from a map YAML (or grid), a trained run folder (or None: MCL only) and a config.
 
         ``config``: a config file path, a mapping or a :class:`hybridloc.schema.Config` with ``mcl:`` and
         ``hybrid:`` sections (:mod:`hybridloc.schema`); None reads the shipped ``configs/hybrid/default.yaml``,
-        the same default as ``hybridloc replay`` and ``kidnap``.
+        the same default as ``hybridloc replay`` and ``kidnap``. ``runtime``: ``torch`` or ``onnx`` (RUN/model.onnx
+        through onnxruntime, no torch: :mod:`hybridloc.net.runtime`).
         """
         from hybridloc.schema import load_config
 
@@ -123,10 +124,10 @@ class HybridLocalizer:
         cfg = load_config(config)
         predictor = gate = lidar = None
         if run_dir is not None:
-            from hybridloc.net import Gate, Predictor
+            from hybridloc.net import Gate, load_predictor
 
             kw = {} if mc_samples is None else {"mc_samples": mc_samples}
-            predictor = Predictor.load(run_dir, seed=seed, **kw)
+            predictor = load_predictor(run_dir, runtime, seed=seed, **kw)
             gate = Gate.load(run_dir, percentile=cfg.hybrid.gate.percentile)
             lidar = predictor.lidar
         return cls(grid, predictor, gate, lidar, cfg.mcl, cfg.hybrid, np.random.default_rng(seed))
