@@ -1,5 +1,6 @@
-"""Issue 6 acceptance on the shipped network: a kidnapped replay in the restaurant recovers; the TUM
-files read back with evo and evo's APE equals metrics.json; a scan-only localizer runs with img=None."""
+"""Issue 6 acceptance on the shipped network: a kidnapped replay in the restaurant recovers (with torch, and
+with the network exported and run by onnxruntime); the TUM files read back with evo and evo's APE equals
+metrics.json; a scan-only localizer runs with img=None."""
 
 import json
 
@@ -33,6 +34,27 @@ def test_kidnapped_replay_recovers(kidnapped):
     for f in ("estimate.tum", "groundtruth.tum", "metrics.json", "trajectory.png", "errors.png"):
         assert (kidnapped.out / f).is_file(), f
     assert json.loads((kidnapped.out / "metrics.json").read_text())["recovered"] == 1
+
+
+def test_kidnapped_replay_recovers_through_the_onnx_runtime(demo_seq, tmp_path):
+    """The same replay with the network run by onnxruntime (RUN/model.onnx beside RUN/gate.json)."""
+    pytest.importorskip("onnxruntime")
+    import shutil
+    from pathlib import Path
+
+    from hybridloc.net.export import export_onnx
+
+    run = tmp_path / "run"
+    run.mkdir()
+    shutil.copy(Path(shipped_model()) / "gate.json", run / "gate.json")
+    export_onnx(shipped_model(), run / "model.onnx")
+    rep = replay(demo_seq, tmp_path / "out", method="hybrid", model=run, kidnaps=1, seed=0, progress=False,
+                 runtime="onnx")
+    m = rep.metrics
+    assert m["kidnaps"] == 1 and m["recovered"] == 1 and m["false_reinits"] == 0, m["events"]
+    assert m["events"][0]["time_to_recover_s"] <= 5.0
+    pos = np.hypot(*(rep.run.est[-8:, :2] - rep.stream.gt[-8:, :2]).T)
+    assert pos.max() < 0.15
 
 
 def test_evo_reads_the_tum_files_and_agrees(kidnapped):
