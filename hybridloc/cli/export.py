@@ -10,14 +10,18 @@ def register(sub) -> None:
                                    "the mixture logits, for a K > 1 network). See hybridloc.net.export for the exact "
                                    "layout.")
     p.add_argument("--run", required=True, help="trained run folder")
-    p.add_argument("--out", required=True, help="output .onnx file")
+    p.add_argument("--out", default=None, help="output .onnx file (default: RUN/model.onnx, where 'replay --runtime "
+                                                "onnx' and HybridLocalizer.from_config(runtime='onnx') look for it)")
     p.add_argument("--opset", type=int, default=18,
                    help="ONNX opset (18: the lowest that torch's exporter writes without a conversion)")
     p.set_defaults(func=cmd_export)
 
 
 def cmd_export(args) -> int:
-    from hybridloc.net.export import export_onnx
+    from pathlib import Path
 
-    print(export_onnx(args.run, args.out, args.opset))
+    from hybridloc.net.export import export_onnx
+    from hybridloc.net.onnx_predictor import ONNX_FILE
+
+    print(export_onnx(args.run, args.out or Path(args.run) / ONNX_FILE, args.opset))
     return 0
