@@ -68,13 +68,15 @@ class OnnxPredictor:
         path: the .onnx file.
         mc_samples: T, MC-dropout samples per frame (>= 1).
         seed: seeds the NumPy generator of the dropout masks (same seed, same predictions).
-        threads: onnxruntime's intra-op threads (None: its default, one per core).
+        threads: onnxruntime's intra-op threads (None: its default, one per core). One frame a call is
+            fastest on one (measured on 2 cores: 1.05 ms a frame at T = 32 against 1.16 on two and 1.33
+            with the default), and leaves the other core to the particle filter.
 
     CheckpointError when the file is missing, unreadable, or was exported before the sensors were written
     into it (re-export it with ``hybridloc export``).
     """
 
-    def __init__(self, path, mc_samples: int = 32, seed: int = 0, threads: int | None = None):
+    def __init__(self, path, mc_samples: int = 32, seed: int = 0, threads: int | None = 1):
         if mc_samples < 1:
             raise InputError(f"mc_samples must be >= 1, got {mc_samples}")
         self.path = Path(path)

@@ -42,3 +42,24 @@ def test_finite_prediction_check():
     assert is_finite_prediction(pred([1, 2, 0]))
     assert not is_finite_prediction(pred([np.nan, 2, 0]))
     assert not is_finite_prediction(pred([1, 2, 0], u_p=np.inf))
+
+
+def test_mixture_kernel_equals_the_numpy_reference():
+    """Several modes go through the one-pass kernel: equal to the per-mode NumPy sum (rtol 1e-12), headings
+    across the ±π seam included; zero-weight modes drop out; one mode is exactly gauss_logpdf."""
+    from hybridloc.hybrid.measurement import mixture_logpdf, mixture_logpdf_reference
+
+    rng = np.random.default_rng(4)
+    x = np.column_stack([rng.uniform(0, 8, 500), rng.uniform(0, 6, 500), rng.uniform(-math.pi, math.pi, 500)])
+    x[:3] = [[1.0, 1.0, math.pi - 0.01], [1.0, 1.0, -math.pi + 0.01], [50.0, -40.0, 0.0]]  # seam, far away
+    comps = []
+    for k, w in enumerate([0.5, 0.3, 0.2, 0.0]):
+        a = rng.normal(size=(3, 3)) * 0.3
+        comps.append((np.array([1.0 + 2 * k, 1.0 + k, math.pi - 0.02 * k]), a @ a.T + np.diag([0.05, 0.05, 0.02]), w))
+    got = mixture_logpdf(x, comps)
+    np.testing.assert_allclose(got, mixture_logpdf_reference(x, comps), rtol=1e-12)
+    np.testing.assert_allclose(got, mixture_logpdf_reference(x, comps[:3]), rtol=1e-12)  # w = 0 adds nothing
+    w = np.array([c[2] for c in comps[:3]])
+    dens = sum(wk * np.exp(gauss_logpdf(x, m, c)) for (m, c, _), wk in zip(comps[:3], w))
+    np.testing.assert_allclose(got[:2], np.log(dens[:2]), rtol=1e-12)  # the seam by hand
+    np.testing.assert_array_equal(mixture_logpdf(x, comps[:1]), gauss_logpdf(x, comps[0][0], comps[0][1]))
