@@ -160,12 +160,14 @@ class MixtureProposal:
 
     def draw(self, comps, m: int) -> np.ndarray:
         """m poses (m, 3) from the components [(mean (3,), cov (3, 3), weight)] (counts ~ multinomial)."""
+        # the covariances are PSD by construction (prediction_covariance: a floored diagonal), so NumPy's check
+        # (an allclose of its SVD, 60 % of the call) is skipped; the draws are the same bit for bit
         if len(comps) == 1:
-            new = self.rng.multivariate_normal(comps[0][0], comps[0][1], size=m)
+            new = self.rng.multivariate_normal(comps[0][0], comps[0][1], size=m, check_valid="ignore")
         else:
             counts = self.rng.multinomial(m, np.array([w for _, _, w in comps]))
-            new = np.vstack([self.rng.multivariate_normal(mu, c, size=k) for (mu, c, _), k in zip(comps, counts)
-                             if k > 0])
+            new = np.vstack([self.rng.multivariate_normal(mu, c, size=k, check_valid="ignore")
+                             for (mu, c, _), k in zip(comps, counts) if k > 0])
         new[:, 2] = wrap_angle(new[:, 2])
         return new
 
