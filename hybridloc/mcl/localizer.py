@@ -1,13 +1,12 @@
 """The Monte Carlo localizer: particles, motion update, likelihood-field scan update, resampling,
 KLD sampling, augmented-MCL injection and the heaviest-cluster estimate.
 
-Filter step (``update``): propagate -> reweight -> normalize -> maybe resample -> estimate, run when
-the odometry has moved more than ``update_min_d_m`` / ``update_min_a_rad`` since the last filter
-step (as amcl; the first scan after an initialization always runs). Between filter steps the
-reported pose is the last estimate moved by the odometry since then. Each part it composes has its own
-module in :mod:`hybridloc.mcl`. Conditions that do not raise are reported in ``Estimate.flags`` (see
-:mod:`hybridloc.mcl.estimate`). Particles always stay inside the map bounds: after every motion update x
-and y are clipped to the map rectangle (particles that walk into walls are left to the scan update).
+Filter step (``update``): propagate -> reweight -> normalize -> maybe resample -> estimate, run when the
+odometry has moved more than ``update_min_d_m`` / ``update_min_a_rad`` since the last filter step (as amcl;
+the first scan after an initialization always runs). Between filter steps the reported pose is the last
+estimate moved by the odometry since then. Each part it composes has its own module in :mod:`hybridloc.mcl`.
+Conditions that do not raise are reported in ``Estimate.flags`` (:mod:`hybridloc.mcl.estimate`). Particles
+stay inside the map: after every motion update x and y are clipped to its rectangle (walls: the scan's job).
 """
 
 from __future__ import annotations
@@ -28,11 +27,11 @@ from hybridloc.mcl.cluster import heaviest_cluster
 from hybridloc.mcl.estimate import UNINITIALIZED_COV, Estimate
 from hybridloc.mcl.likelihood import LikelihoodField
 from hybridloc.mcl.lost import LostDetector
-from hybridloc.mcl.motion import MotionBuffers, move_particles
+from hybridloc.mcl.motion import move_particles
 from hybridloc.mcl.move import resample_move
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
-from hybridloc.mcl.resampling import RESAMPLERS, normalize_log_weights, resample_set
+from hybridloc.mcl.resampling import RESAMPLERS, normalize_weights, resample_set
 from hybridloc.sensors import LidarSpec, Scan, check_scan
 
 __all__ = ["MonteCarloLocalizer", "Estimate"]
@@ -70,22 +69,16 @@ class MonteCarloLocalizer:
         x0, y0, x1, y1 = grid.bounds
         self._lo = np.array([x0, y0])
         self._hi = np.array([x1, y1]) - 1e-6 * grid.resolution
-        self._poses = np.zeros((0, 3))
-        self._log_w = np.zeros(0)
-        self._motion_buffers: MotionBuffers | None = None  # the motion model's work buffers, reused
+        self._poses, self._log_w = np.zeros((0, 3)), np.zeros(0)
         self._spare: np.ndarray | None = None  # the resampler's output buffer (double buffering)
         self.odometry = OdometryTracker(self.params.motion)
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
         self.anneal = GlobalAnneal(self.params.anneal_ess_fraction)  # tempering of a global start's first scans
-        self._stamp_last: float | None = None
-        self._force = False
-        self._reason: str | None = None
-        self._flags: list[str] = []
-        self._timings: dict[str, float] = {}
-        self._ess = 0.0
-        self._fit = 0.0
-        self._injected = 0
+        self._stamp_last, self._force, self._reason = None, False, None  # last scan stamp (s), forced step, why
+        self._flags, self._timings = [], {}  # of the latest call
+        self._ess, self._fit, self._injected = 0.0, 0.0, 0
+        self._w, self._w_ess, self._w_of = np.empty(0), 0.0, None  # cached weights of a log-weight array
         self._est: Estimate | None = None
         self._last_endpoints: tuple[LikelihoodField, np.ndarray] | None = None
 
@@ -161,10 +154,9 @@ class MonteCarloLocalizer:
                   "init_uniform", temper)
 
     def propose(self, poses, log_weights) -> None:
-        """Replace the particle set by a proposal step's output (same count), keeping the filter state: for mixture
-        proposals (the hybrid localizer). Unlike :meth:`inject`, nothing is reset — not the w_slow / w_fast
-        averages, not the update schedule, not ``Estimate.reason``. Poses (N, 3) must be finite; they are clipped
-        to the map bounds. Log-weights (N,) are normalized (NaN counts as -inf)."""
+        """Replace the particle set by a proposal step's output (same count), keeping the filter state (the hybrid's
+        mixture proposals): unlike :meth:`inject` nothing is reset (w_slow / w_fast, the update schedule, ``reason``).
+        Poses (N, 3) must be finite; they are clipped to the map. Log-weights (N,) are normalized (NaN as -inf)."""
         if log_weights is None:
             raise InputError("propose: log_weights (N,) are required")
         p, lw = initial.particles_in(poses, log_weights, "propose", n=self.n)
@@ -174,17 +166,15 @@ class MonteCarloLocalizer:
         self._normalize()
 
     def inject(self, poses, log_weights=None, replace: bool = False) -> None:
-        """Add particles (M, 3) with log-weights (M,), or replace the whole set with them. Added particles'
-        log-weights are in the units of :attr:`log_weights` (normalized log-weights of the current set); by default
-        each gets the mean current weight, log(1/N). With ``replace=True`` they become the set (default: uniform
-        weights). Poses are clipped to the map bounds. The count returns to the target at the next resampling."""
+        """Add particles (M, 3) with log-weights (M,) in the units of :attr:`log_weights` (default: the mean current
+        weight, log(1/N)), or with ``replace=True`` make them the set (default: uniform weights). Poses are clipped to
+        the map bounds. The count returns to the target at the next resampling."""
         p, lw = initial.particles_in(poses, log_weights, "inject")
         p[:, :2] = np.clip(p[:, :2], self._lo, self._hi)
         if replace or not self.initialized:
             self._set(p, lw, "inject")
             return
-        if lw is None:
-            lw = np.full(p.shape[0], -math.log(self.n))
+        lw = np.full(p.shape[0], -math.log(self.n)) if lw is None else lw
         self._poses = np.concatenate([self._poses, p])
         self._poses[:, 2] = wrap_angle(self._poses[:, 2])
         self._log_w = np.concatenate([self._log_w, lw])
@@ -202,9 +192,8 @@ class MonteCarloLocalizer:
     def _propagate(self) -> None:
         od = self.odometry
         if self.n and od.moved():
-            self._motion_buffers = MotionBuffers.for_count(self._motion_buffers, self.n)
-            move_particles(self._poses, od.reference, od.latest, self.params.motion, self.rng, self._motion_buffers,
-                           self._lo, self._hi)  # in place: the poses view changes with the filter
+            move_particles(self._poses, od.reference, od.latest, self.params.motion, self.rng, self._lo,
+                           self._hi)  # in place: the poses view changes with the filter
         od.advance()
 
     def predict(self, odom) -> None:
@@ -252,28 +241,40 @@ class MonteCarloLocalizer:
 
     def move(self, iterations: int = 2, pos_std_m: float = 0.05, yaw_std_rad: float = 0.02) -> int:
         """Resample-move on the last scan (:mod:`hybridloc.mcl.move`): resample to equal weights, then ``iterations``
-        random-walk Metropolis–Hastings steps per particle (Gaussian steps of ``pos_std_m`` / ``yaw_std_rad``)
-        whose target is the scan likelihood of the last :meth:`correct` (beam_weight applied); proposals off free
-        space are refused. Returns the number of accepted moves. Draws come from the localizer's generator."""
+        random-walk Metropolis–Hastings steps per particle (steps of ``pos_std_m`` / ``yaw_std_rad``) to the last
+        :meth:`correct`'s scan likelihood (beam_weight applied), off-free-space proposals refused: accepted moves."""
         lf_e = self._last_endpoints
         if not self.initialized or lf_e is None or lf_e[1].shape[0] == 0 or iterations < 1:
             return 0
         lf, e = lf_e
         target = partial(lf.log_likelihood_endpoints, endpoints_m=e, weight=lf.scan_weight(e))
         pick, std = RESAMPLERS[self.params.resampling.method], np.array([pos_std_m, pos_std_m, yaw_std_rad])
-        self._poses, accepted = resample_move(self._poses, np.exp(self._log_w), pick, self.rng, target,
+        self._poses, accepted = resample_move(self._poses, self._weights()[0], pick, self.rng, target,
                                               self.grid.is_free, iterations, std)
-        self._log_w = np.full(self.n, -math.log(self.n))
+        self._set_uniform()
         self._ess = float(self.n)
         self._flag("moved")
         self._refresh_estimate(same_step=True)
         return accepted
 
     def _normalize(self) -> None:
-        self._log_w, total = normalize_log_weights(self._log_w)
+        self._log_w, total, self._w, self._w_ess = normalize_weights(self._log_w)
+        self._w_of = self._log_w  # the weights belong to this log-weight array (replaced whenever it changes)
         if total == -np.inf and self.n:
             self._flag("all_weights_-inf")
             self._reason = "all_weights_-inf"
+
+    def _set_uniform(self) -> None:
+        """Equal weights (after a resampling), with their cached linear weights."""
+        self._log_w = self._w_of = np.full(self.n, -math.log(self.n))
+        self._w, self._w_ess = np.full(self.n, 1.0 / self.n), float(self.n)
+
+    def _weights(self) -> tuple[np.ndarray, float]:
+        """(weights (N,) summing to 1, ESS) of the log-weights: cached by the normalization that made them."""
+        if self._w_of is not self._log_w:
+            _, _, self._w, self._w_ess = normalize_weights(self._log_w)
+            self._w_of = self._log_w
+        return self._w, self._w_ess
 
     def inject_probability(self) -> float:
         """Augmented MCL: max(0, 1 - w_fast / w_slow), capped at ``augmented.max_inject_fraction`` (0 when off)."""
@@ -282,12 +283,12 @@ class MonteCarloLocalizer:
     # ------------------------------------------------------------------ resampling
     def n_eff(self) -> float:
         """Effective sample size 1 / Σ w² of the current weights."""
-        return float(1.0 / np.sum(np.exp(2.0 * self._log_w))) if self.n else 0.0
+        return self._weights()[1]
 
     def resample(self) -> None:
         """Resample now (KLD-adapted count if enabled; augmented-MCL injection if enabled)."""
         poses, self._injected = resample_set(
-            self._poses, np.exp(self._log_w), self.rng, self.params.resampling.method, self.params.n_particles,
+            self._poses, self._weights()[0], self.rng, self.params.resampling.method, self.params.n_particles,
             self.params.kld if self.params.kld.enabled else None, self.inject_probability(),
             lambda k: initial.uniform_free_poses(self.grid, self.rng, k, self.params.augmented.clearance_m),
             out=self._spare)
@@ -295,7 +296,7 @@ class MonteCarloLocalizer:
             self._flag("injected")  # w_slow / w_fast are kept (PR table 8.3; amcl zeroes them here)
         # double buffer: the old set is the next resampling's output (``poses`` is a view that changes: copy to keep)
         self._spare, self._poses = self._poses, np.ascontiguousarray(poses)
-        self._log_w = np.full(self.n, -math.log(self.n))
+        self._set_uniform()
         self._flag("resampled")
 
     def _maybe_resample(self) -> None:
@@ -311,7 +312,7 @@ class MonteCarloLocalizer:
         """Recompute the Estimate and feed its fit to the lost detector; ``same_step=True`` (a second
         refresh within the same filter step) re-judges that step instead of counting another one."""
         cp = self.params.cluster
-        c = heaviest_cluster(self._poses, np.exp(self._log_w), cp.bin_xy_m, cp.bin_theta_rad)
+        c = heaviest_cluster(self._poses, self._weights()[0], cp.bin_xy_m, cp.bin_theta_rad)
         self._fit = self.fit_at(c.pose)
         lf = self._last_endpoints[0] if self._last_endpoints is not None else None  # no scan yet: no fit to judge
         level = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)

@@ -17,10 +17,12 @@ As in amcl, rot1 is taken as 0 for translations under 1 cm (the heading of a tin
 noise), and a backward motion uses the smaller of |rot1| and |π - rot1| in the noise terms so that
 reversing is not treated as a half turn.
 
-The filter's path is :func:`move_particles`: the normals and the outlier uniforms are drawn into reused
-buffers, then one numba kernel (one or two threads, chosen by timing both: :data:`MOTION_THREADS`) scales the
-outliers, moves, wraps θ and clips to the map in place (no N-sized temporary per step);
-:func:`move_particles_reference` is its NumPy twin.
+The filter's path is :func:`move_particles`: one numba kernel (one or two threads, chosen by timing both:
+:data:`MOTION_THREADS`) draws each particle's three normals and its outlier uniform from the particle's own
+counter-based stream (:mod:`hybridloc.mcl.streams`, keyed by one draw from the caller's generator), scales
+the outliers, moves, wraps θ and clips to the map, in place: no N-sized temporary and no buffer, and the
+same particles on one thread or two. :func:`move_particles_reference` is its NumPy twin on the same draws
+(:func:`hybridloc.mcl.streams.draws`).
 """
 
 from __future__ import annotations
@@ -33,11 +35,12 @@ import numpy as np
 from hybridloc.errors import InputError
 from hybridloc.geometry import angle_diff, relative, wrap_angle
 from hybridloc.mcl.params import MotionParams
+from hybridloc.mcl.streams import ZIGGURAT, new_key, next_normal, next_uniform, stream_start
 from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "move_particles", "MotionBuffers",
+__all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "move_particles",
            "move_particles_kernel", "move_particles_kernel_parallel", "MOTION_THREADS", "move_particles_reference",
-           "apply_motion", "apply_motion_reference"]
+           "apply_motion_reference"]
 
 
 def odometry_delta(odom_prev, odom_now) -> tuple[float, float, float]:
@@ -69,50 +72,27 @@ def motion_noise_std(rot1: float, trans: float, rot2: float, params: MotionParam
     return math.sqrt(a1 * rr1 + a2 * tt), math.sqrt(a3 * tt + a4 * (rr1 + rr2)), math.sqrt(a1 * rr2 + a2 * tt)
 
 
-class MotionBuffers:
-    """Work buffers of :func:`move_particles` for N particles, reused from step to step: the standard
-    normals (3, N) and the outlier uniforms (N,), float64 (32 bytes a particle)."""
-
-    def __init__(self, n: int, normals: np.ndarray | None = None):
-        ok = (normals is not None and normals.shape == (3, n) and normals.dtype == np.float64
-              and normals.flags.c_contiguous and normals.flags.writeable)
-        self.normals = normals if ok else np.empty((3, n))  # a caller's buffer is used when it fits
-        self.uniforms = np.empty(n)
-
-    @property
-    def n(self) -> int:
-        return int(self.uniforms.shape[0])
-
-    @staticmethod
-    def for_count(buffers: MotionBuffers | None, n: int) -> MotionBuffers:
-        """``buffers`` if they fit n particles, else new ones."""
-        return buffers if buffers is not None and buffers.n == n else MotionBuffers(n)
-
-
 def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
-                           rng: np.random.Generator, normals: np.ndarray | None = None) -> np.ndarray:
+                           rng: np.random.Generator) -> np.ndarray:
     """Propagate particle poses (N, 3) by the odometry step ``odom_prev -> odom_now`` (both (3,)).
 
     Returns new poses (N, 3) (theta wrapped): :func:`move_particles` on a copy, without bounds. With all
     alphas zero the particles move exactly by ``relative(odom_prev, odom_now)`` in their own frames.
-    ``normals``: an optional float64 (3, N) C-contiguous work buffer the standard normals are drawn into;
-    the draws are the same as without it.
     """
     out = np.array(poses, dtype=np.float64, order="C", copy=True).reshape(-1, 3)
-    move_particles(out, odom_prev, odom_now, params, rng, MotionBuffers(out.shape[0], normals))
+    move_particles(out, odom_prev, odom_now, params, rng)
     return out
 
 
 def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams, rng: np.random.Generator,
-                   buffers: MotionBuffers | None = None, lo=(-np.inf, -np.inf), hi=(np.inf, np.inf)) -> None:
+                   lo=(-np.inf, -np.inf), hi=(np.inf, np.inf)) -> None:
     """Move particle poses (N, 3) in place by the odometry step ``odom_prev -> odom_now`` (both (3,)), then
     clip x, y to ``[lo, hi]`` (2,) each (m): the fused kernel, no N-sized temporary per step.
 
-    ``poses`` must be a writable C-contiguous float64 array. Draws from ``rng``, in this order (the order
-    of the former unfused path, so the same seed gives the same particles bit for bit): standard normals
-    (3, N) into ``buffers.normals``, then, if ``outlier_fraction > 0``, uniforms (N,) into
-    ``buffers.uniforms`` (a particle is an outlier when its uniform is below the fraction). Buffers that
-    do not fit N (or None) are replaced by new ones; the localizer keeps one set per particle count.
+    ``poses`` must be a writable C-contiguous float64 array. Draws one key from ``rng``
+    (:func:`hybridloc.mcl.streams.new_key`) when the step has noise; particle i's three standard normals and
+    its outlier uniform (an outlier when it is below ``outlier_fraction``) come from its stream under that key,
+    so the same seed gives the same particles whatever the thread count.
     """
     if not (isinstance(poses, np.ndarray) and poses.dtype == np.float64 and poses.ndim == 2
             and poses.shape[1] == 3 and poses.flags.c_contiguous and poses.flags.writeable):
@@ -130,25 +110,25 @@ def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
         poses[:] = compose(poses, relative(odom_prev, odom_now))
         np.clip(poses[:, :2], (lo_x, lo_y), (hi_x, hi_y), out=poses[:, :2])
         return
-    buffers = MotionBuffers.for_count(buffers, n)
-    rng.standard_normal(out=buffers.normals)
-    frac = float(params.outlier_fraction)
-    if frac > 0:
-        rng.random(out=buffers.uniforms)
-    MOTION_THREADS.run(n, move_particles_kernel, move_particles_kernel_parallel, poses, buffers.normals,
-                       buffers.uniforms, frac, float(params.outlier_scale), rot1, trans, rot2, s_r1, s_t, s_r2, lo_x,
-                       lo_y, hi_x, hi_y)
+    MOTION_THREADS.run(n, move_particles_kernel, move_particles_kernel_parallel, poses, new_key(rng),
+                       float(params.outlier_fraction), float(params.outlier_scale), rot1, trans, rot2, s_r1, s_t,
+                       s_r2, lo_x, lo_y, hi_x, hi_y, *ZIGGURAT)
 
 
 @nb.njit(cache=True, boundscheck=False, inline="always")
-def _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y):
-    """PR table 5.6 lines 5-10 for particle i, in place (the loop body of both motion kernel builds)."""
-    f = scale if frac > 0.0 and u[i] < frac else 1.0
-    h = poses[i, 2] + (rot1 - s_r1 * (z[0, i] * f))
-    t = trans - s_t * (z[1, i] * f)
+def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi):
+    """PR table 5.6 lines 5-10 for particle i, in place, on its own draws (the loop body of both builds)."""
+    st = stream_start(key, i)
+    st, z0 = next_normal(st, ki, wi, fi)
+    st, z1 = next_normal(st, ki, wi, fi)
+    st, z2 = next_normal(st, ki, wi, fi)
+    st, u = next_uniform(st)
+    f = scale if frac > 0.0 and u < frac else 1.0
+    h = poses[i, 2] + (rot1 - s_r1 * (z0 * f))
+    t = trans - s_t * (z1 * f)
     x = poses[i, 0] + t * math.cos(h)
     y = poses[i, 1] + t * math.sin(h)
-    a = h + (rot2 - s_r2 * (z[2, i] * f))
+    a = h + (rot2 - s_r2 * (z2 * f))
     while a > math.pi:
         a -= 2.0 * math.pi
     while a <= -math.pi:
@@ -159,31 +139,32 @@ def _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, l
 
 
 @nb.njit(cache=True, boundscheck=False)
-def move_particles_kernel(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y):
-    """PR table 5.6 lines 5-10 per particle, in place, with the outlier scaling and the bounds fused in.
+def move_particles_kernel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y,
+                          ki, wi, fi):
+    """PR table 5.6 lines 5-10 per particle, in place, with the draws, the outlier scaling and the bounds fused in.
 
     Args:
         poses: (N, 3) float64 (m, m, rad), C-contiguous, overwritten with the moved poses (θ wrapped to
             (-π, π], x, y clipped to [lo_x, hi_x] × [lo_y, hi_y], m).
-        z: (3, N) standard normals; u: (N,) uniforms in [0, 1): particle i is an outlier (its three
-            normals times ``scale``) when frac > 0 and u[i] < frac (u is not read when frac <= 0).
+        key: uint64 stream key; particle i draws z0, z1, z2 (standard normals) then u (uniform in [0, 1)) from
+            its stream (:func:`hybridloc.mcl.streams.draws` gives them): an outlier (its normals times
+            ``scale``) when frac > 0 and u < frac.
         rot1, trans, rot2: the odometry step (rad, m, rad); s_r1, s_t, s_r2: their noise std.
+        ki, wi, fi: :data:`hybridloc.mcl.streams.ZIGGURAT`.
 
-    The arithmetic is that of the former unfused kernel term for term (no fastmath), so the result equals
-    the unfused path (scale the outliers' normals, move, clip) bit for bit (tests/mcl/test_mcl_motion_fused.py
-    keeps that kernel). This is the serial build; :func:`move_particles_kernel_parallel` runs the same body
-    over two threads, and :data:`MOTION_THREADS` picks the faster by timing both (same result).
+    This is the serial build; :func:`move_particles_kernel_parallel` runs the same body over two threads, and
+    :data:`MOTION_THREADS` picks the faster by timing both (same result).
     """
     for i in range(poses.shape[0]):
-        _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y)
+        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi)
 
 
 @nb.njit(cache=True, boundscheck=False, parallel=True)
-def move_particles_kernel_parallel(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x,
-                                   hi_y):
+def move_particles_kernel_parallel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x,
+                                   hi_y, ki, wi, fi):
     """Multi-threaded twin of :func:`move_particles_kernel` (each particle by the same code: bit-identical)."""
     for i in nb.prange(poses.shape[0]):
-        _move_one(poses, i, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y)
+        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi)
 
 
 #: the measured serial / parallel choice of the motion kernel (from 20k particles; below, one thread)
@@ -207,14 +188,4 @@ def apply_motion_reference(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.n
     out[:, 0] = poses[:, 0] + t * np.cos(h)
     out[:, 1] = poses[:, 1] + t * np.sin(h)
     out[:, 2] = wrap_angle(h + (rot2 - s_r2 * z[2]))
-    return out
-
-
-def apply_motion(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2) -> np.ndarray:
-    """New poses (N, 3) moved by standard normals z (3, N): :func:`move_particles_kernel` on a copy, without
-    outliers or bounds (held to :func:`apply_motion_reference`)."""
-    out = np.array(poses, dtype=np.float64, order="C", copy=True).reshape(-1, 3)
-    z = np.ascontiguousarray(z, dtype=np.float64)
-    inf = math.inf
-    move_particles_kernel(out, z, np.empty(0), 0.0, 1.0, rot1, trans, rot2, s_r1, s_t, s_r2, -inf, -inf, inf, inf)
     return out

@@ -25,6 +25,7 @@ from hybridloc.mcl.kld import kld_prefix_size
 __all__ = [
     "resample_set",
     "normalize_log_weights",
+    "normalize_weights",
     "effective_sample_size",
     "systematic_resample",
     "stratified_resample",
@@ -58,6 +59,54 @@ def normalize_log_weights(log_weights: np.ndarray) -> tuple[np.ndarray, float]:
         d = lw - m  # subtract the max first: lw - total loses the small differences when |m| is huge
         log_z = float(np.log(np.sum(np.exp(d))))
         return d - log_z, m + log_z
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _normalize_kernel(lw, out_lw, out_w):
+    """The three passes of :func:`normalize_weights` (NaN and +inf count as -inf); returns (log total, ESS)."""
+    n = lw.shape[0]
+    top = -math.inf
+    for i in range(n):
+        v = lw[i]
+        if v > top and v != math.inf:  # NaN compares false
+            top = v
+    if top == -math.inf:
+        for i in range(n):
+            out_lw[i] = -math.log(n)
+            out_w[i] = 1.0 / n
+        return -math.inf, float(n)
+    acc = 0.0
+    for i in range(n):
+        v = lw[i]
+        e = math.exp(v - top) if v == v and v != math.inf else 0.0
+        out_w[i] = e
+        acc += e
+    log_z = math.log(acc)
+    inv = 1.0 / acc
+    sq = 0.0
+    for i in range(n):
+        v = lw[i]
+        out_lw[i] = (v - top) - log_z if v == v and v != math.inf else -math.inf
+        wi = out_w[i] * inv
+        out_w[i] = wi
+        sq += wi * wi
+    return top + log_z, 1.0 / sq
+
+
+def normalize_weights(log_weights: np.ndarray) -> tuple[np.ndarray, float, np.ndarray, float]:
+    """One pass over the particles for what a filter step needs of its weights: (normalized log-weights (N,),
+    log of their total before normalizing, the weights (N,) summing to 1, ESS = 1 / Σ w²), numba.
+
+    The same rules as :func:`normalize_log_weights` (NaN and +inf count as -inf; all -inf: uniform with total
+    -inf), to float64 round-off of its results (the sum runs in particle order, NumPy's pairwise); held to it
+    and to :func:`effective_sample_size` in tests/mcl/test_mcl_resampling.py. An empty set gives ESS 0."""
+    lw = np.ascontiguousarray(log_weights, dtype=np.float64)
+    n = lw.shape[0]
+    if n == 0:
+        return lw.copy(), -np.inf, np.empty(0), 0.0
+    out_lw, out_w = np.empty(n), np.empty(n)
+    total, ess = _normalize_kernel(lw, out_lw, out_w)
+    return out_lw, float(total), out_w, float(ess)
 
 
 def effective_sample_size(log_weights: np.ndarray) -> float:

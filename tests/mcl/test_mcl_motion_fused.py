@@ -1,12 +1,10 @@
-"""The fused motion kernel (move_particles): the same particles bit for bit as the former unfused path
-(normals, outlier mask, move, clip), held to its NumPy reference on pre-drawn normals, in place, and
-without N-sized temporaries."""
+"""The fused motion kernel (move_particles): the particles of its NumPy reference on the kernel's own draws
+(hybridloc.mcl.streams), one key drawn from the caller's generator, in place, and without N-sized temporaries."""
 
 import copy
 import math
 import tracemalloc
 
-import numba as nb
 import numpy as np
 import pytest
 from mcl_simhelp import lab_grid
@@ -14,13 +12,13 @@ from mcl_simhelp import lab_grid
 from hybridloc.errors import InputError
 from hybridloc.mcl import MCLParams, MonteCarloLocalizer, MotionParams
 from hybridloc.mcl.motion import (
-    MotionBuffers,
     motion_noise_std,
     move_particles,
     move_particles_kernel,
     move_particles_reference,
     odometry_delta,
 )
+from hybridloc.mcl.streams import ZIGGURAT, draws, new_key
 
 STEPS = [([0, 0, 0], [0.3, 0.1, 0.2]),      # forward with a turn
          ([1, 2, 3], [0.6, 2.2, 2.5]),      # backward (the heading of the motion is behind the robot)
@@ -28,35 +26,19 @@ STEPS = [([0, 0, 0], [0.3, 0.1, 0.2]),      # forward with a turn
          ([0, 0, 0], [0.004, 0.0, 0.0])]    # under 1 cm: rot1 = 0
 
 
-@nb.njit(cache=False)
-def unfused_kernel(poses, z, rot1, trans, rot2, s_r1, s_t, s_r2):
-    """The motion kernel before the fusion, kept here as the bit-for-bit reference of the fused one."""
-    out = np.empty_like(poses)
-    two_pi = 2.0 * math.pi
-    for i in range(poses.shape[0]):
-        h = poses[i, 2] + (rot1 - s_r1 * z[0, i])
-        t = trans - s_t * z[1, i]
-        out[i, 0] = poses[i, 0] + t * math.cos(h)
-        out[i, 1] = poses[i, 1] + t * math.sin(h)
-        a = h + (rot2 - s_r2 * z[2, i])
-        while a > math.pi:
-            a -= two_pi
-        while a <= -math.pi:
-            a += two_pi
-        out[i, 2] = a
-    return out
-
-
-def unfused(poses, odom_prev, odom_now, params, rng, lo, hi):
-    """The motion path before the fused kernel (sample_odometry_motion, then the localizer's clip)."""
+def reference(poses, odom_prev, odom_now, params, rng, lo, hi):
+    """The NumPy reference on the draws the kernel makes under the key move_particles takes from ``rng``."""
     rot1, trans, rot2 = odometry_delta(odom_prev, odom_now)
     s = motion_noise_std(rot1, trans, rot2, params)
-    z = rng.standard_normal((3, poses.shape[0]))
-    if params.outlier_fraction > 0:
-        z[:, rng.random(poses.shape[0]) < params.outlier_fraction] *= params.outlier_scale
-    out = unfused_kernel(np.ascontiguousarray(poses), z, rot1, trans, rot2, *s)
-    np.clip(out[:, :2], lo, hi, out=out[:, :2])
-    return out
+    z, u = draws(new_key(rng), poses.shape[0])
+    return move_particles_reference(poses, z, u, params.outlier_fraction, params.outlier_scale, rot1, trans, rot2,
+                                    *s, lo, hi)
+
+
+def _close(got, ref):
+    np.testing.assert_allclose(got[:, :2], ref[:, :2], rtol=0, atol=1e-12)
+    dth = np.angle(np.exp(1j * (got[:, 2] - ref[:, 2])))  # equal as angles (±π may land either side)
+    assert np.abs(dth).max() < 1e-12 and np.all(got[:, 2] > -math.pi) and np.all(got[:, 2] <= math.pi)
 
 
 def start_poses(n, seed=0):
@@ -68,61 +50,59 @@ def start_poses(n, seed=0):
 
 @pytest.mark.parametrize("outlier_fraction", [0.05, 0.0, 0.5])
 @pytest.mark.parametrize("step", STEPS)
-def test_same_particles_as_the_unfused_path(outlier_fraction, step):
+def test_the_references_particles_on_the_kernels_draws(outlier_fraction, step):
     params = MotionParams(outlier_fraction=outlier_fraction, alpha1=0.5, alpha3=0.5)
     lo, hi = np.array([0.0, 0.0]), np.array([4.0, 4.0])  # clipping active: poses start in [-1, 5]
     p = start_poses(5000)
-    want = unfused(p, *step, params, np.random.default_rng(7), lo, hi)
+    want = reference(p, *step, params, np.random.default_rng(7), lo, hi)
     got = p.copy()
-    move_particles(got, *step, params, np.random.default_rng(7), MotionBuffers(5000), lo, hi)
-    np.testing.assert_array_equal(got, want)
+    move_particles(got, *step, params, np.random.default_rng(7), lo, hi)
+    _close(got, want)
     assert got[:, 0].min() == 0.0 and got[:, 1].max() == 4.0  # some were clipped
+    again = p.copy()
+    move_particles(again, *step, params, np.random.default_rng(7), lo, hi)
+    np.testing.assert_array_equal(again, got)  # same seed, same particles
+    other = p.copy()
+    move_particles(other, *step, params, np.random.default_rng(8), lo, hi)
+    assert not np.array_equal(other, got)
 
 
-def test_kernel_equals_numpy_reference_on_pre_drawn_normals():
-    rng = np.random.default_rng(3)
+def test_outliers_are_the_particles_whose_uniform_is_below_the_fraction():
     n = 4000
     p = start_poses(n, 1)
-    z, u = rng.standard_normal((3, n)), rng.random(n)
+    key = np.uint64(12345)
+    z, u = draws(key, n)
     for (a, b), frac in zip(STEPS, (0.05, 0.3, 0.0, 0.05)):
         rot1, trans, rot2 = odometry_delta(a, b)
         s = motion_noise_std(rot1, trans, rot2, MotionParams(alpha1=0.4))
         lo, hi = (0.5, -0.5), (3.5, 4.5)
         ref = move_particles_reference(p, z, u, frac, 5.0, rot1, trans, rot2, *s, lo, hi)
         got = p.copy()
-        move_particles_kernel(got, z, u, frac, 5.0, rot1, trans, rot2, *s, lo[0], lo[1], hi[0], hi[1])
-        np.testing.assert_allclose(got[:, :2], ref[:, :2], rtol=0, atol=1e-12)
-        dth = np.angle(np.exp(1j * (got[:, 2] - ref[:, 2])))  # equal as angles (±π may land either side)
-        assert np.abs(dth).max() < 1e-12 and np.all(got[:, 2] > -math.pi) and np.all(got[:, 2] <= math.pi)
+        move_particles_kernel(got, key, frac, 5.0, rot1, trans, rot2, *s, lo[0], lo[1], hi[0], hi[1], *ZIGGURAT)
+        _close(got, ref)
         if frac > 0:  # the outliers (u < frac), and only they, move differently from the plain Gaussian
             plain = move_particles_reference(p, z, u, 0.0, 5.0, rot1, trans, rot2, *s, lo, hi)
             out = u < frac
             np.testing.assert_array_equal(ref[~out], plain[~out])
-            assert np.all(np.any(ref[out] != plain[out], axis=1)) and 0 < out.sum() < n
+            assert np.all(np.any(ref[out] != plain[out], axis=1)) and abs(out.mean() - frac) < 0.03
 
 
 def test_no_n_sized_temporaries():
     n = 200_000  # 4.8 MB of poses
     p = start_poses(n)
-    buf = MotionBuffers(n)
     params = MotionParams()
     from hybridloc.mcl.motion import MOTION_THREADS
 
     for _ in range(2 * MOTION_THREADS.trials + 1):  # compile / load both builds, and let the thread choice settle
-        move_particles(p, [0, 0, 0], [0.2, 0.0, 0.1], params, np.random.default_rng(0), buf)
+        move_particles(p, [0, 0, 0], [0.2, 0.0, 0.1], params, np.random.default_rng(0))
     tracemalloc.start()
-    move_particles(p, [0.2, 0.0, 0.1], [0.4, 0.05, 0.2], params, np.random.default_rng(1), buf)
+    move_particles(p, [0.2, 0.0, 0.1], [0.4, 0.05, 0.2], params, np.random.default_rng(1))
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    assert peak < 100_000, peak  # not even one N-sized float64 array (1.6 MB)
-    tracemalloc.start()
-    unfused(p, [0.2, 0.0, 0.1], [0.4, 0.05, 0.2], params, np.random.default_rng(1), (-9, -9), (9, 9))
-    _, peak_old = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    assert peak_old > 4_000_000  # the old path made (3, N) normals and a (N, 3) output, at least
+    assert peak < 100_000, peak  # not even one N-sized float64 array (1.6 MB): the draws are made in the kernel
 
 
-def test_localizer_moves_in_place_with_the_old_draws():
+def test_localizer_moves_in_place_with_its_generator():
     grid = lab_grid()
     loc = MonteCarloLocalizer(grid, MCLParams(n_particles=3000), np.random.default_rng(5))
     loc.init_gaussian([2.0, 0.0, 0.3], np.diag([0.3, 0.3, 0.2]))
@@ -132,10 +112,11 @@ def test_localizer_moves_in_place_with_the_old_draws():
     rng = copy.deepcopy(loc.rng)
     loc.predict([0.5, 0.1, 0.4])
     x0, y0, x1, y1 = grid.bounds
-    want = unfused(before, [0, 0, 0], [0.5, 0.1, 0.4], loc.params.motion, rng, [x0, y0],
-                   [x1 - 1e-6 * grid.resolution, y1 - 1e-6 * grid.resolution])
-    np.testing.assert_array_equal(loc.poses, want)
+    want = reference(before, [0, 0, 0], [0.5, 0.1, 0.4], loc.params.motion, rng, [x0, y0],
+                     [x1 - 1e-6 * grid.resolution, y1 - 1e-6 * grid.resolution])
+    _close(loc.poses, want)
     assert np.shares_memory(view, loc.poses) and not np.array_equal(view, before)  # moved in place
+    assert loc.rng.bit_generator.state == rng.bit_generator.state  # one key: the generator moved as the reference's
 
 
 def test_bad_pose_arrays_are_refused():

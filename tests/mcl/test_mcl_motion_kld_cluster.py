@@ -82,9 +82,8 @@ def test_same_seed_same_particles():
     a = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9))
     b = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9))
     np.testing.assert_array_equal(a, b)
-    buf = np.empty((3, 100))
-    c = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(9), normals=buf)
-    np.testing.assert_array_equal(a, c)  # the work buffer gives the same draws
+    c = sample_odometry_motion(poses, [0, 0, 0], [0.3, 0.1, 0.2], p, np.random.default_rng(10))
+    assert not np.array_equal(a, c)  # another seed, other draws
 
 
 def test_kld_bound_hand_values():
@@ -147,21 +146,6 @@ def test_cluster_stats_equal_numpy_reference_and_both_bin_paths(monkeypatch):
     np.testing.assert_array_equal(sparse.members, dense.members)
     np.testing.assert_allclose(sparse.pose, dense.pose, atol=1e-12)
     assert sparse.n_clusters == dense.n_clusters
-
-
-def test_motion_kernel_equals_numpy_reference():
-    from hybridloc.mcl.motion import apply_motion, apply_motion_reference
-
-    g = np.random.default_rng(7)
-    poses = np.column_stack([g.normal(size=(500, 2)), g.uniform(-np.pi, np.pi, 500)])
-    poses[0, 2], poses[1, 2] = np.pi, -np.pi + 1e-12  # the wrap seam
-    z = g.standard_normal((3, 500))
-    for args in ((0.3, 0.5, -0.2, 0.05, 0.02, 0.04), (3.1, 0.0, 3.1, 0.2, 0.0, 0.2), (0.0, 2.0, 0.0, 0.0, 0.0, 0.0)):
-        got, ref = apply_motion(poses, z, *args), apply_motion_reference(poses, z, *args)
-        np.testing.assert_allclose(got[:, :2], ref[:, :2], rtol=0, atol=1e-12)
-        d = np.angle(np.exp(1j * (got[:, 2] - ref[:, 2])))
-        assert np.abs(d).max() < 1e-12 and np.all((got[:, 2] > -np.pi) & (got[:, 2] <= np.pi))
-    assert apply_motion(poses[:0], z[:, :0], 0.1, 0.1, 0.1, 0.1, 0.1, 0.1).shape == (0, 3)
 
 
 def test_heavy_tailed_motion_noise():

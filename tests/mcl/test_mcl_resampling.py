@@ -194,3 +194,30 @@ def test_fused_systematic_gather_gives_the_same_particles_bit_for_bit():
         assert b is buf and ia == ib == ic
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)
+
+
+@pytest.mark.parametrize("case", ["spread", "nan_inf", "all_minus_inf", "huge", "one"])
+def test_fused_normalization_equals_the_numpy_rules(case):
+    """normalize_weights (the filter step's one pass): normalize_log_weights, exp of it and the ESS, to round-off,
+    with the same rules for NaN / +inf (as -inf) and an all -inf set (uniform, total -inf)."""
+    from hybridloc.mcl.resampling import normalize_weights
+
+    rng = np.random.default_rng(11)
+    lw = {"spread": rng.normal(0.0, 30.0, 5000), "huge": rng.normal(0.0, 1.0, 300) - 1e300,
+          "nan_inf": np.array([0.5, np.nan, np.inf, -np.inf, -2.0, 1.5]), "all_minus_inf": np.full(7, -np.inf),
+          "one": np.array([-3.0])}[case]
+    got_lw, total, w, ess = normalize_weights(lw)
+    want_lw, want_total = normalize_log_weights(lw)
+    finite = np.isfinite(want_lw)
+    np.testing.assert_array_equal(np.isfinite(got_lw), finite)
+    np.testing.assert_allclose(got_lw[finite], want_lw[finite], rtol=1e-12, atol=1e-12)
+    assert total == pytest.approx(want_total, rel=1e-14) if np.isfinite(want_total) else total == want_total
+    np.testing.assert_allclose(w, np.exp(want_lw), rtol=1e-12, atol=1e-300)
+    assert w.sum() == pytest.approx(1.0, rel=1e-12)
+    assert ess == pytest.approx(effective_sample_size(lw), rel=1e-12)
+    if case == "nan_inf":
+        assert w[1] == w[2] == w[3] == 0.0
+    if case == "all_minus_inf":
+        assert ess == 7.0 and np.all(w == 1.0 / 7)
+    empty = normalize_weights(np.zeros(0))
+    assert empty[0].shape == (0,) and empty[1] == -np.inf and empty[3] == 0.0

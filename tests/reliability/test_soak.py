@@ -2,12 +2,14 @@
 the benchmark itself.
 
 The bounds are what a working localizer meets with a margin and a stuck one cannot. At 8 Hz the short
-run's longest non-tracking stretch is 20-40 steps (the cold start, or 'lost' after a kidnap until a network
-hypothesis is checked). Its longest 'tracking more than 1 m off' stretch depends on the CPU, because the
-session's tiny network is trained in the test and its float sums differ between machines: 50 steps on the
-machine that set the first bound, 132 on an AVX-512 EPYC (seed 1; seeds 3 and 4: 41 and 50). A localizer that
-never re-initializes after a kidnap fails the recovered count, and stays lost or wrong for the hundreds of steps
-left in the run.
+run's longest non-tracking stretch is 20-60 steps (the cold start, or 'lost' after a kidnap until a network
+hypothesis is checked). Its longest 'tracking more than 1 m off' stretch is heavy-tailed over seeds: the room is
+mirror-symmetric and the session's 2-epoch network need not tell a pose from its mirror, so a kidnap may end on
+the mirror pose until a fault or the next kidnap resets it. Over seeds 1-24 (this machine, 2026-12-22) that
+stretch exceeded 200 steps in 5 of 24 runs with the motion model's counter-based draws and in 3 of 24 with the
+NumPy draws before them (medians 130 and 101 steps), so one seed is a coin toss; the short test bounds the median
+of three seeds. A localizer that never re-initializes after a kidnap fails the recovered count, and stays lost or
+wrong for the hundreds of steps left in every run.
 """
 
 import pytest
@@ -25,19 +27,28 @@ def _check(r, max_stuck, max_wrong):
 
 
 def test_short_soak(tiny_runs):
-    """600 steps with every fault (kidnap forced often) on the session's tiny network: no NaN, no violation,
-    never stuck for long, a kidnap recovered."""
+    """600 steps with every fault (kidnap forced often) on the session's tiny network, seeds 1-3: no NaN, no
+    violation, never stuck for long, the median longest wrong 'tracking' run within the bound, a kidnap
+    recovered."""
+    import numpy as np
+
     rates = {"kidnap": 1 / 500, "black": 1 / 100, "stuck": 1 / 150, "nan_burst": 1 / 150, "odom_nan": 1 / 100,
              "odom_spike": 1 / 300, "odom_reset": 1 / 700, "time_back": 1 / 200, "zero_scan": 1 / 300,
              "huge_scan": 1 / 300}
-    r = run_soak(600, seed=1, run_dir=tiny_runs["fusion"], warmup=300, progress=False, rates=rates)
-    _check(r, max_stuck=SHORT_BOUND_STEPS, max_wrong=SHORT_BOUND_STEPS)
-    # a kidnap found again; not necessarily every one: the room is mirror-symmetric (a pose turned by 180 deg
-    # fits its scan as well), and a 2-epoch network need not tell the two apart, so a kidnap may end tracking
-    # the mirror pose (on numba 0.68 / torch 2.13, seed 1: the first of two kidnaps, switched to a hypothesis
-    # 5 m and 180 deg off that fits at -0.19 per beam). The recovery rate is the 20,000-step soak's (slow).
+    runs = [run_soak(600, seed=s, run_dir=tiny_runs["fusion"], warmup=300, progress=False, rates=rates)
+            for s in (1, 2, 3)]
+    for r in runs:  # each: no NaN, no violation, never stuck; the wrong runs are bounded by their median
+        assert r["nans_seen"] == 0, r["violations"]
+        assert soak_failures(r, max_rss_growth_mb=float("inf"), max_stuck_steps=SHORT_BOUND_STEPS,
+                             max_wrong_tracking_steps=float("inf")) == [], r["longest_status_run"]
+        assert r["final_status"] == "tracking", r["longest_status_run"]
+    wrong = [r["tracking_wrong_longest_run"] for r in runs]
+    assert np.median(wrong) <= SHORT_BOUND_STEPS, wrong
+    r = runs[0]
+    # a kidnap found again; not necessarily every one: a kidnap may end tracking the mirror pose (seed 1: one of
+    # its two kidnaps recovered, with the NumPy draws and with the counter-based ones). The recovery rate is the
+    # 20,000-step soak's (slow).
     assert r["kidnaps"] >= 2 and r["kidnaps_recovered"] >= 1, r
-    assert r["final_status"] == "tracking", r["longest_status_run"]
     assert all(r["faults"][k] > 0 for k in ("black", "stuck", "nan_burst", "odom_nan", "drop_image")), r["faults"]
     assert {"no_image", "no_valid_beams", "bad_odom"} <= set(r["flags_seen"]), r["flags_seen"]
 
