@@ -282,10 +282,11 @@ def run(args) -> int:
             print(f"  {storage:>7} N = {n:>9,}: update {np.median(tot):7.1f}   motion {med.get('motion', 0):6.1f}  "
                   f"scan {med.get('scan', 0):6.1f}  resample {med.get('resample', 0):6.1f}  estimate "
                   f"{med.get('estimate', 0):6.1f};  motion+scan+resample {core:7.1f}")
-            state_mb.setdefault(n, (loc.poses.nbytes + loc.log_weights.nbytes + 3 * 8 * n) / 1e6)
+            state_mb.setdefault(n, 2 * (loc.poses.nbytes + loc.log_weights.nbytes) / 1e6)
     n_max = max(state_mb)
-    print(f"filter state at N = {n_max:,}: {state_mb[n_max]:.1f} MB (poses (N, 3) + log-weights (N,) + the motion "
-          f"model's (3, N) normals, float64); peak RSS so far {peak_rss_mb():.0f} MB")
+    print(f"filter state at N = {n_max:,}: {state_mb[n_max]:.1f} MB (poses (N, 3) and the resampler's second set, "
+          f"log-weights (N,) and their cached weights, float64; the motion model draws in its kernel); peak RSS so "
+          f"far {peak_rss_mb():.0f} MB")
 
     # ---------------------------------------------------------------- the amcl method, replayed
     k0 = sum(c for _, c in chunks)
