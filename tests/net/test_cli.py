@@ -112,3 +112,33 @@ def test_train_under_torchrun_two_processes(room_dataset, tmp_path, tiny_params)
     assert r.stdout.count("trained 2 epochs") == 1
     assert (run / "best.pt").is_file() and (run / "gate.json").is_file()
     assert len((run / "train_log.csv").read_text().strip().splitlines()) == 3
+
+
+def test_export_writes_the_runs_model_onnx_that_the_onnx_runtime_loads(room_dataset, tmp_path, tiny_params, capsys):
+    """``hybridloc export --run RUN`` with no --out writes RUN/model.onnx, where ``load_predictor(RUN, "onnx")``
+    (``--runtime onnx``) looks, and its predictions are those of the torch predictor for the same masks."""
+    pytest.importorskip("onnxruntime")
+    import numpy as np
+    import torch
+    import yaml
+
+    from hybridloc.config import params_to_dict
+    from hybridloc.net.mc_dropout import draw_masks
+    from hybridloc.net.runtime import load_predictor
+
+    data = room_dataset(16)
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=1))}))
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["export", "--run", str(run)]) == 0
+    assert capsys.readouterr().out.strip().endswith("model.onnx") and (run / "model.onnx").is_file()
+    onnx_pred, torch_pred = load_predictor(run, "onnx", mc_samples=4), load_predictor(run, "torch", mc_samples=4)
+    masks = draw_masks(torch_pred.model, 4, 1, torch.Generator().manual_seed(2))
+    torch_pred.generator = torch.Generator().manual_seed(2)
+    onnx_pred.draw_masks = lambda _t: masks.numpy()
+    r = np.linspace(0.5, 3.0, onnx_pred.lidar.num_beams).astype(np.float32)
+    a, b = torch_pred.predict(None, r), onnx_pred.predict(None, r)
+    np.testing.assert_allclose(b.pose, a.pose, rtol=1e-5, atol=1e-5)
+    assert b.u_p == pytest.approx(a.u_p, rel=1e-3)
