@@ -62,9 +62,15 @@ def test_one_key_per_call_from_the_callers_generator():
     assert new_key(a) != k
 
 
-def test_ziggurat_tables_match_numpys_construction():
+def test_ziggurat_layers_have_equal_area():
+    """The defining property of the 256-layer ziggurat of the unnormalized density f(x) = exp(-x²/2): with x_i the
+    layers' right edges (wi · 2^52) and f_i = f(x_i), every rectangle x_i (f_{i-1} - f_i) and the base strip
+    r f(r) + the tail beyond r have the same area v."""
     ki, wi, fi = ZIGGURAT
-    assert ki.dtype == np.uint64 and ki.shape == wi.shape == fi.shape == (256,)
-    assert fi[0] == 1.0 and np.all(np.diff(fi) < 0)  # the layers' densities decrease outward
-    assert wi[255] * 2.0**52 == pytest.approx(3.6541528853610088)  # the base strip's edge r
-    assert ki[1] == 0  # layer 1 has no rectangle part: always the wedge test
+    x = wi * 2.0**52
+    v = 0.00492867323399
+    np.testing.assert_allclose(fi[1:], np.exp(-0.5 * x[1:] ** 2), rtol=1e-12)
+    np.testing.assert_allclose(x[1:] * (fi[:-1] - fi[1:]), v, rtol=1e-8)
+    r = x[255]
+    assert r * math.exp(-0.5 * r * r) + math.sqrt(2 * math.pi) * stats.norm.sf(r) == pytest.approx(v, rel=1e-9)
+    assert ki.dtype == np.uint64 and np.all(np.diff(x[1:]) > 0)  # the edges widen toward the base strip (255)
