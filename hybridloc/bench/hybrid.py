@@ -81,7 +81,9 @@ def add_arguments(ap) -> None:
     ap.add_argument("--beams", type=int, default=180)
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--mc-samples", type=int, default=32)
-    ap.add_argument("--runtime", choices=["torch", "onnx"], nargs="+", default=["torch"],
+    from hybridloc.net.runtime import RUNTIMES
+
+    ap.add_argument("--runtime", choices=list(RUNTIMES), nargs="+", default=["torch"],
                     help="network runtime(s), each timed in this run (onnx: RUN/model.onnx, from 'hybridloc export')")
 
 

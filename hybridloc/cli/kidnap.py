@@ -23,6 +23,7 @@ def _defaults() -> dict:
 def register(sub) -> None:
     from hybridloc.eval.backends import BACKENDS
     from hybridloc.eval.methods import METHODS
+    from hybridloc.net.runtime import RUNTIMES
 
     d = _defaults()
     p = sub.add_parser("kidnap", help="kidnapping-recovery experiment comparing methods on the same kidnaps")
@@ -39,7 +40,7 @@ def register(sub) -> None:
     p.add_argument("--no-cold-start", action="store_true", help="skip the cold-start runs")
     p.add_argument("--seed", type=int, default=d["seed"])
     p.add_argument("--mc-samples", type=int, default=d["mc_samples"])
-    p.add_argument("--runtime", choices=["torch", "onnx"], default="torch",
+    p.add_argument("--runtime", choices=list(RUNTIMES), default="torch",
                    help="network runtime: torch (the checkpoint) or onnx (RUN/model.onnx from 'hybridloc export')")
     p.add_argument("--workers", type=int, default=d["workers"], help="processes (local backend)")
     p.add_argument("--backend", choices=list(BACKENDS), default=d["backend"])

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 
 def register(sub) -> None:
+    from hybridloc.net.runtime import RUNTIMES
+
     p = sub.add_parser("replay", help="replay a sequence through a method and write trajectories, metrics, figures",
                        description="Replay a sequence (or 'demo') through a method. Writes estimate.tum and "
                                    "groundtruth.tum (TUM, readable by evo), metrics.json and figures to --out.")
@@ -16,7 +18,7 @@ def register(sub) -> None:
                                                   "(default: hybrid with --model, else mcl)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--mc-samples", type=int, default=32, help="T, MC-dropout samples per frame")
-    p.add_argument("--runtime", choices=["torch", "onnx"], default="torch",
+    p.add_argument("--runtime", choices=list(RUNTIMES), default="torch",
                    help="network runtime: torch (the checkpoint) or onnx (RUN/model.onnx from 'hybridloc export')")
     p.add_argument("--animate", action="store_true", help="also write particles.gif")
     p.add_argument("--relations", help="Kümmerle .relations file: relation error in metrics.json and the summary")

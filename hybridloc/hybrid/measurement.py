@@ -112,8 +112,8 @@ def mixture_logpdf(poses: np.ndarray, comps) -> np.ndarray:
 
 def mixture_logpdf_reference(poses: np.ndarray, comps) -> np.ndarray:
     """Plain NumPy twin of :func:`mixture_logpdf`: one :func:`gauss_logpdf` per component, then log-sum-exp."""
-    terms = np.stack([math.log(w) + gauss_logpdf(np.array(poses, dtype=np.float64), np.asarray(m, dtype=np.float64), c)
-                      for m, c, w in comps if w > 0])
+    x = np.asarray(poses, dtype=np.float64)
+    terms = np.stack([math.log(w) + gauss_logpdf(x, np.asarray(m, dtype=np.float64), c) for m, c, w in comps if w > 0])
     return np.logaddexp.reduce(terms, axis=0)
 
 

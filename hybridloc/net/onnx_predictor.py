@@ -1,8 +1,8 @@
 """The network without torch: an exported model (``hybridloc export``) run by onnxruntime and NumPy.
 
 :class:`OnnxPredictor` is a drop-in for :class:`hybridloc.net.Predictor` wherever a predictor is used
-(:class:`hybridloc.hybrid.HybridLocalizer`, ``HybridLocalizer.from_config(..., backend="onnx")``,
-``hybridloc replay --backend onnx``): the same ``predict`` / ``predict_batch`` / ``predict_arrays``, the same
+(:class:`hybridloc.hybrid.HybridLocalizer`, ``HybridLocalizer.from_config(..., runtime="onnx")``,
+``hybridloc replay --runtime onnx``): the same ``predict`` / ``predict_batch`` / ``predict_arrays``, the same
 input checks and errors (:mod:`hybridloc.net.inputs`), the same moments and top-mode choice
 (:mod:`hybridloc.net.moments`), and it keeps every mode of a mixture network. It imports neither torch nor
 the training code, so a robot needs only ``pip install onnxruntime`` beside hybridloc's numeric stack.
@@ -33,7 +33,7 @@ from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["OnnxPredictor", "ONNX_FILE"]
 
-#: the file name ``HybridLocalizer.from_config(run_dir, backend="onnx")`` looks for in a run folder
+#: the file name ``HybridLocalizer.from_config(run_dir, runtime="onnx")`` looks for in a run folder
 ONNX_FILE = "model.onnx"
 
 _REQUIRED = ("hybridloc_mode", "position_scale", "position_center_x", "position_center_y", "dropout_p", "z_dim",
