@@ -12,6 +12,7 @@ of three seeds. A localizer that never re-initializes after a kidnap fails the r
 wrong for the hundreds of steps left in every run.
 """
 
+import numpy as np
 import pytest
 
 from hybridloc.bench.soak import run_soak, soak_failures
@@ -30,8 +31,6 @@ def test_short_soak(tiny_runs):
     """600 steps with every fault (kidnap forced often) on the session's tiny network, seeds 1-3: no NaN, no
     violation, never stuck for long, the median longest wrong 'tracking' run within the bound, a kidnap
     recovered."""
-    import numpy as np
-
     rates = {"kidnap": 1 / 500, "black": 1 / 100, "stuck": 1 / 150, "nan_burst": 1 / 150, "odom_nan": 1 / 100,
              "odom_spike": 1 / 300, "odom_reset": 1 / 700, "time_back": 1 / 200, "zero_scan": 1 / 300,
              "huge_scan": 1 / 300}
