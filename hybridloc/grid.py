@@ -28,6 +28,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numba as nb
 import numpy as np
 
 from hybridloc import map_io
@@ -173,7 +174,19 @@ class OccupancyGrid:
         return (c[..., 0] >= 0) & (c[..., 0] < self.width) & (c[..., 1] >= 0) & (c[..., 1] < self.height)
 
     def is_free(self, xy) -> np.ndarray:
-        """(...,) bool: whether world points (..., 2) lie in free cells (False off the map)."""
+        """(...,) bool: whether world points (..., 2) lie in free cells (False off the map or not finite).
+        One numba pass (:func:`_is_free_kernel`; the cells of :meth:`world_to_cell`, held to
+        :meth:`is_free_reference` in the tests)."""
+        p = np.asarray(xy, dtype=np.float64)
+        if p.shape[-1:] != (2,):
+            raise InputError(f"xy: expected shape (..., 2), got {p.shape}")
+        flat = np.ascontiguousarray(p.reshape(-1, 2))
+        out = _is_free_kernel(flat, self.data, float(self.origin[0]), float(self.origin[1]), float(self.resolution),
+                              100.0 * self.free_thresh)
+        return out.reshape(p.shape[:-1])
+
+    def is_free_reference(self, xy) -> np.ndarray:
+        """NumPy twin of :meth:`is_free` (for tests)."""
         c = self.world_to_cell(xy)
         ok = self.in_bounds(c)
         out = np.zeros(c.shape[:-1], dtype=bool)
@@ -356,3 +369,17 @@ def load_map(yaml_path) -> OccupancyGrid:
         data, probe.resolution, probe.origin, probe.negate, probe.occupied_thresh, probe.free_thresh, probe.mode,
         image=meta["image"], source=src,
     )
+
+
+@nb.njit(cache=True)
+def _is_free_kernel(xy, data, ox, oy, res, free_max):
+    """(M,) bool: cell floor((xy - origin) / res) inside ``data`` (H, W) with 0 <= value <= free_max."""
+    h, w = data.shape
+    out = np.zeros(xy.shape[0], dtype=np.bool_)
+    for i in range(xy.shape[0]):
+        gx = (xy[i, 0] - ox) / res
+        gy = (xy[i, 1] - oy) / res
+        if 0.0 <= gx < w and 0.0 <= gy < h:  # False for NaN too
+            v = data[int(gy), int(gx)]
+            out[i] = 0 <= v <= free_max
+    return out

@@ -18,6 +18,26 @@ def test_world_cell_conversion_follows_origin():
     np.testing.assert_array_equal(g.is_free([[-0.4, 2.6], [-0.9, 2.6], [50.0, 50.0]]), [True, False, False])
 
 
+
+def test_is_free_kernel_matches_reference(rng, lab_map_path):
+    """The numba is_free against its NumPy twin: random points on and off the map, cell borders, the map's
+    edges, probabilities around free_thresh, NaN and inf; any leading shape."""
+    g = load_map(lab_map_path)
+    x0, y0, x1, y1 = g.bounds
+    pts = np.column_stack([rng.uniform(x0 - 2, x1 + 2, 20000), rng.uniform(y0 - 2, y1 + 2, 20000)])
+    edges = np.array([[x0, y0], [x1, y1], [x1 - 1e-9, y1 - 1e-9], [x0 - 1e-12, y0], [np.nan, y0], [x0, np.inf],
+                      [-np.inf, -np.inf], [1e300, 1e300]])
+    grid_pts = g.cell_to_world(np.argwhere(np.ones((g.height, g.width)))[:, ::-1]) - g.resolution / 2  # corners
+    pts = np.vstack([pts, edges, grid_pts])
+    with np.errstate(invalid="ignore"):  # the reference casts 1e300 cells to int64
+        np.testing.assert_array_equal(g.is_free(pts), g.is_free_reference(pts))
+    assert g.is_free(pts).any() and not g.is_free(pts).all()
+    assert g.is_free(pts.reshape(-1, 4, 2)[:10]).shape == (10, 4)
+    prob = OccupancyGrid(np.array([[19, 20, 21, -1, 0, 100]]), 1.0, (0.0, 0.0, 0.0), free_thresh=0.2)
+    np.testing.assert_array_equal(prob.is_free([[0.5, 0.5], [1.5, 0.5], [2.5, 0.5], [3.5, 0.5], [4.5, 0.5],
+                                                [5.5, 0.5]]), [True, True, False, False, True, False])
+
+
 def test_distance_field_hand_values(grid5):
     d = grid5.distance_field()
     assert d[2, 2] == 0.0
