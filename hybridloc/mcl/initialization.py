@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import math
+
+import numba as nb
 import numpy as np
 
 from hybridloc.errors import InputError, MapError
 
 __all__ = ["floats", "particle_count", "gaussian_free_poses", "mixture_free_poses", "uniform_free_poses",
-           "particles_in"]
+           "particles_in", "clip_wrap"]
 
 
 def floats(x, name: str) -> np.ndarray:
@@ -102,3 +105,15 @@ def particles_in(poses, log_weights, where: str, n: int | None = None) -> tuple[
     if lw.shape != (p.shape[0],):
         raise InputError(f"{where}: log_weights must have shape ({p.shape[0]},), got {lw.shape}")
     return p.copy(), np.where(np.isnan(lw), -np.inf, lw)
+
+
+@nb.njit(cache=True)
+def clip_wrap(poses, lo, hi) -> None:
+    """In place on poses (N, 3): x, y clipped to [lo, hi] (2,) as ``np.clip``, θ wrapped to (-π, π] by the
+    arithmetic of :func:`hybridloc.geometry.wrap_angle` (the same bits), in one pass."""
+    two_pi = 2.0 * math.pi
+    for i in range(poses.shape[0]):
+        poses[i, 0] = min(max(poses[i, 0], lo[0]), hi[0])
+        poses[i, 1] = min(max(poses[i, 1], lo[1]), hi[1])
+        w = (poses[i, 2] + math.pi) % two_pi - math.pi
+        poses[i, 2] = w + two_pi if w <= -math.pi else w

@@ -160,8 +160,7 @@ class MonteCarloLocalizer:
         if log_weights is None:
             raise InputError("propose: log_weights (N,) are required")
         p, lw = initial.particles_in(poses, log_weights, "propose", n=self.n)
-        np.clip(p[:, :2], self._lo, self._hi, out=p[:, :2])
-        p[:, 2] = wrap_angle(p[:, 2])
+        initial.clip_wrap(p, self._lo, self._hi)
         self._poses, self._log_w = p, lw
         self._normalize()
 

@@ -14,7 +14,7 @@ from hybridloc.errors import MapError
 from hybridloc.geometry import wrap_angle
 from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.mcl import AugmentedParams, MCLParams, MonteCarloLocalizer
-from hybridloc.mcl.initialization import uniform_free_poses
+from hybridloc.mcl.initialization import clip_wrap, uniform_free_poses
 
 
 def full_scan_sample(grid, n, rng, clearance_m=0.0):
@@ -130,3 +130,16 @@ def test_map_without_free_cells_is_a_clear_error():
         loc.init_uniform()
     with pytest.raises(MapError, match="no free cells"):
         g.sample_free_poses(3, np.random.default_rng(0))
+
+
+def test_clip_wrap_is_numpy_clip_and_wrap_angle_bit_for_bit(rng):
+    """The propose step's one-pass clip and wrap gives the bits of np.clip and geometry.wrap_angle."""
+    p = np.column_stack([rng.uniform(-5, 15, 5000), rng.uniform(-5, 15, 5000), rng.uniform(-20, 20, 5000)])
+    p[:6, 2] = [math.pi, -math.pi, 0.0, 3 * math.pi, -3 * math.pi, 1e-300]
+    lo, hi = np.array([0.0, 1.0]), np.array([10.0, 9.5])
+    want = p.copy()
+    want[:, :2] = np.clip(want[:, :2], lo, hi)
+    want[:, 2] = wrap_angle(want[:, 2])
+    clip_wrap(p, lo, hi)
+    np.testing.assert_array_equal(p, want)
+    assert p[0, 2] == math.pi and p[1, 2] == math.pi  # (-π, π]: -π maps to π

@@ -383,3 +383,4 @@ def test_resample_move_climbs_to_the_scan_optimum(run_data):
     assert np.array_equal(twin.poses, loc.poses)
     fresh = MonteCarloLocalizer(GRID, MCLParams(n_particles=10), np.random.default_rng(0), LIDAR)
     assert fresh.move(2) == 0  # uninitialized, no scan yet
+
