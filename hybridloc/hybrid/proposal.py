@@ -9,14 +9,11 @@ kidnap floor ε_k times a uniform density over free space (the robot may have be
 The KDE on SE(2) is a numba kernel (:func:`log_kde_se2`) beside its NumPy reference
 (:func:`log_kde_se2_reference`). Serial below :data:`PARALLEL_MIN_PAIRS` pose-kernel pairs (at 2k x 64
 an OpenMP region costs more than the work); above it the serial or the parallel build (over poses) is
-chosen per size by timing both (:data:`KDE_THREADS`, :mod:`hybridloc.threadchoice`; at 20k particles x 64
-kernels the parallel one took the injection step from 26 to 19 ms on 2 cores in ``hybridloc bench
-hybrid``). Each pose's value is computed by the same operations in the same order either way, so both
-give bit-identical results. Per pair the kernel multiplies by 1 / h and wraps the heading difference by one
-add or subtract (both angles are in [-π, π]); with a modulo and three divisions per pair the serial kernel
-took 23-37 ms at 20k x 64 (two runs), now 9.7-9.8 ms. The exp per pair is what is left, and the parallel
-build gains little over it (8.3 ms; a bare exp-sum loop scales as little on this 2-core VM, where the scan's
-gathers gain 1.9x).
+chosen per size by timing both (:data:`KDE_THREADS`, :mod:`hybridloc.threadchoice`). Each pose's value is
+computed by one compiled row function either way, so both give bit-identical results. The row's exp is
+written out (range reduction, a polynomial, the exponent bits) so that the compiler vectorizes it, where a
+libm call per pair is not: at 20k poses x 64 kernels the serial kernel takes 3.9 ms against 10.3 ms with
+``math.exp`` (a scratch timing loop), within 1e-13 relative of the reference.
 """
 
 from __future__ import annotations
@@ -27,7 +24,7 @@ import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff, wrap_angle
-from hybridloc.hybrid.measurement import mixture_logpdf
+from hybridloc.hybrid.measurement import logaddexp, mixture_logpdf
 from hybridloc.hybrid.params import InjectionParams
 from hybridloc.mcl.lost import mahalanobis
 from hybridloc.threadchoice import ThreadChoice
@@ -45,70 +42,122 @@ KDE_THREADS = ThreadChoice("mixture-proposal KDE", floor=PARALLEL_MIN_PAIRS)
 NEAR_NATS = 12.0
 
 
-@nb.njit(cache=True, inline="always")
-def _row(x, i, ref, ref_logw, inv_h, norm, terms):
-    """log Σ_j exp(terms_j) + norm for pose i, terms_j = log w_j - |(x_i - ref_j) / h|² / 2 (θ difference wrapped
-    into [-π, π) by one add or subtract: both angles lie in [-π, π], so the difference is within (-2π, 2π))."""
-    k = ref.shape[0]
+# exp(t) for t <= 0 without a libm call, so the compiler can vectorize it: t = k ln 2 + r (k rounded by adding
+# and subtracting 1.5 * 2**52, which the fastmath flags below leave alone: no reassociation), exp(r) by its
+# Taylor polynomial to r**11 on |r| <= ln 2 / 2 (relative error under 1e-14), 2**k by writing k into the
+# exponent bits. Terms more than 708 below the row's maximum (under 1e-307 of it) count as exp(-708).
+_LOG2E = 1.4426950408889634
+_LN2_HI = 6.93147180369123816490e-01
+_LN2_LO = 1.90821492927058770002e-10
+_SHIFT = 6755399441055744.0  # 1.5 * 2**52
+_SHIFT_BITS = 4843621399236968448  # its IEEE-754 bits
+#: the row kernel's flags: finite inputs (the wrapper sees to it), fused multiply-adds, no reassociation
+_ROW_FLAGS = {"nnan", "ninf", "nsz", "contract"}
+
+
+@nb.njit(cache=True, fastmath=_ROW_FLAGS)
+def _row(xi0, xi1, xi2, rx, ry, ra, lw, inv_h, terms, a, p):
+    """log Σ_j exp(terms_j) for one pose, terms_j = lw_j - |(x - ref_j) / h|² / 2 with the θ difference wrapped
+    into [-π, π) by one add or subtract (both angles lie in [-π, π]). All inputs finite; ``terms``, ``a``, ``p``
+    (K,) scratch. One compiled function for the serial and the parallel kernel, so both give the same bits."""
+    k = rx.shape[0]
     two_pi = 2.0 * math.pi
-    m = -np.inf
-    xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
     for j in range(k):
-        dx = (xi0 - ref[j, 0]) * inv_h[0]
-        dy = (xi1 - ref[j, 1]) * inv_h[1]
-        da = xi2 - ref[j, 2]
-        if da >= math.pi:
-            da -= two_pi
-        elif da < -math.pi:
-            da += two_pi
-        da *= inv_h[2]
-        t = ref_logw[j] - 0.5 * (dx * dx + dy * dy + da * da)
-        terms[j] = t
-        if t > m:
-            m = t
-    if m == -np.inf:
-        return -np.inf
-    s = 0.0
+        dx = (xi0 - rx[j]) * inv_h[0]
+        dy = (xi1 - ry[j]) * inv_h[1]
+        da = xi2 - ra[j]
+        da = (da - two_pi * (da >= math.pi) + two_pi * (da < -math.pi)) * inv_h[2]
+        terms[j] = lw[j] - 0.5 * (dx * dx + dy * dy + da * da)
+    m = -1e308
     for j in range(k):
-        s += math.exp(terms[j] - m)
-    return m + math.log(s) + norm
+        m = max(m, terms[j])
+    for j in range(k):
+        t = max(terms[j] - m, -708.0)
+        s = t * _LOG2E + _SHIFT
+        kk = s - _SHIFT
+        r = t - kk * _LN2_HI - kk * _LN2_LO
+        q = 1.0 / 39916800.0
+        q = q * r + 1.0 / 3628800.0
+        q = q * r + 1.0 / 362880.0
+        q = q * r + 1.0 / 40320.0
+        q = q * r + 1.0 / 5040.0
+        q = q * r + 1.0 / 720.0
+        q = q * r + 1.0 / 120.0
+        q = q * r + 1.0 / 24.0
+        q = q * r + 1.0 / 6.0
+        q = q * r + 0.5
+        q = q * r + 1.0
+        q = q * r + 1.0
+        a[j] = s
+        p[j] = q
+    bits = a.view(np.int64)
+    for j in range(k):
+        bits[j] = (bits[j] - _SHIFT_BITS + 1023) << 52  # 2**k
+    s0 = s1 = s2 = s3 = 0.0  # four partial sums in a fixed order: the same bits on every build
+    j = 0
+    while j + 4 <= k:
+        s0 += p[j] * a[j]
+        s1 += p[j + 1] * a[j + 1]
+        s2 += p[j + 2] * a[j + 2]
+        s3 += p[j + 3] * a[j + 3]
+        j += 4
+    while j < k:
+        s0 += p[j] * a[j]
+        j += 1
+    return m + math.log((s0 + s1) + (s2 + s3))
 
 
 @nb.njit(cache=True)
-def _log_kde_serial(x, ref, ref_logw, h):
-    n = x.shape[0]
+def _log_kde_serial(x, rx, ry, ra, lw, h):
+    n, k = x.shape[0], rx.shape[0]
     out = np.empty(n)
     norm = -(math.log(h[0]) + math.log(h[1]) + math.log(h[2])) - 1.5 * math.log(2.0 * math.pi)
-    terms = np.empty(ref.shape[0])
+    terms, a, p = np.empty(k), np.empty(k), np.empty(k)
     inv_h = 1.0 / h
     for i in range(n):
-        out[i] = _row(x, i, ref, ref_logw, inv_h, norm, terms)
+        out[i] = _row(x[i, 0], x[i, 1], x[i, 2], rx, ry, ra, lw, inv_h, terms, a, p) + norm
     return out
 
 
 @nb.njit(cache=True, parallel=True)
-def _log_kde_parallel(x, ref, ref_logw, h):
-    n = x.shape[0]
+def _log_kde_parallel(x, rx, ry, ra, lw, h):
+    n, k = x.shape[0], rx.shape[0]
     out = np.empty(n)
     norm = -(math.log(h[0]) + math.log(h[1]) + math.log(h[2])) - 1.5 * math.log(2.0 * math.pi)
     inv_h = 1.0 / h
-    chunk = 256  # rows per work item: one scratch row per item, not one heap allocation per pose
+    chunk = 256  # rows per work item: one set of scratch rows per item, not one heap allocation per pose
     for c in nb.prange((n + chunk - 1) // chunk):
-        terms = np.empty(ref.shape[0])
+        terms, a, p = np.empty(k), np.empty(k), np.empty(k)
         for i in range(c * chunk, min(n, (c + 1) * chunk)):
-            out[i] = _row(x, i, ref, ref_logw, inv_h, norm, terms)
+            out[i] = _row(x[i, 0], x[i, 1], x[i, 2], rx, ry, ra, lw, inv_h, terms, a, p) + norm
     return out
 
 
 def log_kde_se2(x, ref, ref_logw, h, parallel: bool | None = None) -> np.ndarray:
     """log Σ_k w_k N(x_i; ref_k, diag(h²)) for x (N, 3), ref (K, 3), normalized log-weights (K,), h (3,).
 
-    Returns (N,) float64; -inf where every kernel underflows. ``parallel`` None: the serial kernel below
-    PARALLEL_MIN_PAIRS pairs (N * K), above it the build :data:`KDE_THREADS` measured faster (same result).
+    Headings in [-π, π]. Returns (N,) float64: NaN where a pose is not finite, -inf everywhere when no kernel
+    has a finite log-weight; within 1e-13 relative of :func:`log_kde_se2_reference`. ``parallel`` None: the
+    serial kernel below PARALLEL_MIN_PAIRS pairs (N * K), above it the build :data:`KDE_THREADS` measured faster
+    (same result).
     """
+    x = np.ascontiguousarray(x, dtype=np.float64).reshape(-1, 3)
+    lw = np.asarray(ref_logw, dtype=np.float64)
+    live = np.isfinite(lw) & np.isfinite(ref).all(axis=1)  # a kernel of weight 0 (or nowhere) adds nothing
+    if not live.all():
+        ref, lw = ref[live], lw[live]
+    if ref.shape[0] == 0:
+        return np.full(x.shape[0], -np.inf)
+    bad = ~np.isfinite(x).all(axis=1)
+    if bad.any():
+        out = np.full(x.shape[0], np.nan)
+        out[~bad] = log_kde_se2(x[~bad], ref, lw, h, parallel)
+        return out
+    rx, ry, ra = (np.ascontiguousarray(ref[:, c], dtype=np.float64) for c in range(3))
+    args = (x, rx, ry, ra, np.ascontiguousarray(lw), np.asarray(h, dtype=np.float64))
     if parallel is None:
-        return KDE_THREADS.run(x.shape[0] * ref.shape[0], _log_kde_serial, _log_kde_parallel, x, ref, ref_logw, h)
-    return (_log_kde_parallel if parallel else _log_kde_serial)(x, ref, ref_logw, h)
+        return KDE_THREADS.run(x.shape[0] * rx.shape[0], _log_kde_serial, _log_kde_parallel, *args)
+    return (_log_kde_parallel if parallel else _log_kde_serial)(*args)
 
 
 def log_kde_se2_reference(x, ref, ref_logw, h) -> np.ndarray:
@@ -152,11 +201,18 @@ class MixtureProposal:
 
     def log_prior(self, x: np.ndarray, ref: np.ndarray, ref_logw: np.ndarray) -> np.ndarray:
         """log π(x) for poses (M, 3): the weighted KDE of ``ref`` (K, 3) with the kidnap floor."""
+        return _with_floor(self._log_kde(x, ref, ref_logw), *self._floor())
+
+    def _log_kde(self, x, ref, ref_logw) -> np.ndarray:
         p = self.params
         h = np.array([p.kde_bandwidth_m, p.kde_bandwidth_m, p.kde_bandwidth_rad])
-        w = ref_logw - np.logaddexp.reduce(ref_logw)
-        kde = log_kde_se2(np.ascontiguousarray(x), np.ascontiguousarray(ref), np.ascontiguousarray(w), h)
-        return np.logaddexp(math.log1p(-p.kidnap_prior) + kde, math.log(p.kidnap_prior) + self.log_uniform)
+        top = float(np.max(ref_logw))
+        w = ref_logw - (top + math.log(np.exp(ref_logw - top).sum()))
+        return log_kde_se2(x, ref, w, h)
+
+    def _floor(self) -> tuple[float, float]:
+        """π = exp(keep) KDE + exp(floor): (log(1 - ε_k), log(ε_k U))."""
+        return math.log1p(-self.params.kidnap_prior), math.log(self.params.kidnap_prior) + self.log_uniform
 
     def draw(self, comps, m: int) -> np.ndarray:
         """m poses (m, 3) from the components [(mean (3,), cov (3, 3), weight)] (counts ~ multinomial)."""
@@ -184,15 +240,44 @@ class MixtureProposal:
         replace_idx = self.rng.choice(n, size=m, replace=False)
         all_poses = poses.copy()
         all_poses[replace_idx] = new
-        inside = self.grid.is_free(all_poses[:, :2])
         lq = mixture_logpdf(all_poses, comps)
         near = lq > lq.max() - NEAR_NATS
         near[replace_idx] = True
-        corr = np.full(n, -math.log1p(-phi))
-        lpi = self.log_prior(all_poses[near], ref, ref_w)
-        corr[near] = lpi - np.logaddexp(math.log1p(-phi) + lpi, math.log(phi) + lq[near])
-        new_logw = logw.copy()
-        new_logw[replace_idx] = np.logaddexp.reduce(logw) - math.log(n)  # fresh particles start at the mean weight
-        new_logw = new_logw + corr
-        new_logw[~inside] = -np.inf  # a pose inside a wall has zero prior
+        fresh = np.zeros(n, dtype=np.bool_)
+        fresh[replace_idx] = True
+        kde = np.full(n, np.nan)
+        kde[near] = self._log_kde(all_poses[near], ref, ref_w)
+        new_logw = _corrected(logw, lq, kde, near, fresh, self.grid.is_free(all_poses[:, :2]), phi, -math.log(n),
+                              *self._floor())
         mcl.propose(all_poses, new_logw)
+
+
+@nb.njit(cache=True)
+def _with_floor(kde, keep, floor):
+    """(M,) log(exp(keep + kde) + exp(floor)): the KDE with the kidnap floor."""
+    out = np.empty(kde.shape[0])
+    for i in range(kde.shape[0]):
+        out[i] = logaddexp(keep + kde[i], floor)
+    return out
+
+
+@nb.njit(cache=True)
+def _corrected(logw, lq, kde, near, fresh, inside, phi, fresh_logw, keep, floor):
+    """(N,) the log-weights after the proposal: ``logw`` (``fresh_logw`` at the fresh particles) plus the correction
+    log π - log((1 - φ) π + φ q), π from ``kde`` with the kidnap floor where ``near``, elsewhere the constant
+    -log(1 - φ); -inf off free space (zero prior)."""
+    l1 = math.log1p(-phi)
+    odds = math.log(phi) - l1
+    out = np.empty(logw.shape[0])
+    for i in range(logw.shape[0]):
+        if not inside[i]:
+            out[i] = -math.inf
+            continue
+        base = fresh_logw if fresh[i] else logw[i]
+        if near[i]:
+            # log π - log((1 - φ) π + φ q) = -log(1 - φ) - softplus(d), d = log(φ q / ((1 - φ) π))
+            d = lq[i] - logaddexp(keep + kde[i], floor) + odds
+            out[i] = base - l1 - (max(d, 0.0) + math.log1p(math.exp(-abs(d))))
+        else:
+            out[i] = base - l1
+    return out

@@ -28,7 +28,13 @@ def test_heavy_tailed_network_likelihood_hand_value():
     gauss = np.exp(-0.5 * np.sum(d**2 / np.diag(cov), axis=1)) / np.sqrt((2 * np.pi) ** 3 * np.prod(np.diag(cov)))
     np.testing.assert_allclose(got, np.log(0.8 * gauss + 0.2 / (30.0 * 2 * np.pi)), rtol=1e-9)
     assert got[2] == pytest.approx(np.log(0.2 / (30.0 * 2 * np.pi)), rel=1e-6)  # bounded by the uniform floor
-    np.testing.assert_array_equal(heavy_tailed_loglik(x.copy(), mean, cov, 0.0, log_u), gauss_logpdf(x, mean, cov))
+    np.testing.assert_allclose(heavy_tailed_loglik(x.copy(), mean, cov, 0.0, log_u), gauss_logpdf(x, mean, cov),
+                               rtol=1e-13)
+    # the floor fused in the kernel is NumPy's logaddexp, across the range where either side dominates
+    far = np.column_stack([np.linspace(1.0, 4.0, 301), np.ones(301), np.zeros(301)])
+    np.testing.assert_allclose(heavy_tailed_loglik(far, mean, cov, 0.2, log_u),
+                               np.logaddexp(math.log(0.8) + gauss_logpdf(far, mean, cov), math.log(0.2) + log_u),
+                               rtol=1e-13)
 
 
 def test_gauss_logpdf_wraps_the_heading():
@@ -46,7 +52,8 @@ def test_finite_prediction_check():
 
 def test_mixture_kernel_equals_the_numpy_reference():
     """Several modes go through the one-pass kernel: equal to the per-mode NumPy sum (rtol 1e-12), headings
-    across the ±π seam included; zero-weight modes drop out; one mode is exactly gauss_logpdf."""
+    across the ±π seam and headings off [-π, π] included; zero-weight modes drop out; one mode is
+    gauss_logpdf."""
     from hybridloc.hybrid.measurement import mixture_logpdf, mixture_logpdf_reference
 
     rng = np.random.default_rng(4)
@@ -62,4 +69,8 @@ def test_mixture_kernel_equals_the_numpy_reference():
     w = np.array([c[2] for c in comps[:3]])
     dens = sum(wk * np.exp(gauss_logpdf(x, m, c)) for (m, c, _), wk in zip(comps[:3], w))
     np.testing.assert_allclose(got[:2], np.log(dens[:2]), rtol=1e-12)  # the seam by hand
-    np.testing.assert_array_equal(mixture_logpdf(x, comps[:1]), gauss_logpdf(x, comps[0][0], comps[0][1]))
+    one = [(comps[0][0], comps[0][1], 1.0)]
+    np.testing.assert_allclose(mixture_logpdf(x, one), gauss_logpdf(x, comps[0][0], comps[0][1]), rtol=1e-13)
+    off = x.copy()
+    off[:, 2] += rng.choice([-4, -2, 2, 4], size=len(x)) * math.pi  # the same headings, off the principal range
+    np.testing.assert_allclose(mixture_logpdf(off, comps), got, rtol=1e-11)

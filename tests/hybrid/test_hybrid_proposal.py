@@ -27,6 +27,33 @@ def test_kde_kernel_matches_numpy_reference(rng):
     assert log_kde_se2(np.zeros((0, 3)), ref, lw, h).shape == (0,)
 
 
+def test_kde_kernel_edges(rng):
+    """Kernels far below the row's maximum, weight-0 kernels, non-finite poses, headings at ±π."""
+    h = np.array([0.3, 0.3, 0.2])
+    ref = np.array([[0.0, 0.0, np.pi], [40.0, 0.0, 0.0], [1.0, 0.0, -np.pi], [0.5, 0.5, 0.0]])
+    lw = np.array([math.log(0.5), math.log(0.3), math.log(0.2), -np.inf])  # the last kernel has weight 0
+    x = np.array([[0.0, 0.0, -np.pi], [0.2, 0.1, 3.0], [40.0, 0.0, 0.0], [20.0, 0.0, 0.0], [1e4, 0.0, 0.0]])
+    got = log_kde_se2(x, ref, lw, h)
+    np.testing.assert_allclose(got, log_kde_se2_reference(x, ref, lw, h), rtol=1e-13)
+    # hand-computed: at pose 0 the first kernel (heading difference 0 across the seam) and the third (1 m off,
+    # heading difference 0) count; the 40 m one is exp(-8889) of them
+    norm = -np.log(h).sum() - 1.5 * math.log(2 * math.pi)
+    assert got[0] == pytest.approx(math.log(0.5 + 0.2 * math.exp(-0.5 / 0.09)) + norm, rel=1e-13)
+    # a pose that is not finite gives NaN, the others their values; no finite kernel: -inf everywhere
+    bad = np.vstack([x, [[np.nan, 0.0, 0.0], [np.inf, 0.0, 0.0]]])
+    out = log_kde_se2(bad, ref, lw, h)
+    np.testing.assert_array_equal(out[:5], got)
+    assert np.isnan(out[5:]).all()
+    assert (log_kde_se2(x, ref, np.full(4, -np.inf), h) == -np.inf).all()
+    # the written-out exp over its whole range: two equal kernels, the second d bandwidths away along x, give
+    # log(0.5 + 0.5 exp(-d²/2)) + norm; d²/2 up to 684 nats below the first kernel
+    ref2 = np.zeros((2, 3))
+    for di in np.linspace(0.0, 37.0, 41):
+        ref2[1, 0] = di * h[0]
+        v = log_kde_se2(np.zeros((1, 3)), ref2, np.log([0.5, 0.5]), h)[0]
+        assert v == pytest.approx(math.log(0.5 + 0.5 * math.exp(-0.5 * di * di)) + norm, rel=1e-14, abs=1e-14)
+
+
 def test_mixture_proposal_divides_out_the_proposal(lab_map_path):
     """Injected particles must not drag the weighted cloud toward the network pose by themselves:
     with no measurement the weighted mean after injection stays at the prior's mean."""
