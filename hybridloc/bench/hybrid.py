@@ -49,7 +49,7 @@ def bench(model, sequence, particles, beams: int = 180, steps: int = 200, mc_sam
                 per_stage.setdefault(key, []).append(v)
         tot = np.array(total)
         rows.append((n, float(np.median(tot)), float(np.percentile(tot, 95)),
-                     {k: float(np.median(v)) for k, v in per_stage.items()}))
+                     {k: (float(np.median(v)), len(v)) for k, v in per_stage.items()}))
     return rows
 
 
@@ -97,6 +97,7 @@ def run(a) -> int:
     for rt in a.runtime:
         for n, med, p95, stages in bench(model, seq, a.particles, a.beams, a.steps, a.mc_samples, runtime=rt):
             print(f"N={n:6d} beams={a.beams} T={a.mc_samples} {rt:5s}: step median {med:.1f} ms, p95 {p95:.1f} ms")
-            print("   breakdown (median ms): " + ", ".join(f"{k}={v:.2f}" for k, v in stages.items()
-                                                        if k != "total_ms"))
+            steps = stages["total_ms"][1]
+            print(f"   breakdown (median ms over the steps that ran the stage, of {steps}): " + ", ".join(
+                f"{k}={v:.2f}" + (f" ({c})" if c != steps else "") for k, (v, c) in stages.items() if k != "total_ms"))
     return 0
