@@ -107,8 +107,9 @@ def test_kde_and_ray_builds_agree_bit_for_bit():
     x = np.column_stack([rng.uniform(0, 10, (20000, 2)), rng.uniform(-3, 3, 20000)])
     ref = np.column_stack([rng.uniform(0, 10, (64, 2)), rng.uniform(-3, 3, 64)])
     lw, h = np.full(64, -math.log(64)), np.array([0.3, 0.3, 0.2])
-    kde = _log_kde_serial(x, ref, lw, h)
-    np.testing.assert_array_equal(kde, _log_kde_parallel(x, ref, lw, h))
+    cols = tuple(np.ascontiguousarray(ref[:, c]) for c in range(3))
+    kde = _log_kde_serial(x, *cols, lw, h)
+    np.testing.assert_array_equal(kde, _log_kde_parallel(x, *cols, lw, h))
     assert np.isfinite(kde).mean() > 0.5
     occ = rng.random((300, 300)) < 0.02
     cells, th, beams = rng.uniform(1, 299, (3000, 2)), rng.uniform(-3, 3, 3000), np.linspace(-1.5, 1.5, 60)
