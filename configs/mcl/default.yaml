@@ -12,7 +12,8 @@ mcl:
     update_min_a_rad: 0.05
     noise_step_m: 0.25     # the alphas describe steps up to this; beyond, the errors add up like a random walk
     noise_step_rad: 0.25
-    outlier_fraction: 0.05 # heavy tail: 5 % of the particles get 5x the spread (odometry's gross errors)
+    outlier_fraction: 0.0  # a blind heavy tail (share of the particles at outlier_scale x the spread): off,
+                           # gross odometry errors are met by scan_odometry below
     outlier_scale: 5.0
     max_step_d_m: 5.0      # a longer odometry step is a jump (a spike or a reset): not applied, flagged.
                            # Every turn is applied (a robot may turn around between two stored scans).
@@ -49,6 +50,19 @@ mcl:
   cluster:
     bin_xy_m: 0.5
     bin_theta_rad: 0.17453292519943295
+  scan_odometry:     # the second motion source (hybridloc.mcl.scanodom): the scans' own measure of the motion
+    enabled: true
+    fraction: 0.05         # share of the particles moved by each candidate increment instead of the wheels'
+    candidates: 3          # distinct peaks of the correlative scan match kept per step
+    max_range_m: 20.0
+    resolution_m: 0.05
+    sigma_m: 0.1
+    points: 120
+    window_m: 1.5          # translation window: min(window_m, pad_m + 1.5 |wheel step|) around no motion
+    pad_m: 0.3
+    window_rad: 0.5        # heading window: min(window_rad, pad_rad + |wheel turn| / 2) around the wheels'
+    pad_rad: 0.1
+    min_points: 20
   lost:              # the one lost detector (hybridloc.mcl.lost)
     fit_fraction: 0.49     # fit below floor + 0.49 (peak - floor) of the likelihood field (-2.5 per beam, 12 m) ...
     fit_after: 3           # ... on this many consecutive filter steps: status 'lost'

@@ -25,6 +25,7 @@ from hybridloc.mcl.params import (
     MCLParams,
     MotionParams,
     ResamplingParams,
+    ScanOdometryParams,
 )
 from hybridloc.mcl.resampling import (
     effective_sample_size,
@@ -39,6 +40,7 @@ from hybridloc.mcl.resampling import (
 __all__ = [
     "MonteCarloLocalizer", "MCLParams", "Estimate", "LikelihoodField",
     "MotionParams", "LikelihoodFieldParams", "ResamplingParams", "KLDParams", "AugmentedParams", "ClusterParams",
+    "ScanOdometryParams",
     "LostParams", "LostDetector", "mahalanobis",
     "beam_subset", "heaviest_cluster", "weighted_mean_cov", "kld_bound", "kld_prefix_size",
     "odometry_delta", "sample_odometry_motion",

@@ -32,6 +32,7 @@ from hybridloc.mcl.move import resample_move
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
 from hybridloc.mcl.resampling import RESAMPLERS, normalize_weights, resample_set
+from hybridloc.mcl.scanodom import ScanOdometry, move_shares
 from hybridloc.sensors import LidarSpec, Scan, check_scan
 
 __all__ = ["MonteCarloLocalizer", "Estimate"]
@@ -75,6 +76,7 @@ class MonteCarloLocalizer:
         self.augmented = AugmentedTracker(self.params.augmented)
         self.lost = LostDetector(self.params.lost)
         self.anneal = GlobalAnneal(self.params.anneal_ess_fraction)  # tempering of a global start's first scans
+        self.scan_odometry = ScanOdometry(self.params.scan_odometry, self._mount)  # the second motion source
         self._stamp_last, self._force, self._reason = None, False, None  # last scan stamp (s), forced step, why
         self._flags, self._timings = [], {}  # of the latest call
         self._ess, self._fit, self._injected = 0.0, 0.0, 0
@@ -122,9 +124,7 @@ class MonteCarloLocalizer:
         self._poses[:, 2] = wrap_angle(self._poses[:, 2])
         self._log_w = np.full(self.n, -math.log(self.n)) if log_w is None else np.asarray(log_w, float)
         self._normalize()
-        self._reason = reason
-        self._force = True
-        self._est = None
+        self._reason, self._force, self._est = reason, True, None
         self.lost.reset()
         self.augmented.reset()
         (self.anneal.start if temper else self.anneal.stop)()  # only a global start is tempered
@@ -188,11 +188,12 @@ class MonteCarloLocalizer:
             return False
         return self._force or self.odometry.due()
 
-    def _propagate(self) -> None:
-        od = self.odometry
-        if self.n and od.moved():
-            move_particles(self._poses, od.reference, od.latest, self.params.motion, self.rng, self._lo,
-                           self._hi)  # in place: the poses view changes with the filter
+    def _propagate(self, scan: Scan | None = None) -> None:
+        od, mp, lo, hi = self.odometry, self.params, self._lo, self._hi
+        if self.n and od.moved():  # the wheels and scan odometry (:mod:`hybridloc.mcl.scanodom`), in place
+            move_shares(self._poses, self.scan_odometry.step(scan, od.reference, od.latest), mp.scan_odometry.fraction,
+                        mp.motion, self.rng, lo, hi, lambda p: move_particles(p, od.reference, od.latest, mp.motion,
+                                                                              self.rng, lo, hi))
         od.advance()
 
     def predict(self, odom) -> None:
@@ -388,7 +389,7 @@ class MonteCarloLocalizer:
         measurement applied after the scan update.
         """
         if self._begin(scan) and self.odometry.accept(odom, self._flag) and self._update_due():
-            self._timed("motion", self._propagate)
+            self._timed("motion", self._propagate, scan)
             if proposal is not None:
                 self._timed("inject", proposal)
             self._timed("scan", self.correct, scan)

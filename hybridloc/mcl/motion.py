@@ -9,10 +9,12 @@ particle gets independently perturbed copies with standard deviations
 
 (the variance form that ROS amcl uses), where a squared term x² stands for |x|·min(|x|, step) with
 ``noise_step_m`` / ``noise_step_rad`` (:func:`motion_noise_std`): the book's model for short steps,
-errors adding up independently over longer ones. The noise is heavy-tailed: a share ``outlier_fraction``
-of the particles (drawn anew each step) gets ``outlier_scale`` times the spread, a contaminated
-Gaussian for the odometry's gross errors (slip, a log whose odometry reports forward motion while the
-robot backs up, as FR079 does for metres), so that a few particles stay where the robot really went.
+errors adding up independently over longer ones. The noise can be heavy-tailed: a share ``outlier_fraction``
+of the particles (drawn anew each step) gets ``outlier_scale`` times the spread, a contaminated Gaussian.
+It is off by default: the odometry's gross errors (slip, a log whose odometry reports forward motion while
+the robot backs up, as FR079 does for metres) are met by the second motion source, scan odometry
+(:mod:`hybridloc.mcl.scanodom`), and a blind tail's wide heading draws let the cloud jump into look-alike
+orientations when scans are far apart.
 As in amcl, rot1 is taken as 0 for translations under 1 cm (the heading of a tiny displacement is
 noise), and a backward motion uses the smaller of |rot1| and |π - rot1| in the noise terms so that
 reversing is not treated as a half turn.

@@ -22,6 +22,7 @@ __all__ = [
     "AugmentedParams",
     "ClusterParams",
     "LostParams",
+    "ScanOdometryParams",
     "MCLParams",
 ]
 
@@ -58,7 +59,8 @@ class MotionParams:
             (a log that stores a scan every metre) without changing it where steps are short.
             ``inf`` is the book's model.
         outlier_fraction / outlier_scale: the share of particles (drawn anew each step) whose noise is
-            ``outlier_scale`` times wider: the odometry's gross errors (0 = the book's Gaussian).
+            ``outlier_scale`` times wider (0 = the book's Gaussian, the default: gross odometry errors are
+            met by :class:`ScanOdometryParams`, the scans' own measure of the motion).
         update_min_d_m: travelled distance that triggers a filter update (amcl ``update_min_d``).
         update_min_a_rad: rotation that triggers a filter update (amcl ``update_min_a``).
         max_step_d_m: an odometry step translating more than this (m) between two consecutive odometry
@@ -74,7 +76,7 @@ class MotionParams:
     alpha4: float = 0.2
     noise_step_m: float = 0.25
     noise_step_rad: float = 0.25
-    outlier_fraction: float = 0.05
+    outlier_fraction: float = 0.0
     outlier_scale: float = 5.0
     update_min_d_m: float = 0.05
     update_min_a_rad: float = 0.05
@@ -261,12 +263,60 @@ class ClusterParams:
 
 
 @dataclass
+class ScanOdometryParams:
+    """The scan-odometry motion source (:mod:`hybridloc.mcl.scanodom`).
+
+    Attributes:
+        enabled: match consecutive filter steps' scans and move a share of the particles by the result.
+        fraction: share of the particles moved by each candidate (0.05: 3 candidates move 15 %).
+        candidates: distinct peaks of the match kept per step.
+        max_range_m: beams beyond this are not matched (far points carry heading error × range).
+        resolution_m: the score raster's cell (m); the coarse search steps twice it, the fine one half it.
+        sigma_m: the score kernel around each point (m).
+        points: current-scan points scored (evenly taken from the valid beams).
+        window_m / pad_m: the translation window's half-width: min(window_m, pad_m + 1.5 |wheel step|) (m).
+        window_rad / pad_rad: the heading window's half-width around the wheel heading change:
+            min(window_rad, pad_rad + |wheel turn| / 2) (rad); the coarse heading step is 0.025 rad.
+        min_points: fewer valid points in either scan: no match this step (wheels only).
+    """
+
+    enabled: bool = True
+    fraction: float = 0.05
+    candidates: int = 3
+    max_range_m: float = 20.0
+    resolution_m: float = 0.05
+    sigma_m: float = 0.1
+    points: int = 120
+    window_m: float = 1.5
+    pad_m: float = 0.3
+    window_rad: float = 0.5
+    pad_rad: float = 0.1
+    min_points: int = 20
+
+    def __post_init__(self):
+        def need(ok, what, why):
+            _check(ok, f"scan_odometry.{what}", why)
+
+        need(0 <= self.fraction and self.fraction * self.candidates <= 0.5, "fraction",
+             f"must be >= 0 with fraction x candidates <= 0.5, got {self.fraction} x {self.candidates}")
+        need(self.candidates >= 1, "candidates", f"must be >= 1, got {self.candidates}")
+        for name in ("max_range_m", "resolution_m", "sigma_m", "window_m", "window_rad"):
+            v = getattr(self, name)
+            need(isinstance(v, (int, float)) and math.isfinite(v) and v > 0, name, f"must be > 0, got {v!r}")
+        for name in ("pad_m", "pad_rad"):
+            v = getattr(self, name)
+            need(isinstance(v, (int, float)) and math.isfinite(v) and v >= 0, name, f"must be >= 0, got {v!r}")
+        need(self.points >= 10 and self.min_points >= 3, "points / min_points", "must be >= 10 / >= 3")
+
+
+@dataclass
 class MCLParams:
     """Everything the :class:`~hybridloc.mcl.MonteCarloLocalizer` needs.
 
     Attributes:
         n_particles: M, particle count (fixed unless KLD sampling is on; then the initial count).
         motion, likelihood, resampling, kld, augmented, cluster: the model parameters.
+        scan_odometry: the second motion source (:mod:`hybridloc.mcl.scanodom`).
         lost: the lost detector (:mod:`hybridloc.mcl.lost`): scan-fit threshold and hysteresis, and the
             network-disagreement rule the hybrid localizer feeds it.
         init_clearance_m: uniform / Gaussian initialization keeps poses in free cells at least this
@@ -285,6 +335,7 @@ class MCLParams:
     augmented: AugmentedParams = field(default_factory=AugmentedParams)
     cluster: ClusterParams = field(default_factory=ClusterParams)
     lost: LostParams = field(default_factory=LostParams)
+    scan_odometry: ScanOdometryParams = field(default_factory=ScanOdometryParams)
     init_clearance_m: float = 0.1
     anneal_ess_fraction: float = 0.5
 

@@ -11,7 +11,7 @@ from hybridhelp import LIDAR, localizer, path, pred, scans_along
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.hybrid import HybridLocalizer, HybridParams, InitParams, InjectionParams, MoveParams, NetworkOutput
-from hybridloc.mcl import LikelihoodFieldParams, MCLParams, MotionParams, mahalanobis
+from hybridloc.mcl import LikelihoodFieldParams, MCLParams, MotionParams, ScanOdometryParams, mahalanobis
 
 
 def test_tracking_without_network_and_hostile_inputs(lab_map_path):
@@ -66,8 +66,11 @@ def test_resample_move_after_initialization_and_after_a_jump(lab_map_path):
     gt = path(40)
     scans = scans_along(grid, gt)
     errs = {}
+    # scan odometry off: its second and third candidates also move shares of the cloud 0.2 m and more, which
+    # finds the truth here by themselves (0.007 m after 10 frames without resample-move); this is resample-move's test
+    no_so = MCLParams(n_particles=1000, scan_odometry=ScanOdometryParams(enabled=False))
     for steps in (0, 40):
-        loc = localizer(grid, move=MoveParams(steps=steps))
+        loc = localizer(grid, mcl=no_so, move=MoveParams(steps=steps))
         loc.initialize(gt[0] + np.array([0.3, -0.2, 0.05]), np.diag([0.02**2, 0.02**2, 0.01**2]))
         for k in range(1, 11):
             e = loc.step(None, scans[k], gt[k])
@@ -107,9 +110,11 @@ def test_broad_network_pose_metres_away_is_injected_even_when_mahalanobis_agrees
     scans = scans_along(grid, gt)
     outputs = [NetworkOutput(pred(g, u_p=2.0, u_q=0.05), True) for g in gt]
     # the scan model as when the rule was measured (the book's uniform term z_rand / range_max, 60 independent
-    # beams, Gaussian motion noise): a deep floor separates the look-alike from the truth by the one extra alcove
+    # beams, Gaussian motion noise, wheel odometry alone): a deep floor separates the look-alike from the truth by
+    # the one extra alcove
     mcl = MCLParams(n_particles=1000, motion=MotionParams(outlier_fraction=0.0),
-                    likelihood=LikelihoodFieldParams(random_term="range", max_beams=60, correlation_length_m=0.0))
+                    likelihood=LikelihoodFieldParams(random_term="range", max_beams=60, correlation_length_m=0.0),
+                    scan_odometry=ScanOdometryParams(enabled=False))
     found = {}
     for dist in (1.0, math.inf):
         found[dist] = 0

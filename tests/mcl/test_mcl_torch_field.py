@@ -62,7 +62,10 @@ def test_torch_backend_hand_computed(storage):
 
 
 def test_torch_backend_tracks_like_numba():
-    """lab_small, 40 steps of the simulated run, the same seed: the two backends' estimates agree to 1 mm."""
+    """lab_small, 40 steps of the simulated run, the same seed: the two backends' estimates agree to 1 cm. They agree
+    to 1e-7 m for the first 6 steps; after that a last-bit difference of the two kernels' float32 sums that flips one
+    resampling pick moves the estimate by millimetres (2-7 mm here since the default motion model has no blind
+    heavy tail and moves shares of the cloud by scan odometry; under 1 mm before)."""
     grid = lab_grid()
     gt = trajectory()[:40]
     odo = noisy_odometry(gt, np.random.default_rng(1))
@@ -74,7 +77,8 @@ def test_torch_backend_tracks_like_numba():
         loc = MonteCarloLocalizer(grid, params, np.random.default_rng(0), LIDAR)
         loc.init_gaussian(gt[0], np.diag([0.05**2, 0.05**2, 0.02**2]))
         est[backend] = np.array([loc.update(o, s).pose for o, s in zip(odo, sc)])
-    assert np.abs(est["torch"] - est["numba"]).max() < 1e-3
+    assert np.abs(est["torch"] - est["numba"])[:6].max() < 1e-5
+    assert np.abs(est["torch"] - est["numba"]).max() < 1e-2
     assert np.abs(est["numba"][-1, :2] - gt[-1, :2]).max() < 0.2  # and it tracks
 
 
