@@ -131,8 +131,9 @@ def test_motion_kernel_builds_agree_bit_for_bit():
     key = np.uint64(987654321)
     step = (0.3, 0.25, -0.2, 0.05, 0.02, 0.04, 0.5, 0.5, 9.5, 7.5)  # rot1 trans rot2, their std, bounds
     a, b = start.copy(), start.copy()
-    move_particles_kernel(a, key, 0.05, 5.0, *step[:6], *step[6:], *ZIGGURAT)
-    move_particles_kernel_parallel(b, key, 0.05, 5.0, *step[:6], *step[6:], *ZIGGURAT)
+    alt = np.array([[0.1, 0.2, -0.1, 0.01, 0.02, 0.01]])  # and a scan-odometry alternative for 10 % of them
+    move_particles_kernel(a, key, 0.05, 5.0, *step[:6], *step[6:], *ZIGGURAT, alt, 0.1)
+    move_particles_kernel_parallel(b, key, 0.05, 5.0, *step[:6], *step[6:], *ZIGGURAT, alt, 0.1)
     np.testing.assert_array_equal(a, b)
     assert np.abs(a - start).max() > 0.1 and a[:, 0].min() == 0.5 and a[:, 1].max() == 7.5  # moved, and clipped
 

@@ -32,7 +32,7 @@ from hybridloc.mcl.move import resample_move
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
 from hybridloc.mcl.resampling import RESAMPLERS, normalize_weights, resample_set
-from hybridloc.mcl.scanodom import ScanOdometry, move_shares
+from hybridloc.mcl.scanodom import ScanOdometry
 from hybridloc.sensors import LidarSpec, Scan, check_scan
 
 __all__ = ["MonteCarloLocalizer", "Estimate"]
@@ -189,11 +189,10 @@ class MonteCarloLocalizer:
         return self._force or self.odometry.due()
 
     def _propagate(self, scan: Scan | None = None) -> None:
-        od, mp, lo, hi = self.odometry, self.params, self._lo, self._hi
+        od, mp = self.odometry, self.params
         if self.n and od.moved():  # the wheels and scan odometry (:mod:`hybridloc.mcl.scanodom`), in place
-            move_shares(self._poses, self.scan_odometry.step(scan, od.reference, od.latest), mp.scan_odometry.fraction,
-                        mp.motion, self.rng, lo, hi, lambda p: move_particles(p, od.reference, od.latest, mp.motion,
-                                                                              self.rng, lo, hi))
+            move_particles(self._poses, od.reference, od.latest, mp.motion, self.rng, self._lo, self._hi,
+                           self.scan_odometry.step(scan, od.reference, od.latest), mp.scan_odometry.fraction)
         od.advance()
 
     def predict(self, odom) -> None:

@@ -86,15 +86,36 @@ def sample_odometry_motion(poses: np.ndarray, odom_prev, odom_now, params: Motio
     return out
 
 
+#: no alternative increments (the wheels alone): the kernels' ``alt`` argument
+NO_ALTERNATIVES = np.zeros((0, 6))
+
+
+def alternative_steps(increments, params: MotionParams) -> np.ndarray:
+    """(K, 6) rows (rot1, trans, rot2, s_r1, s_t, s_r2) of alternative motion increments (K, ≥3) (x, y, θ of the
+    new pose in the old one's frame, m, m, rad), each with the noise the motion model gives that step."""
+    inc = np.asarray(increments, dtype=np.float64)
+    inc = inc.reshape(-1, inc.shape[-1]) if inc.size else np.zeros((0, 3))
+    rows = []
+    for x, y, t in inc[:, :3]:
+        d = odometry_delta((0.0, 0.0, 0.0), (x, y, t))
+        rows.append(d + motion_noise_std(*d, params))
+    return np.array(rows, dtype=np.float64).reshape(-1, 6)
+
+
 def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams, rng: np.random.Generator,
-                   lo=(-np.inf, -np.inf), hi=(np.inf, np.inf)) -> None:
+                   lo=(-np.inf, -np.inf), hi=(np.inf, np.inf), alternatives=None, share: float = 0.0) -> None:
     """Move particle poses (N, 3) in place by the odometry step ``odom_prev -> odom_now`` (both (3,)), then
     clip x, y to ``[lo, hi]`` (2,) each (m): the fused kernel, no N-sized temporary per step.
 
+    ``alternatives`` (K, ≥3): other measures of the same motion (scan odometry's candidates,
+    :mod:`hybridloc.mcl.scanodom`), increments in the old pose's frame; a share ``share`` of the particles
+    moves by each instead of the odometry step (the motion model is the mixture), each with its own noise.
+
     ``poses`` must be a writable C-contiguous float64 array. Draws one key from ``rng``
-    (:func:`hybridloc.mcl.streams.new_key`) when the step has noise; particle i's three standard normals and
-    its outlier uniform (an outlier when it is below ``outlier_fraction``) come from its stream under that key,
-    so the same seed gives the same particles whatever the thread count.
+    (:func:`hybridloc.mcl.streams.new_key`) when the step has noise or alternatives; particle i's three standard
+    normals, its outlier uniform (an outlier when it is below ``outlier_fraction``) and, with alternatives, a
+    second uniform v (alternative j when j·share <= v < (j+1)·share) come from its stream under that key, so the
+    same seed gives the same particles whatever the thread count.
     """
     if not (isinstance(poses, np.ndarray) and poses.dtype == np.float64 and poses.ndim == 2
             and poses.shape[1] == 3 and poses.flags.c_contiguous and poses.flags.writeable):
@@ -106,7 +127,8 @@ def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
     s_r1, s_t, s_r2 = motion_noise_std(rot1, trans, rot2, params)
     lo_x, lo_y = (float(v) for v in lo)
     hi_x, hi_y = (float(v) for v in hi)
-    if s_r1 == 0.0 and s_t == 0.0 and s_r2 == 0.0:
+    alt = NO_ALTERNATIVES if alternatives is None or share <= 0 else alternative_steps(alternatives, params)
+    if s_r1 == 0.0 and s_t == 0.0 and s_r2 == 0.0 and alt.shape[0] == 0:
         from hybridloc.geometry import compose
 
         poses[:] = compose(poses, relative(odom_prev, odom_now))
@@ -114,17 +136,23 @@ def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
         return
     MOTION_THREADS.run(n, move_particles_kernel, move_particles_kernel_parallel, poses, new_key(rng),
                        float(params.outlier_fraction), float(params.outlier_scale), rot1, trans, rot2, s_r1, s_t,
-                       s_r2, lo_x, lo_y, hi_x, hi_y, *ZIGGURAT)
+                       s_r2, lo_x, lo_y, hi_x, hi_y, *ZIGGURAT, alt, float(share) if alt.shape[0] else 0.0)
 
 
 @nb.njit(cache=True, boundscheck=False, inline="always")
-def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi):
+def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi, alt,
+              share):
     """PR table 5.6 lines 5-10 for particle i, in place, on its own draws (the loop body of both builds)."""
     st = stream_start(key, i)
     st, z0 = next_normal(st, ki, wi, fi)
     st, z1 = next_normal(st, ki, wi, fi)
     st, z2 = next_normal(st, ki, wi, fi)
     st, u = next_uniform(st)
+    if share > 0.0:  # the mixture with the alternatives: a fifth draw picks the source
+        st, v = next_uniform(st)
+        j = int(v / share)
+        if j < alt.shape[0]:
+            rot1, trans, rot2, s_r1, s_t, s_r2 = alt[j, 0], alt[j, 1], alt[j, 2], alt[j, 3], alt[j, 4], alt[j, 5]
     f = scale if frac > 0.0 and u < frac else 1.0
     h = poses[i, 2] + (rot1 - s_r1 * (z0 * f))
     t = trans - s_t * (z1 * f)
@@ -142,7 +170,7 @@ def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo
 
 @nb.njit(cache=True, boundscheck=False)
 def move_particles_kernel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y,
-                          ki, wi, fi):
+                          ki, wi, fi, alt, share):
     """PR table 5.6 lines 5-10 per particle, in place, with the draws, the outlier scaling and the bounds fused in.
 
     Args:
@@ -153,31 +181,43 @@ def move_particles_kernel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t,
             ``scale``) when frac > 0 and u < frac.
         rot1, trans, rot2: the odometry step (rad, m, rad); s_r1, s_t, s_r2: their noise std.
         ki, wi, fi: :data:`hybridloc.mcl.streams.ZIGGURAT`.
+        alt, share: (K, 6) alternative steps (:func:`alternative_steps`) and the share of the particles each
+            moves (0: none; then no fifth draw): particle i's fifth draw v picks alternative int(v / share).
 
     This is the serial build; :func:`move_particles_kernel_parallel` runs the same body over two threads, and
     :data:`MOTION_THREADS` picks the faster by timing both (same result).
     """
     for i in range(poses.shape[0]):
-        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi)
+        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi,
+                  alt, share)
 
 
 @nb.njit(cache=True, boundscheck=False, parallel=True)
 def move_particles_kernel_parallel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x,
-                                   hi_y, ki, wi, fi):
+                                   hi_y, ki, wi, fi, alt, share):
     """Multi-threaded twin of :func:`move_particles_kernel` (each particle by the same code: bit-identical)."""
     for i in nb.prange(poses.shape[0]):
-        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi)
+        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi,
+                  alt, share)
 
 
 #: the measured serial / parallel choice of the motion kernel (from 20k particles; below, one thread)
 MOTION_THREADS = ThreadChoice("motion model", floor=20_000)
 
 
-def move_particles_reference(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo, hi) -> np.ndarray:
+def move_particles_reference(poses, z, u, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo, hi, v=None,
+                             alt=NO_ALTERNATIVES, share: float = 0.0) -> np.ndarray:
     """Plain NumPy twin of the fused kernel: new poses (N, 3) from poses (N, 3), standard normals z (3, N)
-    and uniforms u (N,) (outliers: u < frac, their normals times ``scale``), x, y clipped to [lo, hi]."""
+    and uniforms u (N,) (outliers: u < frac, their normals times ``scale``), x, y clipped to [lo, hi]; with
+    alternatives ``alt`` (K, 6) and ``share`` > 0, particle i moves by alt[int(v_i / share)] when that is < K."""
     z = np.where(np.asarray(u) < frac, scale, 1.0) * z if frac > 0 else z
-    out = apply_motion_reference(np.asarray(poses, dtype=np.float64), z, rot1, trans, rot2, s_r1, s_t, s_r2)
+    p = np.asarray(poses, dtype=np.float64)
+    out = apply_motion_reference(p, z, rot1, trans, rot2, s_r1, s_t, s_r2)
+    if share > 0 and len(alt):
+        j = (np.asarray(v) / share).astype(np.int64)
+        for k in range(len(alt)):
+            m = j == k
+            out[m] = apply_motion_reference(p[m], z[:, m], *alt[k])
     out[:, :2] = np.clip(out[:, :2], lo, hi)
     return out
 

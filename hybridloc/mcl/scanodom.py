@@ -10,7 +10,8 @@ the scan at −0.09 per beam, the true one at −0.53). Here the scans themselve
 
 The motion model becomes a mixture of the two sources: each step, :attr:`ScanOdometryParams.fraction` of
 the particles per scan-odometry candidate are moved by that candidate's increment instead of the wheels'
-(with the same noise model, :func:`hybridloc.mcl.motion.move_particles`), the rest by the wheels. The
+(with the same noise model, in the same kernel: :func:`hybridloc.mcl.motion.move_particles` with
+``alternatives``; each particle's own stream picks its source), the rest by the wheels. The
 scan update then weighs them all alike: the target's motion model is that mixture, so no correction is
 needed. Where both sources agree, nothing changes; where they disagree, the particles of the one the map
 confirms survive resampling.
@@ -36,7 +37,7 @@ import numpy as np
 from hybridloc.geometry import relative
 from hybridloc.mcl.params import ScanOdometryParams
 
-__all__ = ["ScanOdometry", "move_shares", "scan_points", "score_raster", "match_candidates",
+__all__ = ["ScanOdometry", "scan_points", "score_raster", "match_candidates",
            "match_candidates_reference"]
 
 
@@ -106,15 +107,34 @@ def _rotation_scores(q, raster, lo_x, lo_y, res, cx, cy, t, nx, step_xy, out, it
 
 
 @nb.njit(cache=True, boundscheck=False, parallel=True)
-def _grid_scores(q, raster, lo_x, lo_y, res, cx, cy, ct, nx, step_xy, nt, step_t):
-    """Mean raster value under q (M, 2) moved by every (x, y, θ) of the grid (2 nt + 1, 2 nx + 1, 2 nx + 1)
-    centred on (cx, cy, ct): scores[it, ix, iy] (nearest cell; 0 off the raster). The headings run in parallel,
-    each by the same code (the same numbers on any thread count)."""
+def _grid_scores_parallel(q, raster, lo_x, lo_y, res, cx, cy, ct, nx, step_xy, nt, step_t):
     out = np.zeros((2 * nt + 1, 2 * nx + 1, 2 * nx + 1))
     for it in nb.prange(2 * nt + 1):
         rq = np.empty((q.shape[0], 2))
         _rotation_scores(q, raster, lo_x, lo_y, res, cx, cy, ct + (it - nt) * step_t, nx, step_xy, out, it, rq)
     return out
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _grid_scores_serial(q, raster, lo_x, lo_y, res, cx, cy, ct, nx, step_xy, nt, step_t):
+    out = np.zeros((2 * nt + 1, 2 * nx + 1, 2 * nx + 1))
+    rq = np.empty((q.shape[0], 2))
+    for it in range(2 * nt + 1):
+        _rotation_scores(q, raster, lo_x, lo_y, res, cx, cy, ct + (it - nt) * step_t, nx, step_xy, out, it, rq)
+    return out
+
+
+#: point lookups from which the grid's headings run on two threads (below, a parallel region costs more)
+PARALLEL_MIN_LOOKUPS = 400_000
+
+
+def _grid_scores(q, raster, lo_x, lo_y, res, cx, cy, ct, nx, step_xy, nt, step_t):
+    """Mean raster value under q (M, 2) moved by every (x, y, θ) of the grid (2 nt + 1, 2 nx + 1, 2 nx + 1)
+    centred on (cx, cy, ct): scores[it, ix, iy] (nearest cell; 0 off the raster). From
+    :data:`PARALLEL_MIN_LOOKUPS` on, the headings run in parallel, each by the same code (the same numbers)."""
+    big = (2 * nt + 1) * (2 * nx + 1) ** 2 * q.shape[0] >= PARALLEL_MIN_LOOKUPS
+    return (_grid_scores_parallel if big else _grid_scores_serial)(q, raster, lo_x, lo_y, res, cx, cy, ct, nx,
+                                                                     step_xy, nt, step_t)
 
 
 def _peaks(scores, k: int, sup_xy: int, sup_t: int) -> list[tuple[int, int, int]]:
@@ -210,26 +230,3 @@ class ScanOdometry:
             return np.zeros((0, 4))
         return match_candidates(prev, cur, relative(odom_prev, odom_now), p)
 
-
-def move_shares(poses: np.ndarray, cands: np.ndarray, fraction: float, motion, rng: np.random.Generator, lo,
-                hi, wheels) -> None:
-    """One motion update of poses (N, 3), in place, from the mixture of the two sources: disjoint random shares
-    of ``fraction`` N particles each (drawn from ``rng``) move by the candidates' increments (K, ≥3), the rest by
-    ``wheels(poses)`` (the wheel odometry's in-place update), all with the motion model ``motion``
-    (:class:`~hybridloc.mcl.params.MotionParams`). Only the shares' poses are copied."""
-    from hybridloc.mcl.motion import move_particles
-
-    n = poses.shape[0]
-    m = int(round(fraction * n))
-    if m < 1 or cands.shape[0] == 0:
-        wheels(poses)
-        return
-    idx = rng.choice(n, size=min(n, m * cands.shape[0]), replace=False)
-    before = poses[idx]  # a copy (fancy indexing): their poses before the wheels move everything
-    wheels(poses)
-    for k in range(cands.shape[0]):
-        share = slice(k * m, (k + 1) * m)
-        moved = np.ascontiguousarray(before[share])
-        if moved.shape[0]:
-            move_particles(moved, np.zeros(3), np.asarray(cands[k, :3], dtype=np.float64), motion, rng, lo, hi)
-            poses[idx[share]] = moved

@@ -113,18 +113,20 @@ def next_normal(s, ki, wi, fi):
 
 
 @nb.njit(cache=True)
-def _draws(key, n, k, ki, wi, fi):
+def _draws(key, n, k, uniforms, ki, wi, fi):
     z = np.empty((k, n))
-    u = np.empty(n)
+    u = np.empty((uniforms, n))
     for i in range(n):
         s = stream_start(key, i)
         for j in range(k):
             s, z[j, i] = next_normal(s, ki, wi, fi)
-        s, u[i] = next_uniform(s)
+        for j in range(uniforms):
+            s, u[j, i] = next_uniform(s)
     return z, u
 
 
-def draws(key, n: int, normals: int = 3) -> tuple[np.ndarray, np.ndarray]:
-    """What a kernel that draws ``normals`` normals then one uniform per particle draws under ``key`` for n
-    particles: z (normals, n) standard normals and u (n,) uniforms in [0, 1)."""
-    return _draws(np.uint64(key), int(n), int(normals), *ZIGGURAT)
+def draws(key, n: int, normals: int = 3, uniforms: int = 1):
+    """What a kernel that draws ``normals`` normals then ``uniforms`` uniforms per particle draws under ``key`` for
+    n particles: z (normals, n) standard normals and u (n,) uniforms in [0, 1) (``uniforms`` > 1: (uniforms, n))."""
+    z, u = _draws(np.uint64(key), int(n), int(normals), int(uniforms), *ZIGGURAT)
+    return z, (u[0] if uniforms == 1 else u)

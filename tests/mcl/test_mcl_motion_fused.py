@@ -12,6 +12,8 @@ from mcl_simhelp import lab_grid
 from hybridloc.errors import InputError
 from hybridloc.mcl import MCLParams, MonteCarloLocalizer, MotionParams
 from hybridloc.mcl.motion import (
+    NO_ALTERNATIVES,
+    alternative_steps,
     motion_noise_std,
     move_particles,
     move_particles_kernel,
@@ -78,7 +80,8 @@ def test_outliers_are_the_particles_whose_uniform_is_below_the_fraction():
         lo, hi = (0.5, -0.5), (3.5, 4.5)
         ref = move_particles_reference(p, z, u, frac, 5.0, rot1, trans, rot2, *s, lo, hi)
         got = p.copy()
-        move_particles_kernel(got, key, frac, 5.0, rot1, trans, rot2, *s, lo[0], lo[1], hi[0], hi[1], *ZIGGURAT)
+        move_particles_kernel(got, key, frac, 5.0, rot1, trans, rot2, *s, lo[0], lo[1], hi[0], hi[1], *ZIGGURAT,
+                              NO_ALTERNATIVES, 0.0)
         _close(got, ref)
         if frac > 0:  # the outliers (u < frac), and only they, move differently from the plain Gaussian
             plain = move_particles_reference(p, z, u, 0.0, 5.0, rot1, trans, rot2, *s, lo, hi)
@@ -131,3 +134,35 @@ def test_bad_pose_arrays_are_refused():
         move_particles(ro, [0, 0, 0], [1, 0, 0], params, np.random.default_rng(0))
     empty = np.zeros((0, 3))
     move_particles(empty, [0, 0, 0], [1, 0, 0], params, np.random.default_rng(0))  # nothing to move
+
+
+@pytest.mark.parametrize("frac", [0.0, 0.05])
+def test_alternative_steps_move_their_shares_as_the_reference(frac):
+    """Two alternative increments (scan odometry's candidates) for 10 % of the particles each: the kernel's
+    particles are the reference's on the same five draws per particle; the shares are the particles whose fifth
+    draw v lies in [0, 0.1) and [0.1, 0.2); the rest move by the odometry step, as without alternatives."""
+    n = 6000
+    p = start_poses(n, 2)
+    params = MotionParams(outlier_fraction=frac, alpha1=0.3)
+    step = ([0, 0, 0], [0.5, 0.0, 0.1])
+    inc = np.array([[-0.5, 0.02, 0.1, 0.9], [0.4, -0.1, 0.3, 0.7]])
+    alt = alternative_steps(inc, params)
+    assert alt.shape == (2, 6) and alt[0, :3] == pytest.approx(odometry_delta([0, 0, 0], inc[0, :3]))
+    lo, hi = np.array([-10.0, -10.0]), np.array([10.0, 10.0])
+    got = p.copy()
+    move_particles(got, *step, params, np.random.default_rng(5), lo, hi, alternatives=inc, share=0.1)
+    key = new_key(np.random.default_rng(5))
+    z, (u, v) = draws(key, n, uniforms=2)
+    rot1, trans, rot2 = odometry_delta(*step)
+    s = motion_noise_std(rot1, trans, rot2, params)
+    _close(got, move_particles_reference(p, z, u, frac, params.outlier_scale, rot1, trans, rot2, *s, lo, hi, v, alt,
+                                         0.1))
+    wheels = p.copy()
+    move_particles(wheels, *step, params, np.random.default_rng(5), lo, hi)  # no alternatives: four draws
+    rest = v >= 0.2
+    _close(got[rest], wheels[rest])  # the first four draws are the same: the rest moves as without alternatives
+    assert 0.08 < np.mean(v < 0.1) < 0.12 and 0.08 < np.mean((v >= 0.1) & (v < 0.2)) < 0.12
+    back = got[v < 0.1]  # the first alternative moves them 0.5 m back, where the wheels moved 0.5 m forward
+    fwd = p[v < 0.1]
+    along = (back[:, 0] - fwd[:, 0]) * np.cos(fwd[:, 2]) + (back[:, 1] - fwd[:, 1]) * np.sin(fwd[:, 2])
+    assert np.median(along) == pytest.approx(-0.5, abs=0.05)

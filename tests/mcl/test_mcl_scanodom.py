@@ -15,7 +15,6 @@ from hybridloc.mcl.scanodom import (
     ScanOdometry,
     match_candidates,
     match_candidates_reference,
-    move_shares,
     scan_points,
     score_raster,
 )
@@ -69,6 +68,12 @@ def test_matcher_equals_reference_and_finds_a_backward_motion(rng):
     assert got.shape == (3, 4) and (np.diff(got[:, 3]) <= 0).all()  # best first
     assert math.dist(got[0, :2], truth[:2]) < 0.03 and abs(got[0, 2] - truth[2]) < 0.01
     assert got[0, 3] > 0.8
+    # the serial and the parallel grid scorer: the same numbers
+    from hybridloc.mcl.scanodom import _grid_scores_parallel, _grid_scores_serial
+
+    raster, lo_x, lo_y = score_raster(prev, 0.05, 0.1, 0.3)
+    args = (np.ascontiguousarray(cur[::3]), raster, lo_x, lo_y, 0.05, 0.0, 0.0, 0.1, 6, 0.1, 5, 0.025)
+    np.testing.assert_array_equal(_grid_scores_serial(*args), _grid_scores_parallel(*args))
     # a window too small for it (0.2 m, and the fine grid around its edge) cannot reach 0.45 m back
     small = dataclasses.replace(p, window_m=0.2)
     assert math.dist(match_candidates(prev, cur, wheels, small)[0, :2], truth[:2]) > 0.1
@@ -97,30 +102,6 @@ def test_scan_odometry_step_and_its_refusals(rng):
     assert off.step(scan_at(b), np.zeros(3), relative(a, b)).shape == (0, 4)
     pts = scan_points(scan_at(a), (0.1, 0.0, 0.0), 3.0)
     assert pts.shape[1] == 2 and (np.hypot(pts[:, 0] - 0.1, pts[:, 1]) <= 3.0 + 1e-9).all()
-
-
-def test_move_shares_moves_disjoint_shares_by_their_candidates():
-    n = 1000
-    before = np.column_stack([np.linspace(0, 1, n), np.zeros(n), np.zeros(n)])
-    wheels = before + np.array([0.5, 0.0, 0.0])
-    cands = np.array([[-0.5, 0.0, 0.0, 0.9], [0.0, 0.0, 1.0, 0.8]])
-    exact = MotionParams(alpha1=0, alpha2=0, alpha3=0, alpha4=0, outlier_fraction=0)
-
-    def by_wheels(p):
-        p[:, 0] += 0.5
-
-    poses = before.copy()
-    move_shares(poses, cands, 0.1, exact, np.random.default_rng(0), (-10, -10), (10, 10), by_wheels)
-    back = np.isclose(poses[:, 0] - before[:, 0], -0.5)
-    turned = np.isclose(poses[:, 2], 1.0)
-    assert back.sum() == 100 and turned.sum() == 100 and not (back & turned).any()
-    np.testing.assert_array_equal(poses[~back & ~turned], wheels[~back & ~turned])
-    again = before.copy()
-    move_shares(again, cands, 0.1, exact, np.random.default_rng(0), (-10, -10), (10, 10), by_wheels)
-    np.testing.assert_array_equal(again, poses)  # same seed, same shares
-    none = before.copy()
-    move_shares(none, np.zeros((0, 4)), 0.1, exact, np.random.default_rng(0), (-10, -10), (10, 10), by_wheels)
-    np.testing.assert_array_equal(none, wheels)  # no candidate: the wheels alone
 
 
 def test_params_are_checked():
