@@ -57,7 +57,7 @@ mcl:
     max_range_m: 20.0
     resolution_m: 0.05
     sigma_m: 0.1
-    points: 120
+    points: 60
     window_m: 1.5          # translation window: min(window_m, pad_m + 1.5 |wheel step|) around no motion
     pad_m: 0.3
     window_rad: 0.5        # heading window: min(window_rad, pad_rad + |wheel turn| / 2) around the wheels'

@@ -273,7 +273,8 @@ class ScanOdometryParams:
         max_range_m: beams beyond this are not matched (far points carry heading error × range).
         resolution_m: the score raster's cell (m); the coarse search steps twice it, the fine one half it.
         sigma_m: the score kernel around each point (m).
-        points: current-scan points scored (evenly taken from the valid beams).
+        points: current-scan points scored (evenly taken from the valid beams); the previous scan's raster is
+            drawn from at most three times as many.
         window_m / pad_m: the translation window's half-width: min(window_m, pad_m + 1.5 |wheel step|) (m).
         window_rad / pad_rad: the heading window's half-width around the wheel heading change:
             min(window_rad, pad_rad + |wheel turn| / 2) (rad); the coarse heading step is 0.025 rad.
@@ -286,7 +287,7 @@ class ScanOdometryParams:
     max_range_m: float = 20.0
     resolution_m: float = 0.05
     sigma_m: float = 0.1
-    points: int = 120
+    points: int = 60
     window_m: float = 1.5
     pad_m: float = 0.3
     window_rad: float = 0.5

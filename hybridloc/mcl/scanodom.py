@@ -24,7 +24,7 @@ best distinct peaks of the coarse grid are refined on a grid four times finer (t
 The search window grows with the wheel step (a wheel step may be wrong by its own size, in any
 direction): ±min(``window_m``, ``pad_m`` + 1.5 |t|) in translation around zero motion, ±min(``window_rad``,
 ``pad_rad`` + |θ| / 2) in heading around the wheel heading change. At the default settings one step
-takes about 1-3 ms (numba).
+takes about 0.5 ms (numba; 0.57 ms on the demo's 1,150-beam scans, a scratch timing loop).
 """
 
 from __future__ import annotations
@@ -151,6 +151,11 @@ def _peaks(scores, k: int, sup_xy: int, sup_t: int) -> list[tuple[int, int, int]
     return out
 
 
+def _evenly(points: np.ndarray, k: int) -> np.ndarray:
+    """At most k of the points (M, 2), evenly spread over the scan's beam order (contiguous)."""
+    return np.ascontiguousarray(points[np.linspace(0, points.shape[0] - 1, min(k, points.shape[0])).astype(np.int64)])
+
+
 def _windows(u: np.ndarray, p: ScanOdometryParams) -> tuple[float, float]:
     return (min(p.window_m, p.pad_m + 1.5 * math.hypot(u[0], u[1])),
             min(p.window_rad, p.pad_rad + 0.5 * abs(u[2])))
@@ -164,8 +169,8 @@ def match_candidates(prev: np.ndarray, cur: np.ndarray, u: np.ndarray, p: ScanOd
     half_xy, half_t = _windows(u, p)
     step_xy, step_t = 2.0 * p.resolution_m, 0.025
     nx, nt = max(1, int(math.ceil(half_xy / step_xy))), max(1, int(math.ceil(half_t / step_t)))
-    raster, lo_x, lo_y = score_raster(prev, p.resolution_m, p.sigma_m, 3.0 * p.sigma_m)
-    q = np.ascontiguousarray(cur[np.linspace(0, cur.shape[0] - 1, min(p.points, cur.shape[0])).astype(np.int64)])
+    raster, lo_x, lo_y = score_raster(_evenly(prev, 3 * p.points), p.resolution_m, p.sigma_m, 3.0 * p.sigma_m)
+    q = _evenly(cur, p.points)
     coarse = grid_scores(q, raster, lo_x, lo_y, p.resolution_m, 0.0, 0.0, float(u[2]), nx, step_xy, nt, step_t)
     rows = []
     for it, ix, iy in _peaks(coarse, p.candidates, sup_xy=2, sup_t=2):  # peaks at least 0.2 m or 0.05 rad apart
