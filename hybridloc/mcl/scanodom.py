@@ -163,9 +163,9 @@ def _windows(u: np.ndarray, p: ScanOdometryParams) -> tuple[float, float]:
 
 def match_candidates(prev: np.ndarray, cur: np.ndarray, u: np.ndarray, p: ScanOdometryParams,
                      grid_scores=_grid_scores) -> np.ndarray:
-    """Up to ``p.candidates`` increments (K, 3) (m, m, rad; the current robot pose in the previous one's
-    frame) that match the current points ``cur`` (M, 2) to the previous ``prev`` (P, 2), best first, around
-    the wheel increment ``u`` (3,). Rows (K, 4): x, y, θ, score (mean raster value, 0..1)."""
+    """Up to ``p.candidates`` increments that match the current points ``cur`` (M, 2) to the previous ``prev``
+    (P, 2) (robot frames, m), best first, searched around the wheel increment ``u`` (3,): rows (K, 4) x, y, θ
+    (m, m, rad: the current robot pose in the previous one's frame) and the score (mean raster value, 0..1)."""
     half_xy, half_t = _windows(u, p)
     step_xy, step_t = 2.0 * p.resolution_m, 0.025
     nx, nt = max(1, int(math.ceil(half_xy / step_xy))), max(1, int(math.ceil(half_t / step_t)))
@@ -208,7 +208,8 @@ def match_candidates_reference(prev, cur, u, p: ScanOdometryParams) -> np.ndarra
 
 
 class ScanOdometry:
-    """The previous filter step's scan points and the candidates of the current step.
+    """The previous filter step's scan points and the candidates of the current step (none while disabled, on
+    the first step, after a step without a scan, or with fewer than ``min_points`` valid points in either).
 
     Args:
         params: :class:`ScanOdometryParams`.
@@ -220,18 +221,14 @@ class ScanOdometry:
         self.mount = tuple(float(v) for v in mount_pose)
         self.prev: np.ndarray | None = None
 
-    def reset(self) -> None:
-        """Forget the previous scan (after a re-initialization or a jump)."""
-        self.prev = None
-
     def step(self, scan, odom_prev, odom_now) -> np.ndarray:
         """The candidates (K, 4) of this step (none without a previous scan or enough points), and this scan
         kept for the next step. ``odom_prev`` / ``odom_now``: the wheel odometry poses of the two steps."""
         p = self.params
-        cur = scan_points(scan, self.mount, p.max_range_m) if scan is not None else None
+        on = p.enabled and p.fraction > 0
+        cur = scan_points(scan, self.mount, p.max_range_m) if on and scan is not None else None
         prev, self.prev = self.prev, cur
-        if (not p.enabled or p.fraction <= 0 or prev is None or cur is None or prev.shape[0] < p.min_points
-                or cur.shape[0] < p.min_points):
+        if prev is None or cur is None or prev.shape[0] < p.min_points or cur.shape[0] < p.min_points:
             return np.zeros((0, 4))
         return match_candidates(prev, cur, relative(odom_prev, odom_now), p)
 
