@@ -199,11 +199,8 @@ class MixtureProposal:
         self.log_uniform = log_uniform
         self.rng = rng
 
-    def log_prior(self, x: np.ndarray, ref: np.ndarray, ref_logw: np.ndarray) -> np.ndarray:
-        """log π(x) for poses (M, 3): the weighted KDE of ``ref`` (K, 3) with the kidnap floor."""
-        return _with_floor(self._log_kde(x, ref, ref_logw), *self._floor())
-
     def _log_kde(self, x, ref, ref_logw) -> np.ndarray:
+        """log of the weighted KDE of ``ref`` (K, 3) at poses x (M, 3) (π without its kidnap floor)."""
         p = self.params
         h = np.array([p.kde_bandwidth_m, p.kde_bandwidth_m, p.kde_bandwidth_rad])
         top = float(np.max(ref_logw))
@@ -253,15 +250,6 @@ class MixtureProposal:
 
 
 @nb.njit(cache=True)
-def _with_floor(kde, keep, floor):
-    """(M,) log(exp(keep + kde) + exp(floor)): the KDE with the kidnap floor."""
-    out = np.empty(kde.shape[0])
-    for i in range(kde.shape[0]):
-        out[i] = logaddexp(keep + kde[i], floor)
-    return out
-
-
-@nb.njit(cache=True)
 def _corrected(logw, lq, kde, near, fresh, inside, phi, fresh_logw, keep, floor):
     """(N,) the log-weights after the proposal: ``logw`` (``fresh_logw`` at the fresh particles) plus the correction
     log π - log((1 - φ) π + φ q), π from ``kde`` with the kidnap floor where ``near``, elsewhere the constant
@@ -275,9 +263,9 @@ def _corrected(logw, lq, kde, near, fresh, inside, phi, fresh_logw, keep, floor)
             continue
         base = fresh_logw if fresh[i] else logw[i]
         if near[i]:
-            # log π - log((1 - φ) π + φ q) = -log(1 - φ) - softplus(d), d = log(φ q / ((1 - φ) π))
+            # log π - log((1 - φ) π + φ q) = -log(1 - φ) - log(1 + e^d), d = log(φ q / ((1 - φ) π))
             d = lq[i] - logaddexp(keep + kde[i], floor) + odds
-            out[i] = base - l1 - (max(d, 0.0) + math.log1p(math.exp(-abs(d))))
+            out[i] = base - l1 - logaddexp(0.0, d)
         else:
             out[i] = base - l1
     return out
