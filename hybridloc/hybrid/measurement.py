@@ -179,7 +179,6 @@ def heavy_tailed_loglik(poses: np.ndarray, mean, cov: np.ndarray, eps: float, lo
     (1 / (free area · 2π)); far from the network pose the penalty is bounded by ε U.
     """
     means, prec, logc = _kernel_args([(mean, cov, 1.0)] if comps is None else comps)
-    x = np.ascontiguousarray(poses, dtype=np.float64).reshape(-1, 3)
-    if eps <= 0:
-        return _mixture_kernel(x, means, prec, logc, 0.0, -math.inf)
-    return _mixture_kernel(x, means, prec, logc, math.log1p(-eps), math.log(eps) + log_uniform)
+    keep, floor = (0.0, -math.inf) if eps <= 0 else (math.log1p(-eps), math.log(eps) + log_uniform)
+    return _mixture_kernel(np.ascontiguousarray(poses, dtype=np.float64).reshape(-1, 3), means, prec, logc, keep,
+                           floor)
