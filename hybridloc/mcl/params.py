@@ -301,12 +301,10 @@ class ScanOdometryParams:
         need(0 <= self.fraction and self.fraction * self.candidates <= 0.5, "fraction",
              f"must be >= 0 with fraction x candidates <= 0.5, got {self.fraction} x {self.candidates}")
         need(self.candidates >= 1, "candidates", f"must be >= 1, got {self.candidates}")
-        for name in ("max_range_m", "resolution_m", "sigma_m", "window_m", "window_rad"):
-            v = getattr(self, name)
-            need(isinstance(v, (int, float)) and math.isfinite(v) and v > 0, name, f"must be > 0, got {v!r}")
-        for name in ("pad_m", "pad_rad"):
-            v = getattr(self, name)
-            need(isinstance(v, (int, float)) and math.isfinite(v) and v >= 0, name, f"must be >= 0, got {v!r}")
+        sizes = ("max_range_m", "resolution_m", "sigma_m", "window_m", "window_rad", "pad_m", "pad_rad")
+        _finite_nonneg(self, sizes, "scan_odometry")
+        for name in sizes[:5]:
+            need(getattr(self, name) > 0, name, f"must be > 0, got {getattr(self, name)!r}")
         need(self.points >= 10 and self.min_points >= 3, "points / min_points", "must be >= 10 / >= 3")
 
 
