@@ -8,9 +8,13 @@ work it splits. A fixed cross-over count is right on one machine at best.
 
 :class:`ThreadChoice` measures instead. Work sizes are grouped in classes of a factor of 2 (the bit
 length of the size); the first ``trials`` calls of a class alternate between the builds, each timed,
-and from then on the class runs the build with the smaller best time. Sizes below ``floor`` always run
-serially (an OpenMP region cannot pay for a few microseconds of work), and so does everything when
-numba has a single thread.
+and from then on the class runs the build with the smaller best time. Every ``recheck``-th call after that
+runs the other build, timed, and the choice follows the best times: on a shared machine the other core can
+be busy for all of the first trials (then two threads measure as slow as one, and a fixed first choice would
+keep the serial build for good: seen in ``hybridloc bench mcl``, 13 against a true 7 ms at 100k x 60), and
+noise only ever adds time, so the best of many spread-out calls is the build's cost. A recheck costs at most
+one slower call in ``recheck``. Sizes below ``floor`` always run serially (an OpenMP region cannot pay for a
+few microseconds of work), and so does everything when numba has a single thread.
 
 The choice never changes a result: every kernel given to a ThreadChoice returns the same numbers, bit
 for bit, from both builds (each item is computed by the same inlined code in the same order; the tests
@@ -48,25 +52,30 @@ class ThreadChoice:
     Args:
         name: what the kernel is (shown by :meth:`report`).
         floor: sizes below this always run the serial build (no measurement).
-        trials: timed calls of each build per size class before the choice is fixed.
+        trials: timed calls of each build per size class before the first choice.
+        recheck: after the first choice, every ``recheck``-th call of a size class runs the build not chosen
+            (timed; the choice is then made again from the best times). 0: never.
 
     The record is per instance; the library keeps one module-level instance per kernel, so a process
     measures each size class of each kernel once.
     """
 
-    def __init__(self, name: str, floor: int, trials: int = 3):
-        if floor < 0 or trials < 1:
-            raise ValueError("ThreadChoice: need floor >= 0 and trials >= 1")
+    def __init__(self, name: str, floor: int, trials: int = 3, recheck: int = 32):
+        if floor < 0 or trials < 1 or recheck < 0:
+            raise ValueError("ThreadChoice: need floor >= 0, trials >= 1 and recheck >= 0")
         self.name = name
         self.floor = int(floor)
         self.trials = int(trials)
+        self.recheck = int(recheck)
         self._times: dict[int, tuple[list[float], list[float]]] = {}
         self._choice: dict[int, bool] = {}  # size class -> parallel?
+        self._calls: dict[int, int] = {}  # size class -> calls since the first choice
 
     def reset(self) -> None:
         """Forget every measurement (the next calls measure again)."""
         self._times.clear()
         self._choice.clear()
+        self._calls.clear()
 
     def run(self, size: int, serial: Callable, parallel: Callable, *args):
         """The result of one of the two builds on ``args``; ``size`` is the work (items x inner loop)."""
@@ -77,20 +86,29 @@ class ThreadChoice:
             return serial(*args)
         cls = int(size).bit_length()
         chosen = self._choice.get(cls)
-        if chosen is not None:
-            return (parallel if chosen else serial)(*args)
         ts, tp = self._times.setdefault(cls, ([], []))
-        use_parallel = len(tp) < len(ts)  # serial first, then alternate
+        if chosen is None:
+            use_parallel = len(tp) < len(ts)  # serial first, then alternate
+        else:
+            calls = self._calls[cls] = self._calls.get(cls, 0) + 1
+            if not self.recheck or calls % self.recheck:
+                return (parallel if chosen else serial)(*args)
+            use_parallel = not chosen  # a recheck: the other build, timed
         t0 = time.perf_counter()
         out = (parallel if use_parallel else serial)(*args)
-        (tp if use_parallel else ts).append(time.perf_counter() - t0)
+        dt = time.perf_counter() - t0
+        times = tp if use_parallel else ts
+        if len(times) < self.trials:
+            times.append(dt)
+        elif dt < max(times):  # keep the `trials` best times
+            times[times.index(max(times))] = dt
         if len(ts) >= self.trials and len(tp) >= self.trials:
             self._choice[cls] = min(tp) < min(ts)
         return out
 
     def report(self) -> list[dict]:
-        """One dict per measured size class: ``sizes`` (lo, hi), best ``serial_ms`` / ``parallel_ms`` so far
-        and ``choice`` ('serial', 'parallel' or 'measuring')."""
+        """One dict per measured size class: ``sizes`` (lo, hi), best ``serial_ms`` / ``parallel_ms`` so far,
+        ``choice`` ('serial', 'parallel' or 'measuring') and ``rechecks`` (calls of the build not chosen since)."""
         rows = []
         for cls in sorted(self._times):
             ts, tp = self._times[cls]
@@ -98,7 +116,8 @@ class ThreadChoice:
             rows.append({"kernel": self.name, "sizes": (1 << (cls - 1), (1 << cls) - 1),
                          "serial_ms": 1e3 * min(ts) if ts else float("nan"),
                          "parallel_ms": 1e3 * min(tp) if tp else float("nan"),
-                         "choice": "measuring" if c is None else ("parallel" if c else "serial")})
+                         "choice": "measuring" if c is None else ("parallel" if c else "serial"),
+                         "rechecks": self._calls.get(cls, 0) // self.recheck if self.recheck else 0})
         return rows
 
 

@@ -42,6 +42,34 @@ def test_alternates_then_keeps_the_faster_build(two_threads):
     assert tc2.report()[0]["choice"] == "serial"
 
 
+def test_a_build_slowed_during_its_trials_is_rechecked_and_then_chosen(two_threads):
+    """The other core busy through the first trials: two threads measure slower than one. The rechecks (every
+    4th call here) time the parallel build again, and once it runs at its real speed it is chosen."""
+    calls = {"parallel": 0}
+
+    def parallel(x):
+        calls["parallel"] += 1
+        time.sleep(0.008 if calls["parallel"] <= 2 else 0.0)  # slowed in both trials, fast afterwards
+        return ("parallel", x)
+
+    tc = ThreadChoice("k", floor=10, trials=2, recheck=4)
+    first = [tc.run(100, _slow, parallel, 0)[0] for _ in range(4)]
+    assert first == ["serial", "parallel", "serial", "parallel"] and tc.report()[0]["choice"] == "serial"
+    after = [tc.run(100, _slow, parallel, 0)[0] for _ in range(8)]
+    # calls 1-3 after the choice: serial; the 4th a recheck of the parallel build (now 0 ms), chosen from then
+    # on; the 8th a recheck of the serial build (still the slower)
+    assert after == ["serial"] * 3 + ["parallel"] * 4 + ["serial"]
+    row = tc.report()[0]
+    assert row["choice"] == "parallel" and row["parallel_ms"] < 3.0 <= row["serial_ms"] and row["rechecks"] == 2
+    assert calls["parallel"] == 2 + 4
+    # recheck 0: the first choice stays
+    calls["parallel"] = 0
+    tc0 = ThreadChoice("k", floor=10, trials=2, recheck=0)
+    assert [tc0.run(100, _slow, parallel, 0)[0] for _ in range(12)][4:] == ["serial"] * 8
+    with pytest.raises(ValueError):
+        ThreadChoice("k", floor=0, recheck=-1)
+
+
 def test_size_classes_are_measured_separately_and_the_floor_is_serial(two_threads):
     tc = ThreadChoice("k", floor=50, trials=1)
     assert [tc.run(49, _slow, _fast, 0)[0] for _ in range(3)] == ["serial"] * 3  # below the floor: no trials

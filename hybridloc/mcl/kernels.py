@@ -16,7 +16,10 @@ the C++ reference ``hybridloc bench mcl`` measures the kernel against (issue 18:
 0.5-0.6 of its speed; 5e-4 cells of float32 round-off on a 6,000-cell map are far below a cell). The grid is
 read **padded** (:func:`pad_field`: one row and one column of the off-map value below and left of the map),
 so that a single int32 truncation and two unsigned compares give floor() and the bounds test of every
-endpoint, with no float compare and no subtraction per beam. The NumPy references do the same float32
+endpoint, with no float compare and no subtraction per beam, and an off-map endpoint reads the pad's corner
+(index 0) instead of taking a branch. Each particle's beam cells are computed first, in a loop LLVM
+vectorizes, and gathered after in four interleaved sums: 2x the speed of one loop that computes and gathers
+beam by beam (100k particles x 60 beams: 6.5 against 13.5 ms on one thread of this machine). The NumPy references do the same float32
 arithmetic, but the compiled kernels may fuse a multiply-add and NumPy's float32 cos / sin may differ from the
 C library's by an ulp, so an endpoint within a few float32 ulps of a cell boundary (about 1e-5 cells at 100 cells
 from the pose) can land on the other side (tests/mcl/test_mcl_kernels.py allows 2e-4 cells and bounds the
@@ -39,6 +42,11 @@ import numpy as np
 __all__ = ["likelihood_field_numba", "likelihood_field_numba_serial", "likelihood_field_numpy", "log_likelihood_grid",
            "log_likelihood_codes", "pad_field", "likelihood_codes_numba", "likelihood_codes_numba_serial",
            "likelihood_codes_numpy"]
+
+#: LLVM fast-math flags of the kernels: all of ``fastmath=True`` but ``reassoc``, so that the compiler never
+#: reorders the float32 sums: the serial and parallel builds then return the same bits (it would vectorize a
+#: reduction differently in each), while the branch-free index loop still vectorizes.
+FLAGS = {"nnan", "ninf", "nsz", "arcp", "contract", "afn"}
 
 ROWS_PER_BLOCK = 256  # the per-cell fields are built in blocks of rows: no (H, W) float64 temporaries
 
@@ -93,7 +101,7 @@ def pad_field(grid: np.ndarray, fill) -> np.ndarray:
     return out
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False, inline="always")
 def _pose_in_cells(poses, i, origin_x, origin_y, inv_res):
     """The per-particle set-up of both likelihood kernels, float32: cos θ, sin θ (of θ rounded to float32) and
     the pose in cells plus one (gx + 1, gy + 1, computed in float64 and rounded; the shift of the padded grid)."""
@@ -102,42 +110,71 @@ def _pose_in_cells(poses, i, origin_x, origin_y, inv_res):
             np.float32((poses[i, 1] - origin_y) * inv_res + 1.0))
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
-def _cell(gx1, gy1, c, s, bxj, byj, w1, h1):
-    """Flat index into the padded grid of one beam endpoint, or -1 when it is off the map (beyond the pad).
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False, inline="always")
+def _beam_cells(poses, i, bx, by, w1, h1, origin_x, origin_y, inv_res, idx):
+    """Flat indices into the padded grid of particle i's beam endpoints, written to ``idx`` (B,) uint32.
 
     int32() truncates toward zero, which is floor for x + 1 >= 0; every endpoint in [-1, 0) cells lands on
-    the pad (row or column 0) and every one further below gives a negative int32, a huge uint32: off the map.
-    So the cell is floor(ex), floor(ey) as in the NumPy reference, for any finite endpoint under 2^31 cells."""
-    ux = nb.uint32(nb.int32(gx1 + (c * bxj - s * byj)))
-    uy = nb.uint32(nb.int32(gy1 + (s * bxj + c * byj)))
-    if ux < w1 and uy < h1:
-        return nb.int64(nb.uint64(uy) * nb.uint64(w1) + nb.uint64(ux))
-    return nb.int64(-1)
-
-
-@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
-def _particle_sum(poses, i, bx, by, flat, w1, h1, origin_x, origin_y, inv_res, off_map):
-    """Σ_j llf at the beam endpoints of particle i: one sin/cos, then a rotate + gather + add per beam."""
+    the pad (row or column 0) and every one further below gives a negative int32, a huge uint32: off the
+    map, and so is every one beyond the last row or column. An off-map endpoint gets index 0, the pad's
+    corner, which holds the off-map value. So the cell is floor(ex), floor(ey) as in the NumPy reference, for
+    any finite endpoint under 2^31 cells, and the loop has no branch: LLVM vectorizes it (8 beams a
+    instruction with AVX2), and the gathers that follow run from a ready index list."""
     c, s, gx1, gy1 = _pose_in_cells(poses, i, origin_x, origin_y, inv_res)
-    acc = np.float32(0.0)
     for j in range(bx.shape[0]):
-        k = _cell(gx1, gy1, c, s, bx[j], by[j], w1, h1)
-        if k >= 0:
-            acc += flat[k]
-        else:
-            acc += off_map
-    return acc
+        ux = nb.uint32(nb.int32(gx1 + (c * bx[j] - s * by[j])))
+        uy = nb.uint32(nb.int32(gy1 + (s * bx[j] + c * by[j])))
+        idx[j] = uy * w1 + ux if (ux < w1) & (uy < h1) else nb.uint32(0)
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False, inline="always")
+def _gather_sum(flat, idx, zero):
+    """Σ_j flat[idx[j]] in four interleaved accumulators of ``zero``'s type, summed (a0 + a1) + (a2 + a3): four
+    independent loads and adds in flight instead of one chain (the gathers are the kernel's cost)."""
+    a0 = a1 = a2 = a3 = zero
+    n = idx.shape[0]
+    j = 0
+    while j + 4 <= n:
+        a0 += flat[idx[j]]
+        a1 += flat[idx[j + 1]]
+        a2 += flat[idx[j + 2]]
+        a3 += flat[idx[j + 3]]
+        j += 4
+    while j < n:
+        a0 += flat[idx[j]]
+        j += 1
+    return (a0 + a1) + (a2 + a3)
+
+
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False, inline="always")
+def _particle_sum(poses, i, bx, by, flat, w1, h1, origin_x, origin_y, inv_res, idx):
+    """Σ_j llf at the beam endpoints of particle i (float32): one sin/cos, the B cells, then the gathers."""
+    _beam_cells(poses, i, bx, by, w1, h1, origin_x, origin_y, inv_res, idx)
+    return _gather_sum(flat, idx, np.float32(0.0))
+
+
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False, inline="always")
 def _setup(bx, by, grid):
     """The beams as float32 and the padded grid's flat view and width / height (uint32)."""
     return (bx.astype(np.float32), by.astype(np.float32), grid.ravel(), nb.uint32(grid.shape[1]),
             nb.uint32(grid.shape[0]))
 
 
-@nb.njit(cache=True, parallel=True, fastmath=True, boundscheck=False)
+#: Particles per parallel work item (each item has its own index buffer).
+BLOCK = 256
+
+
+@nb.njit(cache=True)
+def _check_pad(flat, off_map):
+    """The kernels read an off-map endpoint's value from the pad's corner: it must be ``off_map``."""
+    if flat.shape[0] >= 2**32:
+        raise ValueError("likelihood kernels: the padded grid has 2^32 cells or more (uint32 indices)")
+    if flat[0] != off_map:
+        raise ValueError("likelihood kernels: the padded grid's corner [0, 0] must hold the off-map value "
+                         "(build the grid with pad_field(grid, off_map))")
+
+
+@nb.njit(cache=True, parallel=True, fastmath=FLAGS, boundscheck=False)
 def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
     """Sum of per-beam log-likelihoods (N,) float64.
 
@@ -145,31 +182,37 @@ def likelihood_field_numba(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
         poses: (N, 3) float64 particle poses (m, m, rad); must be finite.
         bx, by: (B,) beam endpoints in the robot frame, in cells (metres / resolution); used as float32.
         llf: (H + 1, W + 1) float32 padded log-likelihood grid (:func:`pad_field`): map cell (iy, ix) at
-            [iy + 1, ix + 1], row 0 and column 0 the off-map value. C-contiguous.
+            [iy + 1, ix + 1], row 0 and column 0 the off-map value. C-contiguous, fewer than 2^32 cells.
         origin_x, origin_y: map origin (m); inv_res: 1 / resolution (cells per m).
-        off_map: log-likelihood of an endpoint outside the map (float32).
+        off_map: log-likelihood of an endpoint outside the map (float32); must be the pad's value.
     """
     bx32, by32, flat, w1, h1 = _setup(bx, by, llf)
-    out = np.empty(poses.shape[0])
-    for i in nb.prange(poses.shape[0]):
-        out[i] = _particle_sum(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y, inv_res, off_map)
+    _check_pad(flat, np.float32(off_map))
+    n = poses.shape[0]
+    out = np.empty(n)
+    for b in nb.prange((n + BLOCK - 1) // BLOCK):
+        idx = np.empty(bx32.shape[0], np.uint32)
+        for i in range(b * BLOCK, min(n, (b + 1) * BLOCK)):
+            out[i] = _particle_sum(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y, inv_res, idx)
     return out
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False)
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False)
 def likelihood_field_numba_serial(poses, bx, by, llf, origin_x, origin_y, inv_res, off_map):
     """Single-threaded twin of :func:`likelihood_field_numba` (same loop, same result).
 
     Chosen per size by timing both (:mod:`hybridloc.threadchoice`, ``LikelihoodFieldParams.parallel_min_evals:
     null``) or below a fixed ``parallel_min_evals``: on this shared 2-core machine an OpenMP region costs
-    about 15 ms whenever the cores are busy with other processes, while 2k particles × 60 beams take 0.3 ms
-    on one thread (hybridloc bench mcl). The per-particle loop is the parallel kernel's, so the two return
+    about 15 ms whenever the cores are busy with other processes, while 2k particles × 60 beams take 0.15 ms
+    on one thread (hybridloc bench mcl). The per-particle code is the parallel kernel's, so the two return
     the same numbers bit for bit (tests/test_threadchoice.py).
     """
     bx32, by32, flat, w1, h1 = _setup(bx, by, llf)
+    _check_pad(flat, np.float32(off_map))
     out = np.empty(poses.shape[0])
+    idx = np.empty(bx32.shape[0], np.uint32)
     for i in range(poses.shape[0]):
-        out[i] = _particle_sum(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y, inv_res, off_map)
+        out[i] = _particle_sum(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y, inv_res, idx)
     return out
 
 
@@ -206,19 +249,14 @@ def likelihood_field_numpy(poses, bx, by, llf, origin_x, origin_y, inv_res, off_
     return vals.sum(axis=1, dtype=np.float64)
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False, inline="always")
-def _particle_codes(poses, i, bx, by, flat, w1, h1, origin_x, origin_y, inv_res):
-    """Σ_j codes at the beam endpoints of particle i (int64, exact); off-map endpoints add code 0."""
-    c, s, gx1, gy1 = _pose_in_cells(poses, i, origin_x, origin_y, inv_res)
-    acc = 0
-    for j in range(bx.shape[0]):
-        k = _cell(gx1, gy1, c, s, bx[j], by[j], w1, h1)
-        if k >= 0:
-            acc += flat[k]
-    return acc
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False, inline="always")
+def _particle_codes(poses, i, bx, by, flat, w1, h1, origin_x, origin_y, inv_res, idx):
+    """Σ_j codes at the beam endpoints of particle i (int64, exact); off-map endpoints read the pad's code 0."""
+    _beam_cells(poses, i, bx, by, w1, h1, origin_x, origin_y, inv_res, idx)
+    return _gather_sum(flat, idx, nb.int64(0))
 
 
-@nb.njit(cache=True, parallel=True, fastmath=True, boundscheck=False)
+@nb.njit(cache=True, parallel=True, fastmath=FLAGS, boundscheck=False)
 def likelihood_codes_numba(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
     """Sum of per-beam log-likelihoods (N,) float64 from a coded field: K·lo + step·Σ_j code_j.
 
@@ -227,23 +265,29 @@ def likelihood_codes_numba(poses, bx, by, codes, origin_x, origin_y, inv_res, lo
     (the value of one code).
     """
     bx32, by32, flat, w1, h1 = _setup(bx, by, codes)
-    out = np.empty(poses.shape[0])
+    _check_pad(flat, 0)
+    n = poses.shape[0]
+    out = np.empty(n)
     k = float(bx.shape[0])
-    for i in nb.prange(poses.shape[0]):
-        out[i] = k * lo + step * float(_particle_codes(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y,
-                                                       inv_res))
+    for b in nb.prange((n + BLOCK - 1) // BLOCK):
+        idx = np.empty(bx32.shape[0], np.uint32)
+        for i in range(b * BLOCK, min(n, (b + 1) * BLOCK)):
+            out[i] = k * lo + step * float(_particle_codes(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y,
+                                                           inv_res, idx))
     return out
 
 
-@nb.njit(cache=True, fastmath=True, boundscheck=False)
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False)
 def likelihood_codes_numba_serial(poses, bx, by, codes, origin_x, origin_y, inv_res, lo, step):
     """Single-threaded twin of :func:`likelihood_codes_numba` (same loop, same result)."""
     bx32, by32, flat, w1, h1 = _setup(bx, by, codes)
+    _check_pad(flat, 0)
     out = np.empty(poses.shape[0])
     k = float(bx.shape[0])
+    idx = np.empty(bx32.shape[0], np.uint32)
     for i in range(poses.shape[0]):
         out[i] = k * lo + step * float(_particle_codes(poses, i, bx32, by32, flat, w1, h1, origin_x, origin_y,
-                                                       inv_res))
+                                                       inv_res, idx))
     return out
 
 
