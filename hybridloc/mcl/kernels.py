@@ -19,11 +19,12 @@ so that a single int32 truncation and two unsigned compares give floor() and the
 endpoint, with no float compare and no subtraction per beam, and an off-map endpoint reads the pad's corner
 (index 0) instead of taking a branch. Each particle's beam cells are computed first, in a loop LLVM
 vectorizes, and gathered after in four interleaved sums: 2x the speed of one loop that computes and gathers
-beam by beam (100k particles x 60 beams: 6.5 against 13.5 ms on one thread of this machine). The NumPy references do the same float32
-arithmetic, but the compiled kernels may fuse a multiply-add and NumPy's float32 cos / sin may differ from the
-C library's by an ulp, so an endpoint within a few float32 ulps of a cell boundary (about 1e-5 cells at 100 cells
-from the pose) can land on the other side (tests/mcl/test_mcl_kernels.py allows 2e-4 cells and bounds the
-difference that can make).
+beam by beam (100k particles x 60 beams: 6.5 against 13.5 ms on one thread of this machine).
+
+The NumPy references do the same float32 arithmetic, but the compiled kernels may fuse a multiply-add, their
+sums run in another order, and NumPy's float32 cos / sin may differ from the C library's by an ulp, so an
+endpoint within a few float32 ulps of a cell boundary (about 1e-5 cells at 100 cells from the pose) can land on
+the other side (tests/mcl/test_mcl_kernels.py allows 2e-4 cells and bounds the difference that can make).
 
 Compact storage (``LikelihoodFieldParams.storage``: ``uint16`` / ``uint8``): the per-cell log-likelihood
 is kept as integer codes q = round((llf - lo) / step) with lo = the off-map floor and step = (peak - lo) /
