@@ -166,27 +166,6 @@ def test_motion_kernel_builds_agree_bit_for_bit():
     assert np.abs(a - start).max() > 0.1 and a[:, 0].min() == 0.5 and a[:, 1].max() == 7.5  # moved, and clipped
 
 
-def test_estimate_trig_builds_agree_bit_for_bit(monkeypatch):
-    from hybridloc.mcl.cluster import _sincos_parallel, _sincos_serial, heaviest_cluster
-
-    rng = np.random.default_rng(6)
-    poses = np.column_stack([rng.normal(3, 0.2, 40000), rng.normal(2, 0.2, 40000), rng.normal(3.0, 0.3, 40000)])
-    members = rng.random(40000) < 0.7
-    a, b = np.zeros((2, 40000)), np.zeros((2, 40000))
-    _sincos_serial(poses, members, a[0], a[1])
-    _sincos_parallel(poses, members, b[0], b[1])
-    np.testing.assert_array_equal(a, b)
-    assert np.all(a[:, ~members] == 0) and np.allclose(a[0, members], np.sin(poses[members, 2]))
-    w = rng.random(40000)
-    runs = []
-    for force in ("serial", "parallel"):
-        monkeypatch.setenv("HYBRIDLOC_THREADS", force)
-        runs.append(heaviest_cluster(poses, w))
-    np.testing.assert_array_equal(runs[0].pose, runs[1].pose)
-    np.testing.assert_array_equal(runs[0].cov, runs[1].cov)
-    assert abs(runs[0].pose[2] - (3.0 - 2 * np.pi)) < 0.05 or abs(runs[0].pose[2] - 3.0) < 0.05  # wraps at ±π
-
-
 def test_likelihood_field_measured_choice_equals_both_fixed_choices(monkeypatch):
     """LikelihoodField with the default (measured) choice returns what the fixed serial and the fixed parallel
     switch return, on every call, while the choice is measured and after."""

@@ -28,6 +28,7 @@ from hybridloc.hybrid.measurement import logaddexp, mixture_logpdf
 from hybridloc.hybrid.params import InjectionParams
 from hybridloc.mcl.lost import mahalanobis
 from hybridloc.threadchoice import ThreadChoice
+from hybridloc.vecmath import exp_join, exp_split
 
 __all__ = ["log_kde_se2", "log_kde_se2_reference", "MixtureProposal", "injection_fraction", "PARALLEL_MIN_PAIRS",
            "KDE_THREADS", "NEAR_NATS"]
@@ -42,15 +43,8 @@ KDE_THREADS = ThreadChoice("mixture-proposal KDE", floor=PARALLEL_MIN_PAIRS)
 NEAR_NATS = 12.0
 
 
-# exp(t) for t <= 0 without a libm call, so the compiler can vectorize it: t = k ln 2 + r (k rounded by adding
-# and subtracting 1.5 * 2**52, which the fastmath flags below leave alone: no reassociation), exp(r) by its
-# Taylor polynomial to r**11 on |r| <= ln 2 / 2 (relative error under 1e-14), 2**k by writing k into the
-# exponent bits. Terms more than 708 below the row's maximum (under 1e-307 of it) count as exp(-708).
-_LOG2E = 1.4426950408889634
-_LN2_HI = 6.93147180369123816490e-01
-_LN2_LO = 1.90821492927058770002e-10
-_SHIFT = 6755399441055744.0  # 1.5 * 2**52
-_SHIFT_BITS = 4843621399236968448  # its IEEE-754 bits
+# exp(t) for t <= 0 without a libm call (hybridloc.vecmath), so the compiler can vectorize it. Terms more than
+# 708 below the row's maximum (under 1e-307 of it) count as exp(-708).
 #: the row kernel's flags: finite inputs (the wrapper sees to it), fused multiply-adds, no reassociation
 _ROW_FLAGS = {"nnan", "ninf", "nsz", "contract"}
 
@@ -72,37 +66,18 @@ def _row(xi0, xi1, xi2, rx, ry, ra, lw, inv_h, terms, a, p):
     for j in range(k):
         m = max(m, terms[j])
     for j in range(k):
-        t = max(terms[j] - m, -708.0)
-        s = t * _LOG2E + _SHIFT
-        kk = s - _SHIFT
-        r = t - kk * _LN2_HI - kk * _LN2_LO
-        q = 1.0 / 39916800.0
-        q = q * r + 1.0 / 3628800.0
-        q = q * r + 1.0 / 362880.0
-        q = q * r + 1.0 / 40320.0
-        q = q * r + 1.0 / 5040.0
-        q = q * r + 1.0 / 720.0
-        q = q * r + 1.0 / 120.0
-        q = q * r + 1.0 / 24.0
-        q = q * r + 1.0 / 6.0
-        q = q * r + 0.5
-        q = q * r + 1.0
-        q = q * r + 1.0
-        a[j] = s
-        p[j] = q
-    bits = a.view(np.int64)
-    for j in range(k):
-        bits[j] = (bits[j] - _SHIFT_BITS + 1023) << 52  # 2**k
+        a[j], p[j] = exp_split(max(terms[j] - m, -708.0))
+    exp_join(a, p, 0, k)
     s0 = s1 = s2 = s3 = 0.0  # four partial sums in a fixed order: the same bits on every build
     j = 0
     while j + 4 <= k:
-        s0 += p[j] * a[j]
-        s1 += p[j + 1] * a[j + 1]
-        s2 += p[j + 2] * a[j + 2]
-        s3 += p[j + 3] * a[j + 3]
+        s0 += a[j]
+        s1 += a[j + 1]
+        s2 += a[j + 2]
+        s3 += a[j + 3]
         j += 4
     while j < k:
-        s0 += p[j] * a[j]
+        s0 += a[j]
         j += 1
     return m + math.log((s0 + s1) + (s2 + s3))
 

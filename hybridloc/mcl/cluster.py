@@ -16,7 +16,7 @@ import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff, circular_mean
-from hybridloc.threadchoice import ThreadChoice
+from hybridloc.vecmath import FLAGS, sincos
 
 __all__ = ["ClusterEstimate", "heaviest_cluster", "weighted_mean_cov"]
 
@@ -157,56 +157,42 @@ def _union_find_bins(keys, t, n_theta, ny):
     return out
 
 
+@nb.njit(cache=True, inline="always")
+def _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta):
+    """Bin (ix, iy, iθ) of particle i: floor of x and y over the bin size, θ + π over the θ bin (clipped)."""
+    c0 = int(math.floor(poses[i, 0] / bin_xy_m))
+    c1 = int(math.floor(poses[i, 1] / bin_xy_m))
+    c2 = int(math.floor((poses[i, 2] + math.pi) / bin_theta_rad))
+    return c0, c1, min(max(c2, 0), n_theta - 1)
+
+
 @nb.njit(cache=True)
 def _bins(poses, bin_xy_m, bin_theta_rad, n_theta):
     """Bin indices (N, 3) int64 (ix, iy, itheta) and their per-axis minimum (3,) and maximum (3,)."""
     n = poses.shape[0]
     out = np.empty((n, 3), dtype=np.int64)
-    lo = np.full(3, np.iinfo(np.int64).max)
-    hi = np.full(3, np.iinfo(np.int64).min)
     for i in range(n):
-        c0 = int(math.floor(poses[i, 0] / bin_xy_m))
-        c1 = int(math.floor(poses[i, 1] / bin_xy_m))
-        c2 = int(math.floor((poses[i, 2] + math.pi) / bin_theta_rad))
-        c2 = min(max(c2, 0), n_theta - 1)
-        out[i, 0] = c0
-        out[i, 1] = c1
-        out[i, 2] = c2
-        for a, v in ((0, c0), (1, c1), (2, c2)):
-            lo[a] = min(lo[a], v)
-            hi[a] = max(hi[a], v)
+        out[i, 0], out[i, 1], out[i, 2] = _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta)
+    lo, hi = _bounds(poses, bin_xy_m, bin_theta_rad, n_theta)
     return out, lo, hi
 
 
-@nb.njit(cache=True, inline="always")
-def _sincos_one(poses, members, i, sn, cs):
-    if members[i]:
-        sn[i] = math.sin(poses[i, 2])
-        cs[i] = math.cos(poses[i, 2])
-
-
-@nb.njit(cache=True, boundscheck=False)
-def _sincos_serial(poses, members, sn, cs):
-    """sin θ, cos θ of the members (N,) into sn, cs (others untouched): the trig of :func:`_member_stats`."""
-    for i in range(poses.shape[0]):
-        _sincos_one(poses, members, i, sn, cs)
-
-
-@nb.njit(cache=True, boundscheck=False, parallel=True)
-def _sincos_parallel(poses, members, sn, cs):
-    """Multi-threaded twin of :func:`_sincos_serial` (each value by the same call: bit-identical)."""
-    for i in nb.prange(poses.shape[0]):
-        _sincos_one(poses, members, i, sn, cs)
-
-
-#: the measured serial / parallel choice of the estimate's trig pass (from 20k particles; below, one thread)
-TRIG_THREADS = ThreadChoice("estimate sin/cos", floor=20_000)
-
-
 @nb.njit(cache=True)
-def _member_stats(poses, w, lab, best, sn, cs):
-    """Weighted mean (circular θ) and covariance of the particles with lab == best; sn, cs (N,) hold sin θ and
-    cos θ of those particles."""
+def _bounds(poses, bin_xy_m, bin_theta_rad, n_theta):
+    """The per-axis minimum (3,) and maximum (3,) of the particles' bins, without storing the bins."""
+    lo = np.full(3, np.iinfo(np.int64).max)
+    hi = np.full(3, np.iinfo(np.int64).min)
+    for i in range(poses.shape[0]):
+        c0, c1, c2 = _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta)
+        lo[0], lo[1], lo[2] = min(lo[0], c0), min(lo[1], c1), min(lo[2], c2)
+        hi[0], hi[1], hi[2] = max(hi[0], c0), max(hi[1], c1), max(hi[2], c2)
+    return lo, hi
+
+
+@nb.njit(cache=True, fastmath=FLAGS)
+def _member_stats(poses, w, lab, best):
+    """Weighted mean (circular θ) and covariance of the particles with lab == best (sin θ and cos θ by
+    :func:`hybridloc.vecmath.sincos`, inlined: a fifth of the C library's time)."""
     sw = 0.0
     sx = 0.0
     sy = 0.0
@@ -216,11 +202,12 @@ def _member_stats(poses, w, lab, best, sn, cs):
     for i in range(poses.shape[0]):
         if lab[i] == best:
             wi = w[i]
+            sn, cs = sincos(poses[i, 2])
             sw += wi
             sx += wi * poses[i, 0]
             sy += wi * poses[i, 1]
-            ss += wi * sn[i]
-            sc += wi * cs[i]
+            ss += wi * sn
+            sc += wi * cs
             cnt += 1
     uniform = not (sw > 0.0)
     if uniform:  # all member weights zero: equal weights
@@ -231,10 +218,11 @@ def _member_stats(poses, w, lab, best, sn, cs):
         sc = 0.0
         for i in range(poses.shape[0]):
             if lab[i] == best:
+                sn, cs = sincos(poses[i, 2])
                 sx += poses[i, 0]
                 sy += poses[i, 1]
-                ss += sn[i]
-                sc += cs[i]
+                ss += sn
+                sc += cs
     mean = np.empty(3)
     mean[0] = sx / sw
     mean[1] = sy / sw
@@ -296,12 +284,13 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     poses = np.ascontiguousarray(poses, dtype=np.float64)
     w = np.ascontiguousarray(weights, dtype=np.float64)
     n_theta = max(1, int(math.ceil(2.0 * math.pi / bin_theta_rad)))
-    cells, lo, hi = _bins(poses, float(bin_xy_m), float(bin_theta_rad), n_theta)
+    lo, hi = _bounds(poses, float(bin_xy_m), float(bin_theta_rad), n_theta)
     shape = hi - lo + 1
     size = int(shape[0]) * int(shape[1]) * int(shape[2])
     if _dense_pays(size, poses.shape[0]):
-        inv, uniq = _dense_index(cells, lo, shape)
+        inv, uniq = _dense_index(poses, float(bin_xy_m), float(bin_theta_rad), n_theta, lo, shape)
     else:
+        cells = _bins(poses, float(bin_xy_m), float(bin_theta_rad), n_theta)[0]
         ox, oy = int(lo[0]), int(lo[1])
         ny = int(shape[1])
         keys = ((cells[:, 0] - ox) * ny + (cells[:, 1] - oy)) * n_theta + cells[:, 2]
@@ -313,9 +302,7 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     n_lab = int(bin_label.max()) + 1
     n_clusters = int(np.count_nonzero(np.bincount(bin_label, minlength=n_lab)))
     best, tot_best, members, lab = _heaviest_label(w, bin_label, np.ascontiguousarray(inv), n_lab)
-    sn, cs = np.empty(poses.shape[0]), np.empty(poses.shape[0])
-    TRIG_THREADS.run(poses.shape[0], _sincos_serial, _sincos_parallel, poses, members, sn, cs)
-    mean, cov = _member_stats(poses, w, lab, best, sn, cs)
+    mean, cov = _member_stats(poses, w, lab, best)
     cov = 0.5 * (cov + cov.T)
     s = float(w.sum())
     frac = float(tot_best / s) if s > 0 else float(members.mean())
@@ -323,16 +310,18 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
 
 
 @nb.njit(cache=True, boundscheck=False)
-def _dense_index(cells, lo, shape):
+def _dense_index(poses, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
     """The occupied bins of the dense path in one pass each: inv (N,) the rank of each particle's bin among the
-    occupied bins in key order (key = (ix * ny + iy) * nθ + iθ over the bounding box), uniq (K, 3) those bins."""
+    occupied bins in key order (key = (ix * ny + iy) * nθ + iθ over the bounding box ``lo``, ``shape`` of the
+    bins), uniq (K, 3) those bins."""
     s1, s2 = shape[1], shape[2]
     size = shape[0] * s1 * s2
-    n = cells.shape[0]
+    n = poses.shape[0]
     keys = np.empty(n, dtype=np.int64)
     pos = np.full(size, -1, dtype=np.int64)
     for i in range(n):
-        k = ((cells[i, 0] - lo[0]) * s1 + (cells[i, 1] - lo[1])) * s2 + (cells[i, 2] - lo[2])
+        c0, c1, c2 = _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta)
+        k = ((c0 - lo[0]) * s1 + (c1 - lo[1])) * s2 + (c2 - lo[2])
         keys[i] = k
         pos[k] = 0
     m = 0

@@ -39,6 +39,11 @@ from hybridloc.geometry import angle_diff, relative, wrap_angle
 from hybridloc.mcl.params import MotionParams
 from hybridloc.mcl.streams import ZIGGURAT, new_key, next_normal, next_uniform, stream_start
 from hybridloc.threadchoice import ThreadChoice
+from hybridloc.vecmath import sincos
+
+#: the motion kernels' fast-math flags: fused multiply-adds only (vecmath.sincos needs no reassociation; the
+#: kernels keep IEEE NaN / inf semantics)
+_FLAGS = {"contract"}
 
 __all__ = ["odometry_delta", "motion_noise_std", "sample_odometry_motion", "move_particles",
            "move_particles_kernel", "move_particles_kernel_parallel", "MOTION_THREADS", "move_particles_reference",
@@ -139,7 +144,7 @@ def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
                        s_r2, lo_x, lo_y, hi_x, hi_y, *ZIGGURAT, alt, float(share) if alt.shape[0] else 0.0)
 
 
-@nb.njit(cache=True, boundscheck=False, inline="always")
+@nb.njit(cache=True, boundscheck=False, inline="always", fastmath=_FLAGS)
 def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi, alt,
               share):
     """PR table 5.6 lines 5-10 for particle i, in place, on its own draws (the loop body of both builds)."""
@@ -156,8 +161,9 @@ def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo
     f = scale if frac > 0.0 and u < frac else 1.0
     h = poses[i, 2] + (rot1 - s_r1 * (z0 * f))
     t = trans - s_t * (z1 * f)
-    x = poses[i, 0] + t * math.cos(h)
-    y = poses[i, 1] + t * math.sin(h)
+    sn, cs = sincos(h)  # written out (hybridloc.vecmath): a fifth of the C library's time
+    x = poses[i, 0] + t * cs
+    y = poses[i, 1] + t * sn
     a = h + (rot2 - s_r2 * (z2 * f))
     while a > math.pi:
         a -= 2.0 * math.pi
@@ -168,7 +174,7 @@ def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo
     poses[i, 2] = a
 
 
-@nb.njit(cache=True, boundscheck=False)
+@nb.njit(cache=True, boundscheck=False, fastmath=_FLAGS)
 def move_particles_kernel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y,
                           ki, wi, fi, alt, share):
     """PR table 5.6 lines 5-10 per particle, in place, with the draws, the outlier scaling and the bounds fused in.
@@ -192,7 +198,7 @@ def move_particles_kernel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t,
                   alt, share)
 
 
-@nb.njit(cache=True, boundscheck=False, parallel=True)
+@nb.njit(cache=True, boundscheck=False, parallel=True, fastmath=_FLAGS)
 def move_particles_kernel_parallel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x,
                                    hi_y, ki, wi, fi, alt, share):
     """Multi-threaded twin of :func:`move_particles_kernel` (each particle by the same code: bit-identical)."""

@@ -185,7 +185,7 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         uniq_ref = np.column_stack(np.unravel_index(occ_idx, tuple(int(v) for v in shape))) + lo
         pos = np.zeros(int(np.prod(shape)), dtype=np.int64)
         pos[occ_idx] = np.arange(occ_idx.shape[0])
-        inv, uniq = C._dense_index(cells, lo, shape)
+        inv, uniq = C._dense_index(p, 0.5, math.radians(10), n_theta, lo, shape)
         np.testing.assert_array_equal(uniq, uniq_ref)
         np.testing.assert_array_equal(inv, pos[keys])
         _, bin_label = np.unique(C._label_bins(uniq, n_theta), return_inverse=True)
@@ -195,9 +195,7 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         assert best == int(np.argmax(tot)) and tot_best == tot[best]
         np.testing.assert_array_equal(members, lab == best)
         np.testing.assert_array_equal(lab_k, lab)
-        sn, cs = np.full(n, np.nan), np.full(n, np.nan)
-        C._sincos_serial(p, members, sn, cs)
-        mean, cov = C._member_stats(p, w, lab, best, sn, cs)
+        mean, cov = C._member_stats(p, w, lab, best)
         m_ref, c_ref = weighted_mean_cov(p[members], w[members])
         np.testing.assert_allclose(mean, m_ref, rtol=0, atol=1e-12)
         np.testing.assert_allclose(cov, c_ref, rtol=0, atol=1e-12)
