@@ -159,11 +159,16 @@ def _union_find_bins(keys, t, n_theta, ny):
 
 @nb.njit(cache=True, inline="always")
 def _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta):
-    """Bin (ix, iy, iθ) of particle i: floor of x and y over the bin size, θ + π over the θ bin (clipped)."""
-    c0 = int(math.floor(poses[i, 0] / bin_xy_m))
-    c1 = int(math.floor(poses[i, 1] / bin_xy_m))
-    c2 = int(math.floor((poses[i, 2] + math.pi) / bin_theta_rad))
-    return c0, c1, min(max(c2, 0), n_theta - 1)
+    """Bin (ix, iy, iθ) of particle i: floor of x and y times 1 / bin size, of θ + π times 1 / θ bin (clipped).
+    Multiplied by the reciprocals, not divided (a division costs several multiplications' time): a pose within
+    an ulp of a bin edge may fall on either side of it, as with any rounding."""
+    return _bin_xyt(poses[i, 0], poses[i, 1], poses[i, 2], 1.0 / bin_xy_m, 1.0 / bin_theta_rad, n_theta)
+
+
+@nb.njit(cache=True, inline="always")
+def _bin_xyt(x, y, t, inv_xy, inv_t, n_theta):
+    c2 = int(math.floor((t + math.pi) * inv_t))
+    return int(math.floor(x * inv_xy)), int(math.floor(y * inv_xy)), min(max(c2, 0), n_theta - 1)
 
 
 @nb.njit(cache=True)
@@ -177,15 +182,25 @@ def _bins(poses, bin_xy_m, bin_theta_rad, n_theta):
     return out, lo, hi
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, fastmath={"nnan", "ninf", "nsz"})
 def _bounds(poses, bin_xy_m, bin_theta_rad, n_theta):
-    """The per-axis minimum (3,) and maximum (3,) of the particles' bins, without storing the bins."""
-    lo = np.full(3, np.iinfo(np.int64).max)
-    hi = np.full(3, np.iinfo(np.int64).min)
+    """The per-axis minimum (3,) and maximum (3,) of the particles' bins, without storing the bins: the bins of
+    the smallest and largest x, y and θ (binning is monotonic), from min / max reductions the compiler
+    vectorizes. Poses must be finite (the localizer's are)."""
+    x0 = x1 = poses[0, 0]
+    y0 = y1 = poses[0, 1]
+    t0 = t1 = poses[0, 2]
     for i in range(poses.shape[0]):
-        c0, c1, c2 = _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta)
-        lo[0], lo[1], lo[2] = min(lo[0], c0), min(lo[1], c1), min(lo[2], c2)
-        hi[0], hi[1], hi[2] = max(hi[0], c0), max(hi[1], c1), max(hi[2], c2)
+        x0, x1 = min(x0, poses[i, 0]), max(x1, poses[i, 0])
+        y0, y1 = min(y0, poses[i, 1]), max(y1, poses[i, 1])
+        t0, t1 = min(t0, poses[i, 2]), max(t1, poses[i, 2])
+    inv_xy, inv_t = 1.0 / bin_xy_m, 1.0 / bin_theta_rad
+    a = _bin_xyt(x0, y0, t0, inv_xy, inv_t, n_theta)
+    b = _bin_xyt(x1, y1, t1, inv_xy, inv_t, n_theta)
+    lo = np.empty(3, dtype=np.int64)
+    hi = np.empty(3, dtype=np.int64)
+    lo[0], lo[1], lo[2] = a
+    hi[0], hi[1], hi[2] = b
     return lo, hi
 
 
