@@ -2,10 +2,16 @@
 
     n(k) = (k - 1) / (2ε) · (1 - 2 / (9(k - 1)) + sqrt(2 / (9(k - 1))) · z_{1-δ})³
 
-where k is the number of histogram bins (x, y, θ) holding at least one particle. The vectorized
-form used here: resample ``max_particles`` candidates, shuffle them, count the distinct bins of
-every prefix, and keep the shortest prefix whose length reaches n(k) (clipped to [min, max]).
-This is the sequential algorithm of Fox's table 1 with the draws made up front.
+where k is the number of histogram bins (x, y, θ) holding at least one particle.
+
+:func:`kld_resample` is the sequential algorithm of Fox's table 1 (and of amcl's ``pf_update_resample``):
+particles are drawn one at a time, independently in proportion to their weights, each bin is counted the
+first time a draw lands in it (an open-addressing hash set), and drawing stops as soon as the count reaches
+n(k) and ``min_particles`` (or ``max_particles``). Its cost is that of the particles it keeps, never of
+``max_particles``: the vectorized form used before (resample ``max_particles`` candidates, shuffle them,
+count the bins of every prefix with a sort) cost 240 ms a step with a 1M maximum even when 2,000 particles
+were kept (``hybridloc bench globalloc``). :func:`kld_prefix_size` is that prefix rule on a given sequence,
+kept as the reference the sampler is tested against.
 """
 
 from __future__ import annotations
@@ -13,11 +19,12 @@ from __future__ import annotations
 import math
 from statistics import NormalDist
 
+import numba as nb
 import numpy as np
 
 from hybridloc.mcl.params import KLDParams
 
-__all__ = ["kld_bound", "bin_keys", "kld_prefix_size"]
+__all__ = ["kld_bound", "bin_keys", "kld_prefix_size", "kld_resample"]
 
 
 def kld_bound(k, epsilon: float = 0.05, delta_quantile: float = 0.99) -> np.ndarray:
@@ -58,3 +65,101 @@ def kld_prefix_size(poses: np.ndarray, params: KLDParams) -> int:
     ok = np.nonzero((size >= need) & (size >= params.min_particles))[0]  # Fox: until n >= n_chi and n_min
     n = int(ok[0]) + 1 if ok.size else m
     return int(min(max(n, params.min_particles), params.max_particles, m))
+
+
+_EMPTY = np.iinfo(np.int64).min  # a free slot of the hash set (no packed key has the sign bit set)
+
+
+@nb.njit(cache=True, inline="always")
+def _key(poses, j, bx, by, bt):
+    """:func:`bin_keys` of pose j, the same arithmetic."""
+    ix = np.int64(math.floor(poses[j, 0] / bx))
+    iy = np.int64(math.floor(poses[j, 1] / by))
+    it = np.int64(math.floor((poses[j, 2] + math.pi) / bt))
+    return ((ix & 0x1FFFFF) << 42) | ((iy & 0x1FFFFF) << 21) | (it & 0x1FFFFF)
+
+
+@nb.njit(cache=True)
+def _insert(table, key):
+    """Put ``key`` in the open-addressing set ``table`` (size a power of 2); True when it was new."""
+    mask = table.shape[0] - 1
+    h = np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)
+    slot = np.int64(h >> np.uint64(40)) & mask
+    while True:
+        v = table[slot]
+        if v == key:
+            return False
+        if v == _EMPTY:
+            table[slot] = key
+            return True
+        slot = (slot + 1) & mask
+
+
+@nb.njit(cache=True)
+def _grown(table):
+    """The set in a table twice the size."""
+    new = np.full(2 * table.shape[0], _EMPTY, dtype=np.int64)
+    for v in table:
+        if v != _EMPTY:
+            _insert(new, v)
+    return new
+
+
+@nb.njit(cache=True)
+def _kld_draws(cdf, u, poses, out, n, k, table, bx, by, bt, eps, z, n_min, n_max):
+    """Fox's loop over the uniforms ``u`` (in order): draw j = the first index with cdf[j] > u_i (binary
+    search), append poses[j] to ``out`` at n, count its bin; stop when n >= n(k) and n >= n_min, or n = n_max.
+    Returns (n, k, table, done)."""
+    last = cdf.shape[0] - 1
+    for i in range(u.shape[0]):
+        lo, hi = 0, last
+        while lo < hi:  # the first j with cdf[j] > u (cdf[last] = 1 > u)
+            mid = (lo + hi) >> 1
+            if cdf[mid] > u[i]:
+                hi = mid
+            else:
+                lo = mid + 1
+        out[n, 0] = poses[lo, 0]
+        out[n, 1] = poses[lo, 1]
+        out[n, 2] = poses[lo, 2]
+        n += 1
+        if _insert(table, _key(poses, lo, bx, by, bt)):
+            k += 1
+            if 2 * k > table.shape[0]:
+                table = _grown(table)
+        need = 0.0
+        if k > 1:
+            b = 2.0 / (9.0 * (k - 1))
+            need = math.ceil((k - 1) / (2.0 * eps) * (1.0 - b + math.sqrt(b) * z) ** 3)
+        if (n >= need and n >= n_min) or n >= n_max:
+            return n, k, table, True
+    return n, k, table, False
+
+
+def kld_resample(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generator, params: KLDParams) -> np.ndarray:
+    """KLD-sampling (Fox 2003 table 1): new poses (n, 3), drawn independently in proportion to ``weights`` (N,)
+    (normalized or not, >= 0, not all 0) one at a time until their count reaches the KLD bound of the bins they
+    occupy and ``min_particles``, or ``max_particles``.
+
+    The uniforms come from ``rng`` in chunks (first ``min_particles``, then as many as drawn so far), so the
+    same seed gives the same set. The i-th draw is the first pose whose cumulative weight exceeds the i-th
+    uniform: the set is that of :func:`kld_prefix_size` applied to the same sequence of draws.
+    """
+    w = np.asarray(weights, dtype=np.float64)
+    c = np.cumsum(w)
+    if not (math.isfinite(c[-1]) and c[-1] > 0):  # no usable weight: equal weights
+        c = np.arange(1.0, w.shape[0] + 1.0)
+    c /= c[-1]
+    c[-1] = 1.0
+    poses = np.ascontiguousarray(poses, dtype=np.float64)
+    n_min, n_max = int(params.min_particles), int(params.max_particles)
+    out = np.empty((n_max, 3))  # pages are touched only as far as it is filled
+    table = np.full(1024, _EMPTY, dtype=np.int64)
+    z = NormalDist().inv_cdf(params.delta_quantile)
+    n, k, done = 0, 0, False
+    while not done:
+        chunk = min(n_max - n, max(n_min - n, n, 256))
+        n, k, table, done = _kld_draws(c, rng.random(chunk), poses, out, n, k, table, float(params.bin_x_m),
+                                       float(params.bin_y_m), float(params.bin_theta_rad), float(params.epsilon),
+                                       z, n_min, n_max)
+    return out[:n]

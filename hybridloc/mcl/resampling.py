@@ -20,7 +20,7 @@ import numba as nb
 import numpy as np
 
 from hybridloc.errors import InputError
-from hybridloc.mcl.kld import kld_prefix_size
+from hybridloc.mcl.kld import kld_resample
 from hybridloc.vecmath import exp_join, exp_split
 
 __all__ = [
@@ -306,8 +306,8 @@ def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generato
     Args:
         poses: (N, 3) particles; weights: (N,) their weights (normalized or not).
         method: a name of :data:`RESAMPLERS`; n_out: the count without KLD sampling.
-        kld: :class:`~hybridloc.mcl.params.KLDParams` to adapt the count (Fox 2003: draw ``max_particles``,
-            shuffle, keep the KLD-bounded prefix), or None.
+        kld: :class:`~hybridloc.mcl.params.KLDParams` to adapt the count (Fox 2003 table 1, independent draws one
+            at a time: :func:`~hybridloc.mcl.kld.kld_resample`; ``method`` is not used then), or None.
         inject_probability: augmented MCL (PR table 8.3): each new particle is replaced with this
             probability by ``sample_free(k) -> (k, 3)`` uniform free-space poses.
         out: a buffer (not ``poses``) the systematic resampler without KLD writes into (:func:`systematic_gather`:
@@ -322,9 +322,7 @@ def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generato
         systematic_gather(w, float(rng.random()), np.ascontiguousarray(poses, dtype=np.float64), out)
         res = out
     elif kld is not None:
-        cand = poses[pick(weights, rng, kld.max_particles)]
-        cand = cand[rng.permutation(cand.shape[0])]
-        res = cand[: kld_prefix_size(cand, kld)]
+        res = kld_resample(poses, _checked_weights(weights), rng, kld)
     else:
         res = poses[pick(weights, rng, n_out)]
     injected = int(rng.binomial(res.shape[0], inject_probability)) if inject_probability > 0 else 0

@@ -158,6 +158,65 @@ def test_heavy_tailed_motion_noise():
     assert np.std(e) == pytest.approx(math.sqrt(0.95 * 0.01 + 0.05 * 0.25), rel=0.02)
 
 
+class _CountingRng:
+    """Hands out the uniforms of a seeded generator and counts them."""
+
+    def __init__(self, seed):
+        self.rng, self.drawn, self.log = np.random.default_rng(seed), 0, []
+
+    def random(self, size):
+        u = self.rng.random(size)
+        self.drawn += size
+        self.log.append(u)
+        return u
+
+
+@pytest.mark.parametrize("cloud", ["tight", "mid", "spread", "two_rooms"])
+def test_kld_resample_is_the_prefix_rule_on_its_own_independent_draws(cloud):
+    """Fox's sequential sampler: the poses it keeps are the draws (first index whose cumulative weight exceeds
+    each uniform) up to the prefix length kld_prefix_size gives for the whole draw sequence; seeded."""
+    from hybridloc.mcl.kld import kld_resample
+
+    g = np.random.default_rng(3)
+    n = 20_000
+    poses = {"tight": np.column_stack([g.normal(1.2, 0.01, n), g.normal(1.2, 0.01, n), g.normal(0.05, 0.01, n)]),
+             "mid": np.column_stack([g.uniform(0, 2, n), g.uniform(0, 2, n), g.normal(0.05, 0.01, n)]),
+             "spread": np.column_stack([g.uniform(0, 40, n), g.uniform(0, 40, n), g.uniform(-3, 3, n)]),
+             "two_rooms": np.column_stack([g.choice([2.0, 30.0], n) + g.normal(0, 0.5, n), g.normal(5, 0.5, n),
+                                           g.normal(0.0, 0.05, n)])}[cloud]
+    w = g.random(n) ** 4
+    p = KLDParams(enabled=True, min_particles=100, max_particles=8000)
+    rng = _CountingRng(7)
+    out = kld_resample(poses, w, rng, p)
+    u = np.concatenate(rng.log)
+    c = np.cumsum(w) / w.sum()
+    c[-1] = 1.0
+    draws = poses[np.minimum(np.searchsorted(c, u, side="right"), n - 1)]
+    np.testing.assert_array_equal(out, draws[: out.shape[0]])
+    assert out.shape[0] == kld_prefix_size(draws, p)
+    want = {"tight": 100, "mid": int(kld_bound(16)[()]), "spread": 8000}.get(cloud)
+    if want is not None:
+        assert out.shape[0] == want
+    else:  # two rooms far apart: the bins of both count, between the tight and the spread case
+        assert 100 < out.shape[0] < 8000
+    np.testing.assert_array_equal(kld_resample(poses, w, _CountingRng(7), p), out)  # same seed, same set
+
+
+def test_kld_resample_draws_what_it_keeps_not_the_maximum():
+    """A tight cloud under a 1M maximum: 2,000 kept (the minimum) from at most 2,000 + chunk uniforms."""
+    from hybridloc.mcl.kld import kld_resample
+
+    g = np.random.default_rng(5)
+    poses = np.column_stack([g.normal(3, 0.05, 50_000), g.normal(4, 0.05, 50_000), g.normal(0, 0.02, 50_000)])
+    p = KLDParams(enabled=True, min_particles=2000, max_particles=1_000_000)
+    rng = _CountingRng(1)
+    out = kld_resample(poses, np.ones(50_000), rng, p)
+    assert out.shape == (2000, 3) and rng.drawn == 2000
+    # all-zero weights: equal weights, no NaN
+    out0 = kld_resample(poses, np.zeros(50_000), _CountingRng(1), p)
+    assert out0.shape == (2000, 3) and np.isfinite(out0).all()
+
+
 def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
     """_dense_index and _heaviest_label against the NumPy steps they replaced (bincount of the keys, nonzero,
     unravel, rank lookup; bincount of the weights per label, argmax), on tracking, global and two-room clouds."""
