@@ -224,13 +224,16 @@ class OccupancyGrid:
 
         The cells come from the cached :meth:`free_cell_index` (no per-call work proportional to the
         map's cell count). Draws, in order: the cells (``rng.integers``), the offsets in them (n, 2), θ (n,).
-        MapError naming the map if no cell qualifies.
+        The poses come in row-major order of their cells (the drawn cells sorted; a reordering of independent
+        draws, so the same distribution): a scan update then reads the likelihood field of neighbouring particles
+        from the cache instead of memory (1M particles over a 31 M-cell map: 66 against 252 ms), and a
+        resampler that keeps index order keeps that order. MapError naming the map if no cell qualifies.
         """
         idx = self.free_cell_index(clearance_m)
         if idx.size == 0:
             raise MapError(f"{self.source or 'map'}: no free cells to sample from "
                            f"(clearance {clearance_m} m)")
-        iy, ix = np.divmod(idx[rng.integers(0, idx.size, size=int(n))], self.width)
+        iy, ix = np.divmod(np.sort(idx[rng.integers(0, idx.size, size=int(n))]), self.width)
         xy = np.stack([ix, iy], axis=-1) + rng.random((int(n), 2))
         xy = xy * self.resolution + np.asarray(self.origin[:2])
         theta = np.pi - rng.random(int(n)) * 2.0 * np.pi  # (-pi, pi]

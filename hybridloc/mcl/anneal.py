@@ -14,10 +14,10 @@ the robot's motion between scans (which moves look-alike places apart) gets a sa
 whole (β = 1), or an estimate whose heaviest cluster holds 90 % of the weight and fits the scan, ends the
 global start; from then on the filter is plain MCL. (Without the second rule a set small for the scan's
 information stays tempered for good: with 200 particles a full scan halves the ESS even while tracking.)
-The hybrid's uniform start does not temper (``HybridLocalizer._initialize_uniform``, docs/hybrid_params.md).
-β is found by bisection in log β on the ESS of all particles (a subsample misses the few particles that carry
-the weight and overstates the ESS), one fused pass per try (its exp written out, :mod:`hybridloc.vecmath`: 4.6 ms at 1M particles): 18 tries,
-only while the global start lasts.
+The hybrid's uniform start does not temper (``HybridLocalizer._initialize_uniform``, docs/hybrid_params.md). β
+is found by bisection in log β on the ESS of all particles (a subsample misses the few particles that carry the
+weight and overstates the ESS), one fused pass per try (its exp written out, :mod:`hybridloc.vecmath`: 4.6 ms at
+1M particles): 18 tries, only while the global start lasts.
 """
 
 from __future__ import annotations

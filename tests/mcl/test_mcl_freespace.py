@@ -18,12 +18,13 @@ from hybridloc.mcl.initialization import clip_wrap, uniform_free_poses
 
 
 def full_scan_sample(grid, n, rng, clearance_m=0.0):
-    """The sampler before the index (a copy of the old OccupancyGrid.sample_free_poses): reference."""
+    """The sampler before the index (a copy of the old OccupancyGrid.sample_free_poses, with the drawn cells in
+    row-major order as the sampler gives them since): reference."""
     mask = grid.free_mask
     if clearance_m > 0:
         mask = mask & (grid.distance_field() >= clearance_m)
     iy, ix = np.nonzero(mask)
-    k = rng.integers(0, ix.size, size=int(n))
+    k = np.sort(rng.integers(0, ix.size, size=int(n)))
     xy = np.stack([ix[k], iy[k]], axis=-1) + rng.random((int(n), 2))
     xy = xy * grid.resolution + np.asarray(grid.origin[:2])
     theta = np.pi - rng.random(int(n)) * 2.0 * np.pi

@@ -14,6 +14,7 @@ from hybridloc.mcl import (
     odometry_delta,
     sample_odometry_motion,
 )
+from hybridloc.mcl.kld import bin_keys
 
 NOISELESS = MotionParams(alpha1=0.0, alpha2=0.0, alpha3=0.0, alpha4=0.0)
 
@@ -170,6 +171,10 @@ class _CountingRng:
         self.log.append(u)
         return u
 
+    def standard_exponential(self, size):
+        self.bulk = size - 1
+        return self.rng.standard_exponential(size)
+
 
 @pytest.mark.parametrize("cloud", ["tight", "mid", "spread", "two_rooms"])
 def test_kld_resample_is_the_prefix_rule_on_its_own_independent_draws(cloud):
@@ -192,8 +197,15 @@ def test_kld_resample_is_the_prefix_rule_on_its_own_independent_draws(cloud):
     c = np.cumsum(w) / w.sum()
     c[-1] = 1.0
     draws = poses[np.minimum(np.searchsorted(c, u, side="right"), n - 1)]
-    np.testing.assert_array_equal(out, draws[: out.shape[0]])
-    assert out.shape[0] == kld_prefix_size(draws, p)
+    counted = out.shape[0] - getattr(rng, "bulk", 0)
+    np.testing.assert_array_equal(out[:counted], draws[:counted])
+    if counted == out.shape[0]:
+        assert out.shape[0] == kld_prefix_size(draws, p)
+    else:  # the bins of the counted draws already ask for the maximum: the rest came in bulk
+        assert cloud == "spread" and out.shape[0] == 8000
+        k = np.unique(bin_keys(out[:counted], p.bin_x_m, p.bin_y_m, p.bin_theta_rad)).size
+        assert kld_bound(k) >= 8000 > kld_bound(np.unique(bin_keys(out[:counted - 1], p.bin_x_m, p.bin_y_m,
+                                                                              p.bin_theta_rad)).size)
     want = {"tight": 100, "mid": int(kld_bound(16)[()]), "spread": 8000}.get(cloud)
     if want is not None:
         assert out.shape[0] == want
@@ -215,6 +227,23 @@ def test_kld_resample_draws_what_it_keeps_not_the_maximum():
     # all-zero weights: equal weights, no NaN
     out0 = kld_resample(poses, np.zeros(50_000), _CountingRng(1), p)
     assert out0.shape == (2000, 3) and np.isfinite(out0).all()
+
+
+def test_kld_resample_bulk_draws_follow_the_weights():
+    """Three places far apart with weights 0.5 / 0.3 / 0.2 and 30 bins each: the bound soon asks for the maximum
+    (20,000), and the bulk draws give each place its share within 4 binomial standard deviations."""
+    from hybridloc.mcl.kld import kld_resample
+
+    g = np.random.default_rng(8)
+    centers = np.repeat([0.0, 50.0, 100.0], 3000)
+    poses = np.column_stack([centers + g.uniform(0, 40, 9000), g.uniform(0, 40, 9000), g.uniform(-3, 3, 9000)])
+    w = np.repeat([0.5, 0.3, 0.2], 3000) / 3000
+    p = KLDParams(enabled=True, min_particles=100, max_particles=20_000)
+    rng = _CountingRng(2)
+    out = kld_resample(poses, w, rng, p)
+    assert out.shape == (20_000, 3) and rng.bulk > 10_000
+    share = np.array([np.mean(out[:, 0] < 45), np.mean((out[:, 0] > 45) & (out[:, 0] < 95)), np.mean(out[:, 0] > 95)])
+    np.testing.assert_allclose(share, [0.5, 0.3, 0.2], atol=4 * math.sqrt(0.25 / 20_000))
 
 
 def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
