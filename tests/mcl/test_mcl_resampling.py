@@ -196,6 +196,25 @@ def test_fused_systematic_gather_gives_the_same_particles_bit_for_bit():
         np.testing.assert_array_equal(a, c)
 
 
+def test_systematic_gather_counts_on_the_edges_equal_the_merge():
+    """Where c_j m - u0 is an integer (equal or dyadic weights, u0 = 0 or 1/2) the counted merge checks the
+    positions themselves: the same indices as systematic_from_uniforms, for u0 up to the largest below 1."""
+    from hybridloc.mcl.resampling import systematic_from_uniforms, systematic_gather
+
+    rng = np.random.default_rng(21)
+    for t in range(400):
+        n = int(rng.integers(1, 300))
+        m = [n, 2 * n, max(1, n // 3), int(rng.integers(1, 700))][t % 4]
+        w = [np.ones(n), rng.integers(0, 4, n).astype(float), rng.random(n) ** 5, 2.0 ** -rng.integers(0, 6, n)][t % 4]
+        if w.sum() == 0:
+            w[0] = 1.0
+        u0 = [0.0, 0.5, 1.0 - 2.0**-53, float(rng.random())][(t // 4) % 4]
+        poses = np.column_stack([np.arange(n, dtype=float), rng.normal(size=n), rng.normal(size=n)])
+        out = np.empty((m, 3))
+        systematic_gather(w, u0, poses, out)
+        np.testing.assert_array_equal(out, poses[systematic_from_uniforms(w, u0, m)])
+
+
 @pytest.mark.parametrize("case", ["spread", "nan_inf", "all_minus_inf", "huge", "one"])
 def test_fused_normalization_equals_the_numpy_rules(case):
     """normalize_weights (the filter step's one pass): normalize_log_weights, exp of it and the ESS, to round-off,
