@@ -144,34 +144,37 @@ def move_particles(poses: np.ndarray, odom_prev, odom_now, params: MotionParams,
                        s_r2, lo_x, lo_y, hi_x, hi_y, *ZIGGURAT, alt, float(share) if alt.shape[0] else 0.0)
 
 
-@nb.njit(cache=True, boundscheck=False, inline="always", fastmath=_FLAGS)
-def _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi, alt,
-              share):
-    """PR table 5.6 lines 5-10 for particle i, in place, on its own draws (the loop body of both builds)."""
-    st = stream_start(key, i)
-    st, z0 = next_normal(st, ki, wi, fi)
-    st, z1 = next_normal(st, ki, wi, fi)
-    st, z2 = next_normal(st, ki, wi, fi)
-    st, u = next_uniform(st)
-    if share > 0.0:  # the mixture with the alternatives: a fifth draw picks the source
-        st, v = next_uniform(st)
-        j = int(v / share)
-        if j < alt.shape[0]:
-            rot1, trans, rot2, s_r1, s_t, s_r2 = alt[j, 0], alt[j, 1], alt[j, 2], alt[j, 3], alt[j, 4], alt[j, 5]
-    f = scale if frac > 0.0 and u < frac else 1.0
-    h = poses[i, 2] + (rot1 - s_r1 * (z0 * f))
-    t = trans - s_t * (z1 * f)
-    sn, cs = sincos(h)  # written out (hybridloc.vecmath): a fifth of the C library's time
-    x = poses[i, 0] + t * cs
-    y = poses[i, 1] + t * sn
-    a = h + (rot2 - s_r2 * (z2 * f))
-    while a > math.pi:
-        a -= 2.0 * math.pi
-    while a <= -math.pi:
-        a += 2.0 * math.pi
-    poses[i, 0] = min(max(x, lo_x), hi_x)
-    poses[i, 1] = min(max(y, lo_y), hi_y)
-    poses[i, 2] = a
+@nb.njit(cache=True, boundscheck=False, fastmath=_FLAGS)
+def _move_range(poses, lo, hi, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi,
+                alt, share):
+    """PR table 5.6 lines 5-10 for particles lo..hi-1, in place, each on its own draws: the loop of both builds.
+    (The body is written in the loop: as a function numba inlines per particle the loop ran 45 % slower.)"""
+    for i in range(lo, hi):
+        st = stream_start(key, i)
+        st, z0 = next_normal(st, ki, wi, fi)
+        st, z1 = next_normal(st, ki, wi, fi)
+        st, z2 = next_normal(st, ki, wi, fi)
+        st, u = next_uniform(st)
+        r1, tr, r2, e1, et, e2 = rot1, trans, rot2, s_r1, s_t, s_r2
+        if share > 0.0:  # the mixture with the alternatives: a fifth draw picks the source
+            st, v = next_uniform(st)
+            j = int(v / share)
+            if j < alt.shape[0]:
+                r1, tr, r2, e1, et, e2 = alt[j, 0], alt[j, 1], alt[j, 2], alt[j, 3], alt[j, 4], alt[j, 5]
+        f = scale if frac > 0.0 and u < frac else 1.0
+        h = poses[i, 2] + (r1 - e1 * (z0 * f))
+        t = tr - et * (z1 * f)
+        sn, cs = sincos(h)  # written out (hybridloc.vecmath): a fifth of the C library's time
+        x = poses[i, 0] + t * cs
+        y = poses[i, 1] + t * sn
+        a = h + (r2 - e2 * (z2 * f))
+        while a > math.pi:
+            a -= 2.0 * math.pi
+        while a <= -math.pi:
+            a += 2.0 * math.pi
+        poses[i, 0] = min(max(x, lo_x), hi_x)
+        poses[i, 1] = min(max(y, lo_y), hi_y)
+        poses[i, 2] = a
 
 
 @nb.njit(cache=True, boundscheck=False, fastmath=_FLAGS)
@@ -193,18 +196,21 @@ def move_particles_kernel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t,
     This is the serial build; :func:`move_particles_kernel_parallel` runs the same body over two threads, and
     :data:`MOTION_THREADS` picks the faster by timing both (same result).
     """
-    for i in range(poses.shape[0]):
-        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi,
-                  alt, share)
+    _move_range(poses, 0, poses.shape[0], key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y,
+                ki, wi, fi, alt, share)
+
+
+_CHUNK = 2048  # particles per work item of the parallel build
 
 
 @nb.njit(cache=True, boundscheck=False, parallel=True, fastmath=_FLAGS)
 def move_particles_kernel_parallel(poses, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x,
                                    hi_y, ki, wi, fi, alt, share):
     """Multi-threaded twin of :func:`move_particles_kernel` (each particle by the same code: bit-identical)."""
-    for i in nb.prange(poses.shape[0]):
-        _move_one(poses, i, key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2, lo_x, lo_y, hi_x, hi_y, ki, wi, fi,
-                  alt, share)
+    n = poses.shape[0]
+    for c in nb.prange((n + _CHUNK - 1) // _CHUNK):
+        _move_range(poses, c * _CHUNK, min(n, (c + 1) * _CHUNK), key, frac, scale, rot1, trans, rot2, s_r1, s_t, s_r2,
+                    lo_x, lo_y, hi_x, hi_y, ki, wi, fi, alt, share)
 
 
 #: the measured serial / parallel choice of the motion kernel (from 20k particles; below, one thread)
