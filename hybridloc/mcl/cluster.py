@@ -205,9 +205,10 @@ def _bounds(poses, bin_xy_m, bin_theta_rad, n_theta):
 
 
 @nb.njit(cache=True, fastmath=FLAGS)
-def _member_stats(poses, w, lab, best):
-    """Weighted mean (circular θ) and covariance of the particles with lab == best (sin θ and cos θ by
-    :func:`hybridloc.vecmath.sincos`, inlined: a fifth of the C library's time)."""
+def _member_stats(poses, w, bin_label, inv, best, members):
+    """Weighted mean (circular θ) and covariance of the particles whose bin has label ``best`` (particle i's
+    bin inv[i]; sin θ and cos θ by :func:`hybridloc.vecmath.sincos`, inlined: a fifth of the C library's time);
+    ``members`` (N,) bool is filled with who they are."""
     sw = 0.0
     sx = 0.0
     sy = 0.0
@@ -215,7 +216,9 @@ def _member_stats(poses, w, lab, best):
     sc = 0.0
     cnt = 0
     for i in range(poses.shape[0]):
-        if lab[i] == best:
+        m = bin_label[inv[i]] == best
+        members[i] = m
+        if m:
             wi = w[i]
             sn, cs = sincos(poses[i, 2])
             sw += wi
@@ -232,7 +235,7 @@ def _member_stats(poses, w, lab, best):
         ss = 0.0
         sc = 0.0
         for i in range(poses.shape[0]):
-            if lab[i] == best:
+            if members[i]:
                 sn, cs = sincos(poses[i, 2])
                 sx += poses[i, 0]
                 sy += poses[i, 1]
@@ -244,11 +247,11 @@ def _member_stats(poses, w, lab, best):
     mean[2] = math.atan2(ss, sc) if (ss != 0.0 or sc != 0.0) else 0.0
     if mean[2] <= -math.pi:
         mean[2] = math.pi
-    # the nine sums of wi * d[r] * d[c] in particle order, each in scalars (the same operations as a 3 x 3 loop)
+    # the six sums of wi * d[r] * d[c], r <= c, in particle order, θ residuals wrapped around the mean
     m0, m1, m2 = mean[0], mean[1], mean[2]
-    c00 = c01 = c02 = c10 = c11 = c12 = c20 = c21 = c22 = 0.0
+    c00 = c01 = c02 = c11 = c12 = c22 = 0.0
     for i in range(poses.shape[0]):
-        if lab[i] == best:
+        if members[i]:
             wi = 1.0 if uniform else w[i]
             d0 = poses[i, 0] - m0
             d1 = poses[i, 1] - m1
@@ -257,20 +260,18 @@ def _member_stats(poses, w, lab, best):
                 a -= 2.0 * math.pi
             while a <= -math.pi:
                 a += 2.0 * math.pi
-            w0, w1, w2 = wi * d0, wi * d1, wi * a
+            w0, w1 = wi * d0, wi * d1
             c00 += w0 * d0
             c01 += w0 * d1
             c02 += w0 * a
-            c10 += w1 * d0
             c11 += w1 * d1
             c12 += w1 * a
-            c20 += w2 * d0
-            c21 += w2 * d1
-            c22 += w2 * a
+            c22 += wi * a * a
     cov = np.empty((3, 3))
-    cov[0, 0], cov[0, 1], cov[0, 2] = c00 / sw, c01 / sw, c02 / sw
-    cov[1, 0], cov[1, 1], cov[1, 2] = c10 / sw, c11 / sw, c12 / sw
-    cov[2, 0], cov[2, 1], cov[2, 2] = c20 / sw, c21 / sw, c22 / sw
+    cov[0, 0], cov[1, 1], cov[2, 2] = c00 / sw, c11 / sw, c22 / sw
+    cov[0, 1] = cov[1, 0] = c01 / sw
+    cov[0, 2] = cov[2, 0] = c02 / sw
+    cov[1, 2] = cov[2, 1] = c12 / sw
     return mean, cov
 
 
@@ -316,9 +317,10 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     bin_label = np.ascontiguousarray(_label_bins(uniq, n_theta), dtype=np.int64).reshape(-1)
     n_lab = int(bin_label.max()) + 1
     n_clusters = int(np.count_nonzero(np.bincount(bin_label, minlength=n_lab)))
-    best, tot_best, members, lab = _heaviest_label(w, bin_label, np.ascontiguousarray(inv), n_lab)
-    mean, cov = _member_stats(poses, w, lab, best)
-    cov = 0.5 * (cov + cov.T)
+    inv = np.ascontiguousarray(inv)
+    best, tot_best = _heaviest_label(w, bin_label, inv, n_lab)
+    members = np.empty(poses.shape[0], dtype=np.bool_)
+    mean, cov = _member_stats(poses, w, bin_label, inv, best, members)
     s = float(w.sum())
     frac = float(tot_best / s) if s > 0 else float(members.mean())
     return ClusterEstimate(mean, cov, frac, members, n_clusters)
@@ -334,8 +336,9 @@ def _dense_index(poses, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
     n = poses.shape[0]
     keys = np.empty(n, dtype=np.int64)
     pos = np.full(size, -1, dtype=np.int64)
+    inv_xy, inv_t = 1.0 / bin_xy_m, 1.0 / bin_theta_rad
     for i in range(n):
-        c0, c1, c2 = _bin_of(poses, i, bin_xy_m, bin_theta_rad, n_theta)
+        c0, c1, c2 = _bin_xyt(poses[i, 0], poses[i, 1], poses[i, 2], inv_xy, inv_t, n_theta)
         k = ((c0 - lo[0]) * s1 + (c1 - lo[1])) * s2 + (c2 - lo[2])
         keys[i] = k
         pos[k] = 0
@@ -362,22 +365,17 @@ def _dense_index(poses, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
 
 @nb.njit(cache=True, boundscheck=False)
 def _heaviest_label(w, bin_label, inv, n_lab):
-    """The heaviest cluster of labelled bins (labels in [0, n_lab), not necessarily all used): its label, total
-    weight, member mask (N,) and every particle's label (N,). Weights are summed per label in particle order (as
-    np.bincount)."""
-    n = w.shape[0]
-    lab = np.empty(n, dtype=np.int64)
+    """The heaviest cluster of labelled bins (labels in [0, n_lab), not necessarily all used): its label and total
+    weight. Weights are summed per label in particle order (as np.bincount); particle i's label is
+    bin_label[inv[i]]."""
     tot = np.zeros(n_lab)
     cnt = np.zeros(n_lab, dtype=np.int64)
-    for i in range(n):
-        lab[i] = bin_label[inv[i]]
-        tot[lab[i]] += w[i]
-        cnt[lab[i]] += 1
+    for i in range(w.shape[0]):
+        b = bin_label[inv[i]]
+        tot[b] += w[i]
+        cnt[b] += 1
     best = -1  # labels need not be contiguous: the heaviest of those that hold particles, ties to the lowest
     for c in range(n_lab):
         if cnt[c] > 0 and (best < 0 or tot[c] > tot[best]):
             best = c
-    members = np.empty(n, dtype=np.bool_)
-    for i in range(n):
-        members[i] = lab[i] == best
-    return best, tot[best], members, lab
+    return best, tot[best]

@@ -247,7 +247,7 @@ def test_kld_resample_bulk_draws_follow_the_weights():
 
 
 def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
-    """_dense_index and _heaviest_label against the NumPy steps they replaced (bincount of the keys, nonzero,
+    """_dense_index, _heaviest_label and _member_stats against the NumPy steps they replaced (bincount of the keys, nonzero,
     unravel, rank lookup; bincount of the weights per label, argmax), on tracking, global and two-room clouds."""
     from hybridloc.mcl import cluster as C
     from hybridloc.mcl import weighted_mean_cov
@@ -279,11 +279,11 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         _, bin_label = np.unique(C._label_bins(uniq, n_theta), return_inverse=True)
         lab = bin_label.reshape(-1)[inv]
         tot = np.bincount(lab, weights=w)
-        best, tot_best, members, lab_k = C._heaviest_label(w, bin_label.reshape(-1), inv, int(tot.shape[0]))
+        best, tot_best = C._heaviest_label(w, bin_label.reshape(-1), inv, int(tot.shape[0]))
         assert best == int(np.argmax(tot)) and tot_best == tot[best]
+        members = np.zeros(n, dtype=bool)
+        mean, cov = C._member_stats(p, w, bin_label.reshape(-1), inv, best, members)
         np.testing.assert_array_equal(members, lab == best)
-        np.testing.assert_array_equal(lab_k, lab)
-        mean, cov = C._member_stats(p, w, lab, best)
         m_ref, c_ref = weighted_mean_cov(p[members], w[members])
         np.testing.assert_allclose(mean, m_ref, rtol=0, atol=1e-12)
         np.testing.assert_allclose(cov, c_ref, rtol=0, atol=1e-12)
