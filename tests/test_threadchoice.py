@@ -166,6 +166,30 @@ def test_motion_kernel_builds_agree_bit_for_bit():
     assert np.abs(a - start).max() > 0.1 and a[:, 0].min() == 0.5 and a[:, 1].max() == 7.5  # moved, and clipped
 
 
+def test_estimate_statistics_builds_agree_bit_for_bit(monkeypatch):
+    """heaviest_cluster's statistics passes, serial and parallel (fixed chunks summed in order): the same bits, for
+    weighted and for all-zero weights (equal weights), with the θ mean wrapping at ±π."""
+    from hybridloc.mcl.cluster import heaviest_cluster, weighted_mean_cov
+
+    rng = np.random.default_rng(6)
+    poses = np.column_stack([rng.normal(3, 0.2, 40000), rng.normal(2, 0.2, 40000), rng.normal(3.0, 0.3, 40000)])
+    poses[:, 2] = np.arctan2(np.sin(poses[:, 2]), np.cos(poses[:, 2]))
+    for w in (rng.random(40000), np.zeros(40000)):
+        runs = []
+        for force in ("serial", "parallel"):
+            monkeypatch.setenv("HYBRIDLOC_THREADS", force)
+            runs.append(heaviest_cluster(poses, w))
+        np.testing.assert_array_equal(runs[0].pose, runs[1].pose)
+        np.testing.assert_array_equal(runs[0].cov, runs[1].cov)
+        np.testing.assert_array_equal(runs[0].members, runs[1].members)
+        ref_w = w if w.sum() > 0 else np.ones(40000)
+        m = runs[0].members
+        mean, cov = weighted_mean_cov(poses[m], ref_w[m])
+        np.testing.assert_allclose(runs[0].pose, mean, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(runs[0].cov, cov, rtol=0, atol=1e-12)
+        assert abs(abs(runs[0].pose[2]) - 3.0) < 0.05  # near ±π: the circular mean
+
+
 def test_likelihood_field_measured_choice_equals_both_fixed_choices(monkeypatch):
     """LikelihoodField with the default (measured) choice returns what the fixed serial and the fixed parallel
     switch return, on every call, while the choice is measured and after."""

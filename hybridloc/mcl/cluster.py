@@ -16,6 +16,7 @@ import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff, circular_mean
+from hybridloc.threadchoice import ThreadChoice
 from hybridloc.vecmath import FLAGS, sincos
 
 __all__ = ["ClusterEstimate", "heaviest_cluster", "weighted_mean_cov"]
@@ -204,18 +205,18 @@ def _bounds(poses, bin_xy_m, bin_theta_rad, n_theta):
     return lo, hi
 
 
-@nb.njit(cache=True, fastmath=FLAGS)
-def _member_stats(poses, w, bin_label, inv, best, members):
-    """Weighted mean (circular θ) and covariance of the particles whose bin has label ``best`` (particle i's
-    bin inv[i]; sin θ and cos θ by :func:`hybridloc.vecmath.sincos`, inlined: a fifth of the C library's time);
-    ``members`` (N,) bool is filled with who they are."""
-    sw = 0.0
-    sx = 0.0
-    sy = 0.0
-    ss = 0.0
-    sc = 0.0
+#: the statistics passes run over this many fixed chunks of the particles, summed in chunk order: the serial and
+#: the parallel build add the same numbers in the same order (the same bits), whatever the thread count
+_CHUNKS = 8
+
+
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False)
+def _moments1(poses, w, bin_label, inv, best, members, lo, hi, out):
+    """Particles lo..hi-1: members[i] = (bin label == best), and out[:6] = Σ w, Σ w x, Σ w y, Σ w sin θ,
+    Σ w cos θ, count over the members (sin and cos by :func:`hybridloc.vecmath.sincos`)."""
+    sw = sx = sy = ss = sc = 0.0
     cnt = 0
-    for i in range(poses.shape[0]):
+    for i in range(lo, hi):
         m = bin_label[inv[i]] == best
         members[i] = m
         if m:
@@ -227,30 +228,15 @@ def _member_stats(poses, w, bin_label, inv, best, members):
             ss += wi * sn
             sc += wi * cs
             cnt += 1
-    uniform = not (sw > 0.0)
-    if uniform:  # all member weights zero: equal weights
-        sw = float(cnt)
-        sx = 0.0
-        sy = 0.0
-        ss = 0.0
-        sc = 0.0
-        for i in range(poses.shape[0]):
-            if members[i]:
-                sn, cs = sincos(poses[i, 2])
-                sx += poses[i, 0]
-                sy += poses[i, 1]
-                ss += sn
-                sc += cs
-    mean = np.empty(3)
-    mean[0] = sx / sw
-    mean[1] = sy / sw
-    mean[2] = math.atan2(ss, sc) if (ss != 0.0 or sc != 0.0) else 0.0
-    if mean[2] <= -math.pi:
-        mean[2] = math.pi
-    # the six sums of wi * d[r] * d[c], r <= c, in particle order, θ residuals wrapped around the mean
-    m0, m1, m2 = mean[0], mean[1], mean[2]
+    out[0], out[1], out[2], out[3], out[4], out[5] = sw, sx, sy, ss, sc, float(cnt)
+
+
+@nb.njit(cache=True, fastmath=FLAGS, boundscheck=False)
+def _moments2(poses, w, members, uniform, m0, m1, m2, lo, hi, out):
+    """Particles lo..hi-1: out[:6] = the six sums of w d_r d_c (r <= c) over the members, d = pose - mean with the
+    θ residual wrapped into (-π, π] (w = 1 with ``uniform``)."""
     c00 = c01 = c02 = c11 = c12 = c22 = 0.0
-    for i in range(poses.shape[0]):
+    for i in range(lo, hi):
         if members[i]:
             wi = 1.0 if uniform else w[i]
             d0 = poses[i, 0] - m0
@@ -267,12 +253,74 @@ def _member_stats(poses, w, bin_label, inv, best, members):
             c11 += w1 * d1
             c12 += w1 * a
             c22 += wi * a * a
-    cov = np.empty((3, 3))
-    cov[0, 0], cov[1, 1], cov[2, 2] = c00 / sw, c11 / sw, c22 / sw
-    cov[0, 1] = cov[1, 0] = c01 / sw
-    cov[0, 2] = cov[2, 0] = c02 / sw
-    cov[1, 2] = cov[2, 1] = c12 / sw
-    return mean, cov
+    out[0], out[1], out[2], out[3], out[4], out[5] = c00, c01, c02, c11, c12, c22
+
+
+@nb.njit(cache=True)
+def _stats_serial(poses, w, bin_label, inv, best, members, second, m, part):
+    """One of the two passes (``second``: the covariance about m (3,)) over the fixed chunks, into part (C, 6)."""
+    n = poses.shape[0]
+    for c in range(part.shape[0]):
+        lo, hi = c * n // part.shape[0], (c + 1) * n // part.shape[0]
+        if second:
+            _moments2(poses, w, members, best < 0, m[0], m[1], m[2], lo, hi, part[c])
+        else:
+            _moments1(poses, w, bin_label, inv, best, members, lo, hi, part[c])
+
+
+@nb.njit(cache=True, parallel=True)
+def _stats_parallel(poses, w, bin_label, inv, best, members, second, m, part):
+    """Multi-threaded twin of :func:`_stats_serial` (the same chunks by the same functions: bit-identical)."""
+    n = poses.shape[0]
+    for c in nb.prange(part.shape[0]):
+        lo, hi = c * n // part.shape[0], (c + 1) * n // part.shape[0]
+        if second:
+            _moments2(poses, w, members, best < 0, m[0], m[1], m[2], lo, hi, part[c])
+        else:
+            _moments1(poses, w, bin_label, inv, best, members, lo, hi, part[c])
+
+
+#: the measured serial / parallel choice of the estimate's statistics passes (from 20k particles)
+STATS_THREADS = ThreadChoice("estimate statistics", floor=20_000)
+
+
+def _member_stats(poses, w, bin_label, inv, best, members):
+    """Weighted mean (circular θ) and covariance (3, 3) of the particles whose bin has label ``best`` (particle
+    i's bin inv[i]); ``members`` (N,) bool is filled with who they are. Two passes (the sums, then the
+    covariance about the mean), each over :data:`_CHUNKS` fixed chunks summed in order, serial or parallel as
+    measured (:data:`STATS_THREADS`; the same bits either way). All member weights 0: equal weights."""
+    n = poses.shape[0]
+    part = np.zeros((_CHUNKS, 6))
+    m = np.zeros(3)
+    STATS_THREADS.run(n, _stats_serial, _stats_parallel, poses, w, bin_label, inv, best, members, False, m, part)
+    sums = _ordered_sum(part)
+    sw, sx, sy, ss, sc, cnt = sums
+    uniform = not (sw > 0.0)
+    if uniform:  # all member weights zero: equal weights (rare: the pass again with unit weights)
+        STATS_THREADS.run(n, _stats_serial, _stats_parallel, poses, members.astype(np.float64), bin_label, inv,
+                          best, members, False, m, part)
+        sw, sx, sy, ss, sc, cnt = _ordered_sum(part)
+        sw = cnt
+    m[0] = sx / sw
+    m[1] = sy / sw
+    m[2] = math.atan2(ss, sc) if (ss != 0.0 or sc != 0.0) else 0.0
+    if m[2] <= -math.pi:
+        m[2] = math.pi
+    # the covariance pass; best < 0 tells it to use unit weights (members are already marked)
+    STATS_THREADS.run(n, _stats_serial, _stats_parallel, poses, w, bin_label, inv, -1 if uniform else best,
+                      members, True, m, part)
+    c00, c01, c02, c11, c12, c22 = _ordered_sum(part)
+    cov = np.array([[c00, c01, c02], [c01, c11, c12], [c02, c12, c22]]) / sw
+    return m, cov
+
+
+def _ordered_sum(part: np.ndarray) -> list[float]:
+    """The column sums of part (C, 6), chunk by chunk in order (the same bits for both builds)."""
+    tot = [0.0] * part.shape[1]
+    for row in part.tolist():
+        for k, v in enumerate(row):
+            tot[k] += v
+    return tot
 
 
 _DENSE_MAX_BINS = 8_000_000

@@ -247,8 +247,9 @@ def test_kld_resample_bulk_draws_follow_the_weights():
 
 
 def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
-    """_dense_index, _heaviest_label and _member_stats against the NumPy steps they replaced (bincount of the keys, nonzero,
-    unravel, rank lookup; bincount of the weights per label, argmax), on tracking, global and two-room clouds."""
+    """_dense_index, _heaviest_label and _member_stats against the NumPy steps they replaced (bincount of the keys,
+    nonzero, unravel, rank lookup; bincount of the weights per label, argmax), on tracking, global and two-room
+    clouds."""
     from hybridloc.mcl import cluster as C
     from hybridloc.mcl import weighted_mean_cov
 
