@@ -166,6 +166,26 @@ def test_motion_kernel_builds_agree_bit_for_bit():
     assert np.abs(a - start).max() > 0.1 and a[:, 0].min() == 0.5 and a[:, 1].max() == 7.5  # moved, and clipped
 
 
+@pytest.mark.parametrize("n,m", [(50_000, 50_000), (30_001, 77_777), (90_000, 25_000)])
+def test_systematic_merge_builds_agree_with_the_index_path(monkeypatch, n, m):
+    """systematic_gather's merge over fixed chunks, serial and parallel: the outputs of systematic_from_uniforms,
+    for peaked weights with runs of zeros (chunks that own no output) and u0 near 1."""
+    from hybridloc.mcl.resampling import systematic_from_uniforms, systematic_gather
+
+    rng = np.random.default_rng(n + m)
+    w = rng.random(n) ** 12
+    w[rng.random(n) < 0.3] = 0.0
+    w[n // 3: n // 2] = 0.0
+    poses = np.column_stack([np.arange(n, dtype=float), rng.normal(size=n), rng.normal(size=n)])
+    for u0 in (0.0, 0.37, 1.0 - 2.0**-53):
+        want = poses[systematic_from_uniforms(w, u0, m)]
+        for force in ("serial", "parallel"):
+            monkeypatch.setenv("HYBRIDLOC_THREADS", force)
+            out = np.full((m, 3), np.nan)
+            systematic_gather(w, u0, poses, out)
+            np.testing.assert_array_equal(out, want)
+
+
 def test_estimate_statistics_builds_agree_bit_for_bit(monkeypatch):
     """heaviest_cluster's statistics passes, serial and parallel (fixed chunks summed in order): the same bits, for
     weighted and for all-zero weights (equal weights), with the θ mean wrapping at ±π."""

@@ -21,6 +21,7 @@ import numpy as np
 
 from hybridloc.errors import InputError
 from hybridloc.mcl.kld import kld_resample
+from hybridloc.threadchoice import ThreadChoice
 from hybridloc.vecmath import exp_join, exp_split
 
 __all__ = [
@@ -262,14 +263,10 @@ def resample(log_weights, rng: np.random.Generator, method: str = "systematic",
 
 
 @nb.njit(cache=True, boundscheck=False)
-def systematic_gather(w, u0, poses, out):
-    """Systematic resampling fused with the gather: ``out[k] = poses[j_k]`` (M, 3) for the positions
-    (u0 + k) / M, in place, with no N-sized temporary but the CDF. The arithmetic is that of
-    :func:`systematic_from_uniforms` step for step (weights scaled by their maximum, a sequential cumulative
-    sum, divided by its total, the last entry 1; uniform when the total is not finite and positive), so the
-    indices are the same bit for bit. ``w`` (N,) must be >= 0 (the localizer's exp of normalized log-weights)."""
+def _systematic_cdf(w):
+    """The CDF (N,) of :func:`systematic_from_uniforms`: weights scaled by their maximum, a sequential cumulative
+    sum divided by its total, the last entry 1 (uniform when the total is not finite and positive)."""
     n = w.shape[0]
-    m = out.shape[0]
     top = w[0]
     for i in range(1, n):
         if w[i] > top:
@@ -288,33 +285,77 @@ def systematic_gather(w, u0, poses, out):
     for i in range(n):
         c[i] = c[i] / total
     c[n - 1] = 1.0
-    # Each particle j takes the outputs k with c[j-1] <= p_k < c[j], p_k = min((u0 + k) / m, 1 - 2^-53): their
-    # count K(c[j]) = #{k: p_k < c[j]} is ceil(c[j] m - u0), checked against p_k itself only where c[j] m - u0
-    # lies within 1e-6 of an integer (where rounding could move it). Its pose is written to out[k] and out[k + 1]
-    # whatever the count (a later particle overwrites what is not its own) and to the rest in a loop: no branch
-    # per output, so the merge does not stall on mispredictions (1.33 -> 0.93 ms at 100k, tracking weights).
-    k = 0
-    fm = float(m)
-    for j in range(n):
-        if j == n - 1:
-            kj = m
-        else:
-            cj = c[j]
-            t = cj * fm - u0
-            kj = min(max(int(math.ceil(t)), k), m)
-            if abs(t - math.floor(t + 0.5)) < 1e-6:
-                while kj > k and min((u0 + (kj - 1)) / m, _BELOW_ONE) >= cj:
-                    kj -= 1
-                while kj < m and min((u0 + kj) / m, _BELOW_ONE) < cj:
-                    kj += 1
+    return c
+
+
+def systematic_gather(w, u0, poses, out):
+    """Systematic resampling fused with the gather: ``out[k] = poses[j_k]`` (M, 3) for the positions
+    (u0 + k) / M, in place, with no N-sized temporary but the CDF. The arithmetic is that of
+    :func:`systematic_from_uniforms` step for step (weights scaled by their maximum, a sequential cumulative
+    sum, divided by its total, the last entry 1; uniform when the total is not finite and positive), so the
+    indices are the same bit for bit. ``w`` (N,) must be >= 0 (the localizer's exp of normalized log-weights).
+    The merge runs over fixed chunks of the particles, serial or parallel as measured (:data:`GATHER_THREADS`)."""
+    n = w.shape[0]
+    c = _systematic_cdf(w)
+    poses = np.ascontiguousarray(poses, dtype=np.float64)
+    GATHER_THREADS.run(n, _merge_serial, _merge_parallel, c, float(u0), poses, out)
+
+
+@nb.njit(cache=True, inline="always")
+def _count_below(cj, u0, m):
+    """K(cj) = #{k in [0, m): p_k < cj}, p_k = min((u0 + k) / m, 1 - 2^-53): ceil(cj m - u0), checked against
+    p_k itself only where cj m - u0 lies within 1e-6 of an integer (where rounding could move it)."""
+    t = cj * float(m) - u0
+    kj = min(max(int(math.ceil(t)), 0), m)
+    if abs(t - math.floor(t + 0.5)) < 1e-6:
+        while kj > 0 and min((u0 + (kj - 1)) / m, _BELOW_ONE) >= cj:
+            kj -= 1
+        while kj < m and min((u0 + kj) / m, _BELOW_ONE) < cj:
+            kj += 1
+    return kj
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _merge_chunk(c, u0, poses, out, ja, jb):
+    """Particles ja..jb-1 of the merge: particle j takes the outputs K(c[j-1]) .. K(c[j]) - 1 (the last particle
+    all that remain). Its pose is written to out[k] and out[k + 1] whatever its count (a later particle of the
+    chunk overwrites what is not its own; nothing past the chunk's last output is written) and to the rest in a
+    loop: no branch per output, so the merge does not stall on mispredictions (1.33 -> 0.93 ms at 100k)."""
+    n, m = c.shape[0], out.shape[0]
+    k = 0 if ja == 0 else _count_below(c[ja - 1], u0, m)
+    end = m if jb == n else _count_below(c[jb - 1], u0, m)
+    for j in range(ja, jb):
+        kj = m if j == n - 1 else _count_below(c[j], u0, m)
         x0, x1, x2 = poses[j, 0], poses[j, 1], poses[j, 2]
-        if k < m:
+        if k < end:
             out[k, 0], out[k, 1], out[k, 2] = x0, x1, x2
-        if k + 1 < m:
+        if k + 1 < end:
             out[k + 1, 0], out[k + 1, 1], out[k + 1, 2] = x0, x1, x2
         for r in range(k + 2, kj):
             out[r, 0], out[r, 1], out[r, 2] = x0, x1, x2
         k = kj
+
+
+_MERGE_CHUNKS = 8  # fixed chunks of particles: each output is written by its own particle's chunk only
+
+
+@nb.njit(cache=True)
+def _merge_serial(c, u0, poses, out):
+    n = c.shape[0]
+    for q in range(_MERGE_CHUNKS):
+        _merge_chunk(c, u0, poses, out, q * n // _MERGE_CHUNKS, (q + 1) * n // _MERGE_CHUNKS)
+
+
+@nb.njit(cache=True, parallel=True)
+def _merge_parallel(c, u0, poses, out):
+    """Multi-threaded twin of :func:`_merge_serial`: the chunks write disjoint outputs (the same result)."""
+    n = c.shape[0]
+    for q in nb.prange(_MERGE_CHUNKS):
+        _merge_chunk(c, u0, poses, out, q * n // _MERGE_CHUNKS, (q + 1) * n // _MERGE_CHUNKS)
+
+
+#: the measured serial / parallel choice of the systematic merge (from 20k particles)
+GATHER_THREADS = ThreadChoice("systematic merge", floor=20_000)
 
 
 def resample_set(poses: np.ndarray, weights: np.ndarray, rng: np.random.Generator, method: str, n_out: int,
