@@ -352,7 +352,7 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
     shape = hi - lo + 1
     size = int(shape[0]) * int(shape[1]) * int(shape[2])
     if _dense_pays(size, poses.shape[0]):
-        inv, uniq = _dense_index(poses, float(bin_xy_m), float(bin_theta_rad), n_theta, lo, shape)
+        inv, uniq, bin_w = _dense_index(poses, w, float(bin_xy_m), float(bin_theta_rad), n_theta, lo, shape)
     else:
         cells = _bins(poses, float(bin_xy_m), float(bin_theta_rad), n_theta)[0]
         ox, oy = int(lo[0]), int(lo[1])
@@ -361,12 +361,13 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
         ukeys, inv = np.unique(keys, return_inverse=True)
         inv = inv.reshape(-1)
         uniq = np.column_stack([ukeys // (ny * n_theta) + ox, (ukeys // n_theta) % ny + oy, ukeys % n_theta])
+        bin_w = np.bincount(inv, weights=w, minlength=ukeys.shape[0])
     # labels as they come (not renumbered: a sort of K bins), so ties still go to the lowest label
     bin_label = np.ascontiguousarray(_label_bins(uniq, n_theta), dtype=np.int64).reshape(-1)
     n_lab = int(bin_label.max()) + 1
     n_clusters = int(np.count_nonzero(np.bincount(bin_label, minlength=n_lab)))
     inv = np.ascontiguousarray(inv)
-    best, tot_best = _heaviest_label(w, bin_label, inv, n_lab)
+    best, tot_best = _heaviest_label(bin_w, bin_label, n_lab)
     members = np.empty(poses.shape[0], dtype=np.bool_)
     mean, cov = _member_stats(poses, w, bin_label, inv, best, members)
     s = float(w.sum())
@@ -375,10 +376,10 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
 
 
 @nb.njit(cache=True, boundscheck=False)
-def _dense_index(poses, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
+def _dense_index(poses, w, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
     """The occupied bins of the dense path in one pass each: inv (N,) the rank of each particle's bin among the
     occupied bins in key order (key = (ix * ny + iy) * nθ + iθ over the bounding box ``lo``, ``shape`` of the
-    bins), uniq (K, 3) those bins."""
+    bins), uniq (K, 3) those bins, and bin_w (K,) the weight w (N,) of each bin (summed in particle order)."""
     s1, s2 = shape[1], shape[2]
     size = shape[0] * s1 * s2
     n = poses.shape[0]
@@ -406,24 +407,26 @@ def _dense_index(poses, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
             uniq[j, 2] = k % s2 + lo[2]
             j += 1
     inv = np.empty(n, dtype=np.int64)
+    bin_w = np.zeros(m)
     for i in range(n):
-        inv[i] = pos[keys[i]]
-    return inv, uniq
+        b = pos[keys[i]]
+        inv[i] = b
+        bin_w[b] += w[i]
+    return inv, uniq, bin_w
 
 
 @nb.njit(cache=True, boundscheck=False)
-def _heaviest_label(w, bin_label, inv, n_lab):
-    """The heaviest cluster of labelled bins (labels in [0, n_lab), not necessarily all used): its label and total
-    weight. Weights are summed per label in particle order (as np.bincount); particle i's label is
-    bin_label[inv[i]]."""
+def _heaviest_label(bin_w, bin_label, n_lab):
+    """The heaviest cluster of labelled bins (labels in [0, n_lab), not necessarily all used; every bin holds a
+    particle): its label and total weight, from the bins' weights bin_w (K,) summed per label in bin order;
+    ties go to the lowest label."""
     tot = np.zeros(n_lab)
-    cnt = np.zeros(n_lab, dtype=np.int64)
-    for i in range(w.shape[0]):
-        b = bin_label[inv[i]]
-        tot[b] += w[i]
-        cnt[b] += 1
-    best = -1  # labels need not be contiguous: the heaviest of those that hold particles, ties to the lowest
+    used = np.zeros(n_lab, dtype=np.bool_)
+    for b in range(bin_w.shape[0]):
+        tot[bin_label[b]] += bin_w[b]
+        used[bin_label[b]] = True
+    best = -1
     for c in range(n_lab):
-        if cnt[c] > 0 and (best < 0 or tot[c] > tot[best]):
+        if used[c] and (best < 0 or tot[c] > tot[best]):
             best = c
     return best, tot[best]

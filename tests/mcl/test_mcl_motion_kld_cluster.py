@@ -274,14 +274,15 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         uniq_ref = np.column_stack(np.unravel_index(occ_idx, tuple(int(v) for v in shape))) + lo
         pos = np.zeros(int(np.prod(shape)), dtype=np.int64)
         pos[occ_idx] = np.arange(occ_idx.shape[0])
-        inv, uniq = C._dense_index(p, 0.5, math.radians(10), n_theta, lo, shape)
+        inv, uniq, bin_w = C._dense_index(p, w, 0.5, math.radians(10), n_theta, lo, shape)
         np.testing.assert_array_equal(uniq, uniq_ref)
         np.testing.assert_array_equal(inv, pos[keys])
         _, bin_label = np.unique(C._label_bins(uniq, n_theta), return_inverse=True)
         lab = bin_label.reshape(-1)[inv]
         tot = np.bincount(lab, weights=w)
-        best, tot_best = C._heaviest_label(w, bin_label.reshape(-1), inv, int(tot.shape[0]))
-        assert best == int(np.argmax(tot)) and tot_best == tot[best]
+        np.testing.assert_array_equal(bin_w, np.bincount(inv, weights=w))  # particle order within a bin
+        best, tot_best = C._heaviest_label(bin_w, bin_label.reshape(-1), int(tot.shape[0]))
+        assert best == int(np.argmax(tot)) and tot_best == pytest.approx(tot[best], rel=1e-12)
         members = np.zeros(n, dtype=bool)
         mean, cov = C._member_stats(p, w, bin_label.reshape(-1), inv, best, members)
         np.testing.assert_array_equal(members, lab == best)
