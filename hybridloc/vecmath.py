@@ -88,9 +88,13 @@ def exp_split(t):
 
 @nb.njit(cache=True, fastmath=FLAGS, inline="always")
 def exp_join(a, p, lo, hi):
-    """``a[j] = p[j] · 2^k_j`` for j in [lo, hi): the exp values from :func:`exp_split`'s parts, in place."""
-    bits = a.view(np.int64)
-    for j in range(lo, hi):
+    """``a[j] = p[j] · 2^k_j`` for j in [lo, hi): the exp values from :func:`exp_split`'s parts, in place.
+
+    The loops run over slices from 0 (numba checks a loop index that could be negative for wrap-around on
+    every access; from 0 it cannot be, and the loops vectorize)."""
+    aa, pp = a[lo:hi], p[lo:hi]
+    bits = aa.view(np.int64)
+    for j in range(aa.shape[0]):
         bits[j] = (bits[j] - _SHIFT_BITS + 1023) << 52  # 2**k
-    for j in range(lo, hi):
-        a[j] = a[j] * p[j]
+    for j in range(aa.shape[0]):
+        aa[j] = aa[j] * pp[j]

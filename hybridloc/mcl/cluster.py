@@ -216,15 +216,17 @@ def _moments1(poses, w, bin_label, inv, best, members, lo, hi, out):
     Σ w cos θ, count over the members (sin and cos by :func:`hybridloc.vecmath.sincos`)."""
     sw = sx = sy = ss = sc = 0.0
     cnt = 0
-    for i in range(lo, hi):
+    # slices looped from 0: numba checks an index that could be negative (a loop from lo) for wrap-around
+    p, w, inv, members = poses[lo:hi], w[lo:hi], inv[lo:hi], members[lo:hi]
+    for i in range(p.shape[0]):
         m = bin_label[inv[i]] == best
         members[i] = m
         if m:
             wi = w[i]
-            sn, cs = sincos(poses[i, 2])
+            sn, cs = sincos(p[i, 2])
             sw += wi
-            sx += wi * poses[i, 0]
-            sy += wi * poses[i, 1]
+            sx += wi * p[i, 0]
+            sy += wi * p[i, 1]
             ss += wi * sn
             sc += wi * cs
             cnt += 1
@@ -236,12 +238,13 @@ def _moments2(poses, w, members, uniform, m0, m1, m2, lo, hi, out):
     """Particles lo..hi-1: out[:6] = the six sums of w d_r d_c (r <= c) over the members, d = pose - mean with the
     θ residual wrapped into (-π, π] (w = 1 with ``uniform``)."""
     c00 = c01 = c02 = c11 = c12 = c22 = 0.0
-    for i in range(lo, hi):
+    p, w, members = poses[lo:hi], w[lo:hi], members[lo:hi]  # slices from 0, as in _moments1
+    for i in range(p.shape[0]):
         if members[i]:
             wi = 1.0 if uniform else w[i]
-            d0 = poses[i, 0] - m0
-            d1 = poses[i, 1] - m1
-            a = poses[i, 2] - m2
+            d0 = p[i, 0] - m0
+            d1 = p[i, 1] - m1
+            a = p[i, 2] - m2
             while a > math.pi:
                 a -= 2.0 * math.pi
             while a <= -math.pi:

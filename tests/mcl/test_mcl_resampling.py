@@ -240,3 +240,27 @@ def test_fused_normalization_equals_the_numpy_rules(case):
         assert ess == 7.0 and np.all(w == 1.0 / 7)
     empty = normalize_weights(np.zeros(0))
     assert empty[0].shape == (0,) and empty[1] == -np.inf and empty[3] == 0.0
+
+
+@pytest.mark.parametrize("case", ["spread", "nan_inf", "all_minus_inf", "tiny"])
+def test_normalization_builds_are_bit_identical(case):
+    """The serial and the parallel normalization (NORMALIZE_THREADS picks by timing) sum the same fixed chunks in
+    the same order: the same log-weights, weights, total and ESS, bit for bit, at any size (fewer particles than
+    chunks included)."""
+    from hybridloc.mcl.resampling import _normalize_kernel, _normalize_kernel_parallel
+
+    rng = np.random.default_rng(5)
+    lw = {"spread": rng.normal(0.0, 40.0, 100_003),
+          "nan_inf": np.where(rng.random(50_001) < 0.1, np.nan, rng.normal(0, 5, 50_001)),
+          "all_minus_inf": np.full(30_000, -np.inf), "tiny": np.array([-1.0, 2.0, -np.inf])}[case]
+    if case == "nan_inf":
+        lw[::97] = np.inf
+    outs = []
+    for fn in (_normalize_kernel, _normalize_kernel_parallel):
+        a, b = np.empty_like(lw), np.empty_like(lw)
+        total, ess = fn(lw, a, b)
+        outs.append((a, b, total, ess))
+    np.testing.assert_array_equal(outs[0][0], outs[1][0])
+    np.testing.assert_array_equal(outs[0][1], outs[1][1])
+    assert outs[0][2] == outs[1][2] and outs[0][3] == outs[1][3]
+    assert np.all(np.isfinite(outs[0][1])) and outs[0][1].sum() == pytest.approx(1.0, rel=1e-12)
