@@ -257,12 +257,13 @@ def run(args) -> int:
                  if n == 100000 and start == "tracking" else ""))
     print("\nthread choices measured in this run (hybridloc.threadchoice; best times of the trials):")
     from hybridloc.hybrid.proposal import KDE_THREADS
-    from hybridloc.mcl.cluster import STATS_THREADS
+    from hybridloc.mcl.cluster import INDEX_THREADS, STATS_THREADS
     from hybridloc.mcl.motion import MOTION_THREADS
-    from hybridloc.mcl.resampling import GATHER_THREADS
+    from hybridloc.mcl.resampling import GATHER_THREADS, NORMALIZE_THREADS
     from hybridloc.raycast import FAN_THREADS, RAY_THREADS
 
-    for tc in (THREADS[False], THREADS[True], MOTION_THREADS, GATHER_THREADS, STATS_THREADS, KDE_THREADS, RAY_THREADS,
+    for tc in (THREADS[False], THREADS[True], MOTION_THREADS, NORMALIZE_THREADS, GATHER_THREADS, INDEX_THREADS,
+               STATS_THREADS, KDE_THREADS, RAY_THREADS,
                FAN_THREADS):
         for r in tc.report():
             print(f"  {r['kernel']:34s} {r['sizes'][0]:>10,}-{r['sizes'][1]:<11,} serial {r['serial_ms']:8.3f} ms  "

@@ -379,21 +379,26 @@ def heaviest_cluster(poses: np.ndarray, weights: np.ndarray, bin_xy_m: float = 0
 
 
 @nb.njit(cache=True, boundscheck=False)
-def _dense_index(poses, w, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
-    """The occupied bins of the dense path in one pass each: inv (N,) the rank of each particle's bin among the
-    occupied bins in key order (key = (ix * ny + iy) * nθ + iθ over the bounding box ``lo``, ``shape`` of the
-    bins), uniq (K, 3) those bins, and bin_w (K,) the weight w (N,) of each bin (summed in particle order)."""
-    s1, s2 = shape[1], shape[2]
-    size = shape[0] * s1 * s2
-    n = poses.shape[0]
-    keys = np.empty(n, dtype=np.int64)
-    pos = np.full(size, -1, dtype=np.int64)
-    inv_xy, inv_t = 1.0 / bin_xy_m, 1.0 / bin_theta_rad
-    for i in range(n):
-        c0, c1, c2 = _bin_xyt(poses[i, 0], poses[i, 1], poses[i, 2], inv_xy, inv_t, n_theta)
+def _dense_keys(p, keys, pos, lo, s1, s2, inv_xy, inv_t, n_theta):
+    """Bin keys of the particles p (n, 3) (a chunk, as a slice) into keys (n,); their bins marked 0 in pos."""
+    for i in range(p.shape[0]):
+        c0, c1, c2 = _bin_xyt(p[i, 0], p[i, 1], p[i, 2], inv_xy, inv_t, n_theta)
         k = ((c0 - lo[0]) * s1 + (c1 - lo[1])) * s2 + (c2 - lo[2])
         keys[i] = k
-        pos[k] = 0
+        if pos[k] != 0:  # written once per bin, not per particle: two threads writing the same few bins' cache
+            pos[k] = 0  # lines would pass them back and forth (chunks may both mark a bin: the same value)
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _dense_ranks(keys, pos, inv):
+    """inv = pos[keys] for a chunk (slices): each particle's bin rank."""
+    for i in range(keys.shape[0]):
+        inv[i] = pos[keys[i]]
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _dense_bins(pos, lo, s1, s2, size):
+    """Rank the marked bins of pos in key order (unmarked: -1): the occupied bins uniq (K, 3)."""
     m = 0
     for k in range(size):
         if pos[k] == 0:
@@ -409,13 +414,68 @@ def _dense_index(poses, w, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
             uniq[j, 1] = (k // s2) % s1 + lo[1]
             uniq[j, 2] = k % s2 + lo[2]
             j += 1
-    inv = np.empty(n, dtype=np.int64)
+    return uniq
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _bin_weights(inv, w, m):
+    """The weight w (N,) of each of the m bins, summed in particle order."""
     bin_w = np.zeros(m)
-    for i in range(n):
-        b = pos[keys[i]]
-        inv[i] = b
-        bin_w[b] += w[i]
-    return inv, uniq, bin_w
+    for i in range(inv.shape[0]):
+        bin_w[inv[i]] += w[i]
+    return bin_w
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _dense_index_serial(poses, w, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
+    """The occupied bins of the dense path: inv (N,) the rank of each particle's bin among the occupied bins in
+    key order (key = (ix * ny + iy) * nθ + iθ over the bounding box ``lo``, ``shape`` of the bins), uniq (K, 3)
+    those bins, and bin_w (K,) the weight w (N,) of each bin (summed in particle order). The particle passes run
+    over :data:`_CHUNKS` fixed chunks (as slices), the bin weights in one serial pass: the same result from
+    :func:`_dense_index_parallel`."""
+    s1, s2 = shape[1], shape[2]
+    n = poses.shape[0]
+    keys = np.empty(n, dtype=np.int64)
+    pos = np.full(shape[0] * s1 * s2, -1, dtype=np.int64)
+    inv_xy, inv_t = 1.0 / bin_xy_m, 1.0 / bin_theta_rad
+    for c in range(_CHUNKS):
+        a, b = c * n // _CHUNKS, (c + 1) * n // _CHUNKS
+        _dense_keys(poses[a:b], keys[a:b], pos, lo, s1, s2, inv_xy, inv_t, n_theta)
+    uniq = _dense_bins(pos, lo, s1, s2, pos.shape[0])
+    inv = np.empty(n, dtype=np.int64)
+    for c in range(_CHUNKS):
+        a, b = c * n // _CHUNKS, (c + 1) * n // _CHUNKS
+        _dense_ranks(keys[a:b], pos, inv[a:b])
+    return inv, uniq, _bin_weights(inv, w, uniq.shape[0])
+
+
+@nb.njit(cache=True, boundscheck=False, parallel=True)
+def _dense_index_parallel(poses, w, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
+    """Multi-threaded twin of :func:`_dense_index_serial` (the same chunks, the same result)."""
+    s1, s2 = shape[1], shape[2]
+    n = poses.shape[0]
+    keys = np.empty(n, dtype=np.int64)
+    pos = np.full(shape[0] * s1 * s2, -1, dtype=np.int64)
+    inv_xy, inv_t = 1.0 / bin_xy_m, 1.0 / bin_theta_rad
+    for c in nb.prange(_CHUNKS):
+        a, b = c * n // _CHUNKS, (c + 1) * n // _CHUNKS
+        _dense_keys(poses[a:b], keys[a:b], pos, lo, s1, s2, inv_xy, inv_t, n_theta)
+    uniq = _dense_bins(pos, lo, s1, s2, pos.shape[0])
+    inv = np.empty(n, dtype=np.int64)
+    for c in nb.prange(_CHUNKS):
+        a, b = c * n // _CHUNKS, (c + 1) * n // _CHUNKS
+        _dense_ranks(keys[a:b], pos, inv[a:b])
+    return inv, uniq, _bin_weights(inv, w, uniq.shape[0])
+
+
+#: the measured serial / parallel choice of the dense bin index (from 20k particles)
+INDEX_THREADS = ThreadChoice("estimate bin index", floor=20_000)
+
+
+def _dense_index(poses, w, bin_xy_m, bin_theta_rad, n_theta, lo, shape):
+    """:func:`_dense_index_serial` or its parallel twin, as measured (:data:`INDEX_THREADS`)."""
+    return INDEX_THREADS.run(poses.shape[0], _dense_index_serial, _dense_index_parallel, poses, w, bin_xy_m,
+                             bin_theta_rad, n_theta, lo, shape)
 
 
 @nb.njit(cache=True, boundscheck=False)

@@ -401,9 +401,10 @@ def _merge_chunk(c, u0, poses, out, ja, jb):
     n, m = c.shape[0], out.shape[0]
     k = 0 if ja == 0 else _count_below(c[ja - 1], u0, m)
     end = m if jb == n else _count_below(c[jb - 1], u0, m)
-    for j in range(ja, jb):
-        kj = m if j == n - 1 else _count_below(c[j], u0, m)
-        x0, x1, x2 = poses[j, 0], poses[j, 1], poses[j, 2]
+    cc, pp = c[ja:jb], poses[ja:jb]  # slices looped from 0 (no wrap-around check per access)
+    for q in range(cc.shape[0]):
+        kj = m if ja + q == n - 1 else _count_below(cc[q], u0, m)
+        x0, x1, x2 = pp[q, 0], pp[q, 1], pp[q, 2]
         if k < end:
             out[k, 0], out[k, 1], out[k, 2] = x0, x1, x2
         if k + 1 < end:

@@ -275,6 +275,9 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         pos = np.zeros(int(np.prod(shape)), dtype=np.int64)
         pos[occ_idx] = np.arange(occ_idx.shape[0])
         inv, uniq, bin_w = C._dense_index(p, w, 0.5, math.radians(10), n_theta, lo, shape)
+        for build in (C._dense_index_serial, C._dense_index_parallel):  # the two builds INDEX_THREADS picks from
+            for got, want in zip(build(p, w, 0.5, math.radians(10), n_theta, lo, shape), (inv, uniq, bin_w)):
+                np.testing.assert_array_equal(got, want)
         np.testing.assert_array_equal(uniq, uniq_ref)
         np.testing.assert_array_equal(inv, pos[keys])
         _, bin_label = np.unique(C._label_bins(uniq, n_theta), return_inverse=True)
