@@ -257,9 +257,10 @@ def run(args) -> int:
                  if n == 100000 and start == "tracking" else ""))
     print("\nthread choices measured in this run (hybridloc.threadchoice; best times of the trials):")
     from hybridloc.hybrid.proposal import KDE_THREADS
-    from hybridloc.mcl.cluster import INDEX_THREADS, STATS_THREADS
+    from hybridloc.mcl.binning import INDEX_THREADS, STATS_THREADS
     from hybridloc.mcl.motion import MOTION_THREADS
-    from hybridloc.mcl.resampling import GATHER_THREADS, NORMALIZE_THREADS
+    from hybridloc.mcl.resampling import GATHER_THREADS
+    from hybridloc.mcl.weights import NORMALIZE_THREADS
     from hybridloc.raycast import FAN_THREADS, RAY_THREADS
 
     for tc in (THREADS[False], THREADS[True], MOTION_THREADS, NORMALIZE_THREADS, GATHER_THREADS, INDEX_THREADS,

@@ -29,7 +29,7 @@ import numpy as np
 
 from hybridloc.vecmath import exp_join, exp_split
 
-__all__ = ["GlobalAnneal", "tempering_beta", "ess_tempered", "BETA_MIN", "CONVERGED_WEIGHT"]
+__all__ = ["GlobalAnneal", "tempering_beta", "ess_tempered", "log_sum_exp2", "BETA_MIN", "CONVERGED_WEIGHT"]
 
 CONVERGED_WEIGHT = 0.9  # the heaviest cluster's share of the weight that ends a global start
 BETA_MIN = 1e-9  # the smallest scale searched: a scan counts for at least this share of itself
@@ -46,9 +46,11 @@ def _tempered(log_w, log_lik, beta, i):
 
 
 @nb.njit(cache=True, boundscheck=False, fastmath={"nsz", "contract"})
-def ess_tempered(log_w, log_lik, beta):
-    """ESS = (Σ w)² / Σ w² of the weights exp(log_w + β log_lik) over all (N,) particles (0 when all are -inf).
-    The exp is :mod:`hybridloc.vecmath`'s, in blocks of 512 (a weight under e^-708 of the largest counts 0)."""
+def _tempered_sums(log_w, log_lik, beta):
+    """(m, Σ e, Σ e²) of e = exp(log_w + β log_lik - m) over all (N,) particles, m the largest exponent (-inf:
+    all -inf, then the sums are 0). The exp is :mod:`hybridloc.vecmath`'s, in blocks of 512 taken as slices
+    looped from 0 (an index from an offset pays numba's wrap-around check); a weight under e^-708 of the
+    largest counts 0. NaN exponents are skipped by the maximum and count 0."""
     n = log_w.shape[0]
     m = -np.inf
     for i in range(n):
@@ -56,23 +58,39 @@ def ess_tempered(log_w, log_lik, beta):
         if v > m:
             m = v
     if m == -np.inf:
-        return 0.0
+        return m, 0.0, 0.0
     a = np.empty(_BLOCK)
     p = np.empty(_BLOCK)
     s1 = 0.0
     s2 = 0.0
     for b0 in range(0, n, _BLOCK):
-        nb_ = min(_BLOCK, n - b0)
+        lw, ll = log_w[b0:b0 + _BLOCK], log_lik[b0:b0 + _BLOCK]
+        nb_ = lw.shape[0]
         for j in range(nb_):
-            t = _tempered(log_w, log_lik, beta, b0 + j) - m
+            t = _tempered(lw, ll, beta, j) - m
             a[j], p[j] = exp_split(min(max(t, -708.0), 0.0))
         exp_join(a, p, 0, nb_)
         for j in range(nb_):
-            t = _tempered(log_w, log_lik, beta, b0 + j) - m
+            t = _tempered(lw, ll, beta, j) - m
             e = a[j] if t >= -708.0 else 0.0
             s1 += e
             s2 += e * e
-    return s1 * s1 / s2
+    return m, s1, s2
+
+
+def ess_tempered(log_w, log_lik, beta):
+    """ESS = (Σ w)² / Σ w² of the weights exp(log_w + β log_lik) over all (N,) particles (0 when all are -inf)."""
+    m, s1, s2 = _tempered_sums(log_w, log_lik, float(beta))
+    return 0.0 if m == -np.inf else s1 * s1 / s2
+
+
+def log_sum_exp2(log_w: np.ndarray, log_lik: np.ndarray) -> float:
+    """log Σ exp(log_w + log_lik) over (N,) arrays (-inf when every term is -inf), in one fused numba pass (no
+    N-sized temporary; augmented MCL's average likelihood: 2.6 ms with ``np.logaddexp.reduce`` at 100k)."""
+    lw = np.ascontiguousarray(log_w, dtype=np.float64)
+    ll = np.ascontiguousarray(log_lik, dtype=np.float64)
+    m, s1, _ = _tempered_sums(lw, ll, 1.0)
+    return float(m + math.log(s1)) if m != -np.inf else -math.inf
 
 
 def tempering_beta(log_w: np.ndarray, log_lik: np.ndarray, fraction: float) -> float:

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from hybridloc.mcl.anneal import log_sum_exp2
 from hybridloc.mcl.params import AugmentedParams
 
 __all__ = ["AugmentedTracker"]
@@ -34,7 +35,7 @@ class AugmentedTracker:
         ap = self.params
         if not ap.enabled:
             return
-        lw_avg = float(np.logaddexp.reduce(log_w + log_lik)) / n_beams  # log of Σ w p(z|x), per counted beam
+        lw_avg = log_sum_exp2(log_w, log_lik) / n_beams  # log of Σ w p(z|x), per counted beam
         if self.log_w_slow is None:
             self.log_w_slow = self.log_w_fast = lw_avg
             return

@@ -98,3 +98,17 @@ def test_bad_fraction_is_a_config_error():
     on = GlobalAnneal(0.5)
     on.start()
     assert on.apply(lw, ll, lambda f: None)[1] > -100.0 * 0.1
+
+
+def test_log_sum_exp2_equals_numpy_logaddexp():
+    """The fused log Σ exp(a + b) (augmented MCL's average likelihood) against NumPy's logaddexp reduction, on
+    spread, huge-offset and partly -inf inputs; all -inf gives -inf."""
+    from hybridloc.mcl.anneal import log_sum_exp2
+
+    rng = np.random.default_rng(3)
+    for n, off in [(1, 0.0), (511, -30.0), (513, 5.0), (100_000, -1e5)]:
+        a, b = rng.normal(off, 20.0, n), rng.normal(-50.0, 30.0, n)
+        b[rng.random(n) < 0.2] = -np.inf
+        b[0] = 0.0
+        assert log_sum_exp2(a, b) == pytest.approx(float(np.logaddexp.reduce(a + b)), rel=1e-12, abs=1e-9)
+    assert log_sum_exp2(np.full(4, -np.inf), np.zeros(4)) == -np.inf

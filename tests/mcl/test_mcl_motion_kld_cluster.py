@@ -247,9 +247,10 @@ def test_kld_resample_bulk_draws_follow_the_weights():
 
 
 def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
-    """_dense_index, _heaviest_label and _member_stats against the NumPy steps they replaced (bincount of the keys,
+    """dense_index, heaviest_label and member_stats against the NumPy steps they replaced (bincount of the keys,
     nonzero, unravel, rank lookup; bincount of the weights per label, argmax), on tracking, global and two-room
     clouds."""
+    from hybridloc.mcl import binning as B
     from hybridloc.mcl import cluster as C
     from hybridloc.mcl import weighted_mean_cov
 
@@ -266,7 +267,7 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         p[:, 2] = np.arctan2(np.sin(p[:, 2]), np.cos(p[:, 2]))
         w = rng.random(n) ** 3
         n_theta = 36
-        cells, lo, hi = C._bins(p, 0.5, math.radians(10), n_theta)
+        cells, lo, hi = C.bin_cells(p, 0.5, math.radians(10), n_theta)
         shape = hi - lo + 1
         c = cells - lo
         keys = (c[:, 0] * shape[1] + c[:, 1]) * shape[2] + c[:, 2]
@@ -274,8 +275,8 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         uniq_ref = np.column_stack(np.unravel_index(occ_idx, tuple(int(v) for v in shape))) + lo
         pos = np.zeros(int(np.prod(shape)), dtype=np.int64)
         pos[occ_idx] = np.arange(occ_idx.shape[0])
-        inv, uniq, bin_w = C._dense_index(p, w, 0.5, math.radians(10), n_theta, lo, shape)
-        for build in (C._dense_index_serial, C._dense_index_parallel):  # the two builds INDEX_THREADS picks from
+        inv, uniq, bin_w = C.dense_index(p, w, 0.5, math.radians(10), n_theta, lo, shape)
+        for build in (B._dense_index_serial, B._dense_index_parallel):  # the two builds INDEX_THREADS picks from
             for got, want in zip(build(p, w, 0.5, math.radians(10), n_theta, lo, shape), (inv, uniq, bin_w)):
                 np.testing.assert_array_equal(got, want)
         np.testing.assert_array_equal(uniq, uniq_ref)
@@ -284,10 +285,10 @@ def test_fused_cluster_kernels_match_the_numpy_path_bit_for_bit():
         lab = bin_label.reshape(-1)[inv]
         tot = np.bincount(lab, weights=w)
         np.testing.assert_array_equal(bin_w, np.bincount(inv, weights=w))  # particle order within a bin
-        best, tot_best = C._heaviest_label(bin_w, bin_label.reshape(-1), int(tot.shape[0]))
+        best, tot_best = C.heaviest_label(bin_w, bin_label.reshape(-1), int(tot.shape[0]))
         assert best == int(np.argmax(tot)) and tot_best == pytest.approx(tot[best], rel=1e-12)
         members = np.zeros(n, dtype=bool)
-        mean, cov = C._member_stats(p, w, bin_label.reshape(-1), inv, best, members)
+        mean, cov = C.member_stats(p, w, bin_label.reshape(-1), inv, best, members)
         np.testing.assert_array_equal(members, lab == best)
         m_ref, c_ref = weighted_mean_cov(p[members], w[members])
         np.testing.assert_allclose(mean, m_ref, rtol=0, atol=1e-12)
@@ -303,8 +304,8 @@ def test_a_few_particles_spread_over_a_building_take_the_sparse_path(monkeypatch
     p = np.vstack([np.column_stack([rng.normal(40, 0.1, 500), rng.normal(60, 0.1, 500), rng.normal(1, 0.03, 500)]),
                    np.column_stack([rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(-3, 3, 25)])])
     w = np.r_[np.full(500, 1.0), np.full(25, 0.5)]
-    calls, dense_index = [], C._dense_index
-    monkeypatch.setattr(C, "_dense_index", lambda *a: calls.append(1) or dense_index(*a))
+    calls, dense_index = [], C.dense_index
+    monkeypatch.setattr(C, "dense_index", lambda *a: calls.append(1) or dense_index(*a))
     sparse = C.heaviest_cluster(p, w)
     assert calls == []  # the box of 200 x 200 x 36 bins was not scanned
     monkeypatch.undo()

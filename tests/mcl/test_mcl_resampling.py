@@ -247,7 +247,7 @@ def test_normalization_builds_are_bit_identical(case):
     """The serial and the parallel normalization (NORMALIZE_THREADS picks by timing) sum the same fixed chunks in
     the same order: the same log-weights, weights, total and ESS, bit for bit, at any size (fewer particles than
     chunks included)."""
-    from hybridloc.mcl.resampling import _normalize_kernel, _normalize_kernel_parallel
+    from hybridloc.mcl.weights import _normalize_kernel, _normalize_kernel_parallel
 
     rng = np.random.default_rng(5)
     lw = {"spread": rng.normal(0.0, 40.0, 100_003),

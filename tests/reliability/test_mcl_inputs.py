@@ -245,7 +245,7 @@ def test_sparse_cluster_labels_equal_dense_ones(n, sigma, seed):
     g = np.random.default_rng(seed)
     poses = g.normal(0, sigma, (n, 3))
     poses[:, 2] = np.angle(np.exp(3j * poses[:, 2]))
-    cells, _, _ = C._bins(poses, 0.5, math.radians(10), 36)
+    cells, _, _ = C.bin_cells(poses, 0.5, math.radians(10), 36)
     uniq = np.unique(cells, axis=0)
     _, a = np.unique(C._label_bins_dense(uniq, 36), return_inverse=True)
     _, b = np.unique(C._label_bins_sparse(uniq, 36), return_inverse=True)
