@@ -19,6 +19,13 @@ through free space, a 360-beam 12 m scan ray-cast from the map with 2 cm noise, 
 
 Run: ``hybridloc bench globalloc`` (a few minutes on the 2-core machine); ``--quick`` for a smoke run on
 3 x 3 tiles with 100k / 10k particles.
+
+Global localization on this map is hard by construction: four mirror images of one building repeat 14 times
+each, told apart only by the boxes, and 1M particles put about 11 within 1 m and 0.3 rad of the truth. Measured
+(2026-12-22, ``--global-trials 4``): 1 of 4 trials converged (step 40, 5.1 s of filter time); two settled on a
+look-alike tile 144 and 196 m off, one stayed split (70 % on a wrong tile). The tempering's end once KLD has shrunk
+the set to its minimum (:meth:`hybridloc.mcl.anneal.GlobalAnneal.observe_count`) took the converging trial from
+step 77 to 40; it cannot bring back a true place lost in the first steps. That is the network's job in the hybrid.
 """
 
 from __future__ import annotations
@@ -183,8 +190,9 @@ def global_trial(loc, lidar, gt, odom, ranges, steps: int, trial: int):
     head = (f"  trial {trial}: init {init_ms:.0f} ms; particles {shown}, ... {counts[-1]:,}; step time first "
             f"{times[0]:.0f} ms, median {np.median(times):.0f} ms, last {times[-1]:.0f} ms; ")
     if done is None:
+        wrong = " (settled on a look-alike place)" if e.cluster_weight >= 0.9 else ""
         print(head + f"did NOT converge within {len(times)} steps ({total_ms / 1e3:.1f} s of filter time; last "
-              f"error {err:.2f} m, heaviest cluster {e.cluster_weight:.2f})")
+              f"error {err:.2f} m, heaviest cluster {e.cluster_weight:.2f}{wrong})")
     else:
         print(head + f"converged at step {done[0] + 1} after {done[1] / 1e3:.1f} s of filter time "
               f"({STEP_M * (done[0] + 1):.1f} m of travel at most), {counts[done[0]]:,} particles then")

@@ -137,6 +137,16 @@ class GlobalAnneal:
         if self.active and fits and weight >= CONVERGED_WEIGHT:
             self.active = False
 
+    def observe_count(self, n: int, kld_min: int | None) -> None:
+        """End the global start once KLD sampling has shrunk the set to its minimum (``kld_min``; None: no KLD):
+        the bound says the cloud fills only a few bins, i.e. a few compact hypotheses with many particles each,
+        which is what the tempering was for. From there each scan's whole evidence decides between them; tempered
+        on, β stays near the within-hypothesis collapse (0.05 for 2,000 particles and 60 beams) and look-alike
+        places are told apart some twenty times slower (``hybridloc bench globalloc``: a set stuck at two modes of
+        50 % and 25 % for 30 steps, the true one second)."""
+        if self.active and kld_min is not None and n <= kld_min:
+            self.active = False
+
     def apply(self, log_w: np.ndarray, log_lik: np.ndarray, flag) -> np.ndarray:
         """The scan log-likelihoods (N,) to add to the log-weights (N,): scaled by β while a global start lasts
         (``flag('annealed')`` is called then), as given otherwise."""

@@ -317,6 +317,7 @@ class MonteCarloLocalizer:
         level = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)
         self.lost.observe_fit(self._fit, level, same_step=same_step)
         self.anneal.observe_cluster(c.weight, lf is not None and self._fit >= level)  # converged: plain MCL
+        self.anneal.observe_count(self.n, self.params.kld.min_particles if self.params.kld.enabled else None)
         if self.lost.low_fit:
             status = "lost"
         elif (self._injected > 0 and self.inject_probability() > self.params.augmented.recovering_p) or c.weight < 0.5:

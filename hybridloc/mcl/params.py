@@ -322,8 +322,9 @@ class MCLParams:
             far from obstacles (the Gaussian falls back to any free cell, then to the map bounds).
         anneal_ess_fraction: after a global start (``init_uniform``) each scan's log-likelihood is scaled by
             the largest β <= 1 that keeps the effective sample size at least this fraction of its value before
-            the scan, until a scan is taken whole or one cluster holding 90 % of the weight fits the scan
-            (:mod:`hybridloc.mcl.anneal`); 0 = off (the book). 0.5 is the resampling rule's ESS fraction.
+            the scan, until a scan is taken whole, one cluster holding 90 % of the weight fits the scan or KLD
+            sampling has shrunk the set to its minimum (:mod:`hybridloc.mcl.anneal`); 0 = off (the book). 0.5 is
+            the resampling rule's ESS fraction.
     """
 
     n_particles: int = 2000

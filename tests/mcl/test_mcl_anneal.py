@@ -112,3 +112,18 @@ def test_log_sum_exp2_equals_numpy_logaddexp():
         b[0] = 0.0
         assert log_sum_exp2(a, b) == pytest.approx(float(np.logaddexp.reduce(a + b)), rel=1e-12, abs=1e-9)
     assert log_sum_exp2(np.full(4, -np.inf), np.zeros(4)) == -np.inf
+
+
+def test_the_global_start_ends_when_kld_reaches_its_minimum():
+    """KLD sampling shrunk to its minimum: a few compact hypotheses are left and each scan counts whole from then on;
+    above the minimum, or without KLD, the tempering goes on."""
+    a = GlobalAnneal(0.5)
+    a.start()
+    a.observe_count(2_001, 2_000)
+    a.observe_count(500, None)
+    assert a.active
+    a.observe_count(2_000, 2_000)
+    assert not a.active
+    off = GlobalAnneal(0.0)
+    off.start()
+    assert not off.active
