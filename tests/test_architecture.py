@@ -14,7 +14,8 @@ PKG = ROOT / "hybridloc"
 
 #: Lower layers never import higher ones (lazy imports inside functions count too).
 LAYERS = {
-    0: ("errors", "io_utils", "geometry", "config", "resources", "sensors", "stats", "threadchoice", "vecmath", ""),
+    0: ("errors", "io_utils", "geometry", "config", "resources", "sensors", "stats", "threadchoice", "vecmath",
+        "kernelcache", ""),
     1: ("raycast", "grid", "map_io", "mapping", "formats"),
     2: ("mcl", "net", "sim", "datasets"),
     3: ("hybrid", "schema"),
