@@ -8,8 +8,8 @@ their old machine code: seen here, where the motion kernel kept the old ziggurat
 until its cache files were deleted. On import (``hybridloc/__init__.py``) :func:`refresh` compares a stamp of
 every module (path, size, modification time) with the one written beside the caches and, when they differ,
 deletes the package's cache files, so every kernel compiles afresh once. A read-only install is left alone
-(there numba caches elsewhere and a reinstall rewrites every file anyway). ``HYBRIDLOC_NUMBA_CACHE=keep`` turns
-the check off.
+(there numba caches elsewhere and a reinstall rewrites every file anyway), and so is a cache that
+``NUMBA_CACHE_DIR`` moves out of the package. ``HYBRIDLOC_NUMBA_CACHE=keep`` turns the check off.
 """
 
 from __future__ import annotations
