@@ -87,14 +87,11 @@ def exp_split(t):
 
 
 @nb.njit(cache=True, fastmath=FLAGS, inline="always")
-def exp_join(a, p, lo, hi):
-    """``a[j] = p[j] · 2^k_j`` for j in [lo, hi): the exp values from :func:`exp_split`'s parts, in place.
-
-    The loops run over slices from 0 (numba checks a loop index that could be negative for wrap-around on
-    every access; from 0 it cannot be, and the loops vectorize)."""
-    aa, pp = a[lo:hi], p[lo:hi]
-    bits = aa.view(np.int64)
-    for j in range(aa.shape[0]):
+def exp_join(a, p, n):
+    """``a[j] = p[j] · 2^k_j`` for j < n: the exp values from :func:`exp_split`'s parts, in place (a caller with a
+    chunk passes its slices: the loops run from 0, so numba needs no wrap-around check and they vectorize)."""
+    bits = a.view(np.int64)
+    for j in range(n):
         bits[j] = (bits[j] - _SHIFT_BITS + 1023) << 52  # 2**k
-    for j in range(aa.shape[0]):
-        aa[j] = aa[j] * pp[j]
+    for j in range(n):
+        a[j] = a[j] * p[j]

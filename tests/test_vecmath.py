@@ -18,7 +18,7 @@ def _sincos_all(x, s, c):
 def _exp_all(t, a, p):
     for i in range(t.shape[0]):
         a[i], p[i] = exp_split(t[i])
-    exp_join(a, p, 0, t.shape[0])
+    exp_join(a, p, t.shape[0])
 
 
 def test_sincos_within_one_ulp_of_one_on_four_turns_and_at_the_quadrant_edges():

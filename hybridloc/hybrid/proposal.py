@@ -67,7 +67,7 @@ def _row(xi0, xi1, xi2, rx, ry, ra, lw, inv_h, terms, a, p):
         m = max(m, terms[j])
     for j in range(k):
         a[j], p[j] = exp_split(max(terms[j] - m, -708.0))
-    exp_join(a, p, 0, k)
+    exp_join(a, p, k)
     s0 = s1 = s2 = s3 = 0.0  # four partial sums in a fixed order: the same bits on every build
     j = 0
     while j + 4 <= k:

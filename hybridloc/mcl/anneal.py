@@ -69,7 +69,7 @@ def _tempered_sums(log_w, log_lik, beta):
         for j in range(nb_):
             t = _tempered(lw, ll, beta, j) - m
             a[j], p[j] = exp_split(min(max(t, -708.0), 0.0))
-        exp_join(a, p, 0, nb_)
+        exp_join(a, p, nb_)
         for j in range(nb_):
             t = _tempered(lw, ll, beta, j) - m
             e = a[j] if t >= -708.0 else 0.0

@@ -63,7 +63,7 @@ def _chunk_exp(lw, top, out_lw, out_w):
     """out_w = exp(lw - top) (0 for NaN, ±inf and under e^-708; ``out_lw`` is scratch); returns their sum."""
     for i in range(lw.shape[0]):
         out_w[i], out_lw[i] = exp_split(min(max(lw[i] - top, -708.0), 0.0))  # NaN: max gives -708
-    exp_join(out_w, out_lw, 0, lw.shape[0])
+    exp_join(out_w, out_lw, lw.shape[0])
     acc = 0.0
     for i in range(lw.shape[0]):
         d = lw[i] - top
