@@ -24,73 +24,21 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
-from hybridloc.vecmath import exp_join, exp_split
+from hybridloc.mcl.weights import tempered_exp_sums
 
-__all__ = ["GlobalAnneal", "tempering_beta", "ess_tempered", "log_sum_exp2", "BETA_MIN", "CONVERGED_WEIGHT"]
+__all__ = ["GlobalAnneal", "tempering_beta", "ess_tempered", "BETA_MIN", "CONVERGED_WEIGHT"]
 
 CONVERGED_WEIGHT = 0.9  # the heaviest cluster's share of the weight that ends a global start
 BETA_MIN = 1e-9  # the smallest scale searched: a scan counts for at least this share of itself
 _BISECTIONS = 16  # in log β over [BETA_MIN, 1]: β to within a factor 1.00032
 
 
-_BLOCK = 512  # particles per block of the exp scratch
-
-
-@nb.njit(cache=True, inline="always")
-def _tempered(log_w, log_lik, beta, i):
-    """log_w + β log_lik of particle i; β = 0 gives log_w alone (0 · -inf is not a weight)."""
-    return log_w[i] + beta * log_lik[i] if beta != 0.0 else log_w[i]
-
-
-@nb.njit(cache=True, boundscheck=False, fastmath={"nsz", "contract"})
-def _tempered_sums(log_w, log_lik, beta):
-    """(m, Σ e, Σ e²) of e = exp(log_w + β log_lik - m) over all (N,) particles, m the largest exponent (-inf:
-    all -inf, then the sums are 0). The exp is :mod:`hybridloc.vecmath`'s, in blocks of 512 taken as slices
-    looped from 0 (an index from an offset pays numba's wrap-around check); a weight under e^-708 of the
-    largest counts 0. NaN exponents are skipped by the maximum and count 0."""
-    n = log_w.shape[0]
-    m = -np.inf
-    for i in range(n):
-        v = _tempered(log_w, log_lik, beta, i)
-        if v > m:
-            m = v
-    if m == -np.inf:
-        return m, 0.0, 0.0
-    a = np.empty(_BLOCK)
-    p = np.empty(_BLOCK)
-    s1 = 0.0
-    s2 = 0.0
-    for b0 in range(0, n, _BLOCK):
-        lw, ll = log_w[b0:b0 + _BLOCK], log_lik[b0:b0 + _BLOCK]
-        nb_ = lw.shape[0]
-        for j in range(nb_):
-            t = _tempered(lw, ll, beta, j) - m
-            a[j], p[j] = exp_split(min(max(t, -708.0), 0.0))
-        exp_join(a, p, nb_)
-        for j in range(nb_):
-            t = _tempered(lw, ll, beta, j) - m
-            e = a[j] if t >= -708.0 else 0.0
-            s1 += e
-            s2 += e * e
-    return m, s1, s2
-
-
 def ess_tempered(log_w, log_lik, beta):
     """ESS = (Σ w)² / Σ w² of the weights exp(log_w + β log_lik) over all (N,) particles (0 when all are -inf)."""
-    m, s1, s2 = _tempered_sums(log_w, log_lik, float(beta))
+    m, s1, s2 = tempered_exp_sums(log_w, log_lik, float(beta))
     return 0.0 if m == -np.inf else s1 * s1 / s2
-
-
-def log_sum_exp2(log_w: np.ndarray, log_lik: np.ndarray) -> float:
-    """log Σ exp(log_w + log_lik) over (N,) arrays (-inf when every term is -inf), in one fused numba pass (no
-    N-sized temporary; augmented MCL's average likelihood: 2.6 ms with ``np.logaddexp.reduce`` at 100k)."""
-    lw = np.ascontiguousarray(log_w, dtype=np.float64)
-    ll = np.ascontiguousarray(log_lik, dtype=np.float64)
-    m, s1, _ = _tempered_sums(lw, ll, 1.0)
-    return float(m + math.log(s1)) if m != -np.inf else -math.inf
 
 
 def tempering_beta(log_w: np.ndarray, log_lik: np.ndarray, fraction: float) -> float:
@@ -141,9 +89,9 @@ class GlobalAnneal:
         """End the global start once KLD sampling has shrunk the set to its minimum (``kld_min``; None: no KLD):
         the bound says the cloud fills only a few bins, i.e. a few compact hypotheses with many particles each,
         which is what the tempering was for. From there each scan's whole evidence decides between them; tempered
-        on, β stays near the within-hypothesis collapse (0.05 for 2,000 particles and 60 beams) and look-alike
-        places are told apart some twenty times slower (``hybridloc bench globalloc``: a set stuck at two modes of
-        50 % and 25 % for 30 steps, the true one second)."""
+        on, β stays near the within-hypothesis collapse (0.05–0.1 for 2,000 particles and 60 beams), so a scan
+        counts for a tenth or less between look-alike places. ``hybridloc bench globalloc --global-trials 4``:
+        the one trial that converges does so at step 40 with this rule, at step 77 without it."""
         if self.active and kld_min is not None and n <= kld_min:
             self.active = False
 

@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 
-from hybridloc.mcl.anneal import log_sum_exp2
 from hybridloc.mcl.params import AugmentedParams
+from hybridloc.mcl.weights import log_sum_exp2
 
 __all__ = ["AugmentedTracker"]
 

@@ -1,5 +1,7 @@
 """Log-weight arithmetic of the particle filter: log-sum-exp normalization, the fused one-pass normalization a
-filter step uses (weights, log total and ESS together) and the effective sample size.
+filter step uses (weights, log total and ESS together), the effective sample size, and the fused sums of
+exp(log_w + β log_lik) that the tempering's ESS (:mod:`hybridloc.mcl.anneal`) and augmented MCL's average
+likelihood (:func:`log_sum_exp2`) take without an N-sized temporary.
 
 :func:`normalize_weights` runs over eight fixed chunks of the particles, its sums added chunk by chunk in order,
 so its serial and parallel builds give the same bits and :data:`NORMALIZE_THREADS` picks by timing.
@@ -15,7 +17,8 @@ import numpy as np
 from hybridloc.threadchoice import ThreadChoice
 from hybridloc.vecmath import exp_join, exp_split
 
-__all__ = ["normalize_log_weights", "normalize_weights", "effective_sample_size", "NORMALIZE_THREADS"]
+__all__ = ["normalize_log_weights", "normalize_weights", "effective_sample_size", "tempered_exp_sums", "log_sum_exp2",
+           "NORMALIZE_THREADS"]
 
 
 def normalize_log_weights(log_weights: np.ndarray) -> tuple[np.ndarray, float]:
@@ -125,15 +128,10 @@ def _normalize_with(stage_fn, lw, out_lw, out_w) -> tuple[float, float]:
         out_w[:] = 1.0 / n
         return -math.inf, float(n)
     stage_fn(lw, out_lw, out_w, 1, top, 0.0, 0.0, part)
-    acc = 0.0
-    for v in part.tolist():
-        acc += v
+    acc = sum(part.tolist())  # left to right, in chunk order
     log_z = math.log(acc)
     stage_fn(lw, out_lw, out_w, 2, top, log_z, 1.0 / acc, part)
-    sq = 0.0
-    for v in part.tolist():
-        sq += v
-    return top + log_z, 1.0 / sq
+    return top + log_z, 1.0 / sum(part.tolist())
 
 
 def _normalize_kernel(lw, out_lw, out_w):
@@ -176,3 +174,54 @@ def effective_sample_size(log_weights: np.ndarray) -> float:
     if lw.shape[0] == 0:
         return 0.0
     return float(1.0 / np.sum(np.exp(2.0 * lw)))
+
+
+_BLOCK = 512  # particles per block of the exp scratch
+
+
+@nb.njit(cache=True, inline="always")
+def _tempered(log_w, log_lik, beta, i):
+    """log_w + β log_lik of particle i; β = 0 gives log_w alone (0 · -inf is not a weight)."""
+    return log_w[i] + beta * log_lik[i] if beta != 0.0 else log_w[i]
+
+
+@nb.njit(cache=True, boundscheck=False, fastmath={"nsz", "contract"})
+def tempered_exp_sums(log_w, log_lik, beta):
+    """(m, Σ e, Σ e²) of e = exp(log_w + β log_lik - m) over all (N,) particles, m the largest exponent (-inf:
+    all -inf, then the sums are 0). The exp is :mod:`hybridloc.vecmath`'s, in blocks of 512 taken as slices
+    looped from 0 (an index from an offset pays numba's wrap-around check); a weight under e^-708 of the
+    largest counts 0. NaN exponents are skipped by the maximum and count 0."""
+    n = log_w.shape[0]
+    m = -np.inf
+    for i in range(n):
+        v = _tempered(log_w, log_lik, beta, i)
+        if v > m:
+            m = v
+    if m == -np.inf:
+        return m, 0.0, 0.0
+    a = np.empty(_BLOCK)
+    p = np.empty(_BLOCK)
+    s1 = 0.0
+    s2 = 0.0
+    for b0 in range(0, n, _BLOCK):
+        lw, ll = log_w[b0:b0 + _BLOCK], log_lik[b0:b0 + _BLOCK]
+        nb_ = lw.shape[0]
+        for j in range(nb_):
+            t = _tempered(lw, ll, beta, j) - m
+            a[j], p[j] = exp_split(min(max(t, -708.0), 0.0))
+        exp_join(a, p, nb_)
+        for j in range(nb_):
+            t = _tempered(lw, ll, beta, j) - m
+            e = a[j] if t >= -708.0 else 0.0
+            s1 += e
+            s2 += e * e
+    return m, s1, s2
+
+
+def log_sum_exp2(log_w: np.ndarray, log_lik: np.ndarray) -> float:
+    """log Σ exp(log_w + log_lik) over (N,) arrays (-inf when every term is -inf), in one fused numba pass (no
+    N-sized temporary; augmented MCL's average likelihood: 2.6 ms with ``np.logaddexp.reduce`` at 100k)."""
+    lw = np.ascontiguousarray(log_w, dtype=np.float64)
+    ll = np.ascontiguousarray(log_lik, dtype=np.float64)
+    m, s1, _ = tempered_exp_sums(lw, ll, 1.0)
+    return float(m + math.log(s1)) if m != -np.inf else -math.inf

@@ -103,7 +103,7 @@ def test_bad_fraction_is_a_config_error():
 def test_log_sum_exp2_equals_numpy_logaddexp():
     """The fused log Σ exp(a + b) (augmented MCL's average likelihood) against NumPy's logaddexp reduction, on
     spread, huge-offset and partly -inf inputs; all -inf gives -inf."""
-    from hybridloc.mcl.anneal import log_sum_exp2
+    from hybridloc.mcl.weights import log_sum_exp2
 
     rng = np.random.default_rng(3)
     for n, off in [(1, 0.0), (511, -30.0), (513, 5.0), (100_000, -1e5)]:
