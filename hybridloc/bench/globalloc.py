@@ -20,8 +20,9 @@ through free space, a 360-beam 12 m scan ray-cast from the map with 2 cm noise, 
 Run: ``hybridloc bench globalloc`` (a few minutes on the 2-core machine); ``--quick`` for a smoke run on
 3 x 3 tiles with 100k / 10k particles.
 
-Global localization on this map is hard by construction: four mirror images of one building repeat 14 times
-each, told apart only by the boxes, and 1M particles put about 11 within 1 m and 0.3 rad of the truth. Measured
+Global localization on this map is hard by construction: four mirror images of one building repeat about 14
+times each, told apart only by the boxes, and 1M particles put about 11 within 1 m and 0.3 rad of the truth
+(1M · π m² · 0.6 / 2π over 27,765 m² of free space). Measured
 (2026-12-22, ``--global-trials 4``): 1 of 4 trials converged (step 40, 5.1 s of filter time); two settled on a
 look-alike tile 144 and 196 m off, one stayed split (70 % on a wrong tile). The tempering's end once KLD has shrunk
 the set to its minimum (:meth:`hybridloc.mcl.anneal.GlobalAnneal.observe_count`) took the converging trial from
