@@ -90,7 +90,7 @@ class HybridLocalizer:
         area_m2 = float(grid.free_mask.sum()) * grid.resolution**2
         self.log_uniform = -math.log(max(area_m2, 1e-9) * 2.0 * math.pi)  # uniform over free space x headings
         self.proposal = MixtureProposal(self.params.injection, grid, self.log_uniform, rng)
-        self.switch = SwitchCheck(self.params.switch, grid.is_free, rng)
+        self.switch = SwitchCheck(self.params.switch, grid.is_free, rng, self.mcl_params.lost.disagree_mahalanobis)
         self.status_machine = StatusMachine(self.params.status)
         self.reason: str | None = None
         self.n_steps = 0
@@ -358,17 +358,29 @@ class HybridLocalizer:
         suspect = suspect_fit or self.lost.disagreeing
         if scan is not None and scan.valid.any() and self._odom is not None:
             why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
-            fits = self.mcl.field_for(self.lidar.range_max_m).fit_function(scan, self.lidar.mount_pose)
+            lf = self.mcl.field_for(self.lidar.range_max_m)
+            fits = lf.fit_function(scan, self.lidar.mount_pose)
             propose = suspect and accepted
-            s = self.switch.check(fits, est.pose, est.fit, self._odom, comps if propose else None, why, flags)
+            s = self.switch.check(fits, est.pose, est.fit, self._odom, comps if propose else None, why, flags,
+                                  votes=comps if accepted else None, est_cov=est.cov,
+                                  level=lf.fit_level(self.mcl_params.lost.fit_fraction))
             if s is not None:
                 sp, h = self.params.switch, s.hypothesis
                 self.initialize(h.pose, np.diag([sp.pos_std_m**2, sp.pos_std_m**2, sp.yaw_std_rad**2]),
-                                reason=f"reinit: {h.why}; network hypothesis fits the scan better on "
-                                       f"{h.confirmations} frames ({s.fit:.2f} vs {s.estimate_fit:.2f} per beam)")
+                                reason=self._switch_reason(s))
                 return self.mcl.estimate()
         self.status_machine.update(suspect, est.cov)
         return est
+
+    @staticmethod
+    def _switch_reason(s) -> str:
+        h = s.hypothesis
+        if h.by_network:
+            return (f"reinit: {h.why}; look-alike place: the network hypothesis fits the scan as well "
+                    f"({s.fit:.2f} vs {s.estimate_fit:.2f} per beam) and {h.votes} more accepted network "
+                    f"outputs agreed with it")
+        return (f"reinit: {h.why}; network hypothesis fits the scan better on {h.confirmations} frames "
+                f"({s.fit:.2f} vs {s.estimate_fit:.2f} per beam)")
 
     # ------------------------------------------------------------------ output
     def _report(self, est: Estimate, net, flags, timings, stamp) -> HybridEstimate:

@@ -157,6 +157,10 @@ class SwitchParams:
             the estimate to refine it like for like (m, rad).
         confirmations: consecutive frames on which the hypothesis (carried by odometry, refined
             locally) must beat the estimate before the switch.
+        network_confirmations: look-alike places (:mod:`hybridloc.hybrid.recovery`): a hypothesis that fits
+            the scan as well as the estimate (within ``margin``, at least at the lost level) while the network
+            disagrees with the estimate wins after this many more accepted network outputs agree with it and
+            none with the estimate (0 = off: only a hypothesis that beats the estimate on the scan wins).
         confirm_samples: poses (the carried hypothesis and jittered copies) evaluated per confirmation.
         confirm_jitter_m / confirm_jitter_rad: their spread (m, rad).
         pos_std_m / yaw_std_rad: spread of the particles around a verified hypothesis (m, rad).
@@ -171,6 +175,7 @@ class SwitchParams:
     estimate_jitter_m: float = 0.1
     estimate_jitter_rad: float = 0.05
     confirmations: int = 1
+    network_confirmations: int = 3
     confirm_samples: int = 64
     confirm_jitter_m: float = 0.05
     confirm_jitter_rad: float = 0.03
@@ -182,6 +187,8 @@ class SwitchParams:
         _need(self.refine_rounds >= 0, "switch.refine_rounds", "must be >= 0")
         _need(self.refine_keep >= 1, "switch.refine_keep", "must be >= 1")
         _need(self.confirmations >= 1, "switch.confirmations", "must be >= 1")
+        _need(isinstance(self.network_confirmations, int) and not isinstance(self.network_confirmations, bool)
+              and self.network_confirmations >= 0, "switch.network_confirmations", "must be an integer >= 0")
         _need(self.confirm_samples >= 1, "switch.confirm_samples", "must be >= 1")
         _need(self.pos_std_m > 0 and self.yaw_std_rad > 0, "switch.pos_std_m / yaw_std_rad", "must be > 0")
 

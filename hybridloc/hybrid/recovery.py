@@ -8,6 +8,19 @@ is refined the same way (like with like: a correct but slightly offset estimate 
 than a refined look-alike elsewhere). If the best candidate beats the estimate by ``switch.margin``
 (mean per-beam log-likelihood), it becomes a pending :class:`Hypothesis`, carried by odometry and
 refined locally on each following frame until it has won ``switch.confirmations`` frames in a row.
+
+**Look-alike places** (``switch.network_confirmations``): where the map repeats (a hotel's rooms every
+4 m), a kidnap can leave the estimate on a look-alike of the true place. The scan fits there as well as
+at the truth, so no hypothesis can beat it by the margin, and only the network can tell the places
+apart. A hypothesis that fits the scan about as well as the estimate (no more than ``margin`` below it,
+and at least at the lost detector's level) while the network disagrees with the estimate is therefore
+kept as a *network* hypothesis: it is carried and refined like the others, must keep that fit on every
+frame, and wins once ``network_confirmations`` more accepted network outputs agree with it (an accepted
+mode within ``disagree_mahalanobis`` of it) and none agrees with the estimate. One accepted output that
+agrees with the estimate drops it. Together with the lost detector's ``disagree_after`` disagreeing
+outputs that made the estimate suspect, a switch of this kind needs ``disagree_after +
+network_confirmations`` accepted outputs in a row that point away from the estimate, and a place that
+explains the scan where they point.
 """
 
 from __future__ import annotations
@@ -19,6 +32,7 @@ import numpy as np
 
 from hybridloc.geometry import compose, relative, wrap_angle
 from hybridloc.hybrid.params import SwitchParams
+from hybridloc.mcl.lost import mahalanobis
 
 __all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS"]
 
@@ -35,12 +49,18 @@ class Hypothesis:
         odom: (3,) the odometry pose when it was last refined.
         confirmations: consecutive frames on which it explained the scan better than the estimate.
         why: what made the estimate suspect ('scan fit' or 'N disagreeing network poses').
+        votes: for a network hypothesis (``by_network``), the accepted network outputs since its proposal
+            that agreed with it and not with the estimate.
+        by_network: True when the scan could not tell it from the estimate (a look-alike place) and the
+            network's outputs decide (module docstring).
     """
 
     pose: np.ndarray
     odom: np.ndarray
     confirmations: int
     why: str
+    votes: int = 0
+    by_network: bool = False
 
 
 @dataclass
@@ -60,12 +80,16 @@ class SwitchCheck:
         params: :class:`~hybridloc.hybrid.params.SwitchParams`.
         free: ``free(xy (M, 2)) -> (M,) bool``, the map's free space.
         rng: the localizer's generator.
+        disagree_mahalanobis: an accepted network mode within this Mahalanobis distance (3 dof) of a pose
+            agrees with it (the lost detector's ``disagree_mahalanobis``).
     """
 
-    def __init__(self, params: SwitchParams, free: Callable, rng: np.random.Generator):
+    def __init__(self, params: SwitchParams, free: Callable, rng: np.random.Generator,
+                 disagree_mahalanobis: float = 4.0):
         self.params = params
         self.free = free
         self.rng = rng
+        self.disagree_mahalanobis = float(disagree_mahalanobis)
         self.pending: Hypothesis | None = None
 
     def reset(self) -> None:
@@ -73,7 +97,8 @@ class SwitchCheck:
         self.pending = None
 
     def check(self, fits: Callable, est_pose, est_fit: float, odom, comps=None,
-              why: str | None = None, flags: list | None = None) -> Switch | None:
+              why: str | None = None, flags: list | None = None, *, votes=None, est_cov=None,
+              level: float = -np.inf) -> Switch | None:
         """One frame of the check.
 
         Args:
@@ -85,24 +110,46 @@ class SwitchCheck:
                 hypothesis is proposed this frame). Each component's hypothesis is refined on its own.
             why: what made the estimate suspect (for the reason text).
             flags: ``network_hypothesis_rejected`` is appended when a hypothesis loses.
+            votes: this frame's accepted network components (as ``comps``), whether or not the estimate is
+                suspect, or None when no output was accepted: they confirm or drop a network hypothesis.
+            est_cov: (3, 3) the estimate's covariance (for the agreement of ``votes`` with the estimate).
+            level: the lost detector's fit level (mean per-beam log-likelihood): a network hypothesis must
+                fit at least this well.
 
         Returns:
             a :class:`Switch` when a hypothesis is verified, else None.
         """
         flags = [] if flags is None else flags
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
-        if self.pending is not None and not self._confirm(fits, cur, odom):
+        ctx = (np.asarray(est_pose, dtype=np.float64), est_cov, float(level))
+        if self.pending is not None and not self._confirm(fits, cur, odom, votes, ctx):
             self.pending = None
             flags.append("network_hypothesis_rejected")
         if self.pending is None and comps:
-            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags)
-        if self.pending is not None and self.pending.confirmations >= self.params.confirmations:
+            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx)
+        if self.pending is not None and self._won(self.pending):
             h, self.pending = self.pending, None
             return Switch(h, float(fits(h.pose[None])[0]), cur)
         return None
 
-    def _confirm(self, fits, cur: float, odom) -> bool:
-        """Carry the pending hypothesis by odometry, refine it locally; True if it still beats ``cur``."""
+    def _won(self, h: Hypothesis) -> bool:
+        p = self.params
+        if h.by_network:
+            return h.votes >= p.network_confirmations
+        return h.confirmations >= p.confirmations
+
+    def _hypothesis_cov(self) -> np.ndarray:
+        p = self.params
+        return np.diag([p.pos_std_m**2, p.pos_std_m**2, p.yaw_std_rad**2])
+
+    def _agrees(self, pose, cov, comps) -> bool:
+        """Whether an accepted network component lies within ``disagree_mahalanobis`` of pose (3,) with cov."""
+        return any(mahalanobis(m, c, pose, cov) <= self.disagree_mahalanobis for m, c, _ in comps)
+
+    def _confirm(self, fits, cur: float, odom, votes, ctx) -> bool:
+        """Carry the pending hypothesis by odometry, refine it locally; True if it still holds: a scan
+        hypothesis must still beat ``cur`` by the margin; a network hypothesis must still fit within the
+        margin of ``cur`` and at the level, and no accepted output (``votes``) may agree with the estimate."""
         p, h = self.params, self.pending
         moved = compose(h.pose, relative(h.odom, odom))
         jitter = np.array([p.confirm_jitter_m, p.confirm_jitter_m, p.confirm_jitter_rad])
@@ -110,14 +157,26 @@ class SwitchCheck:
         cloud[:, 2] = wrap_angle(cloud[:, 2])
         f = fits(cloud)
         b = int(np.argmax(f))
-        if f[b] > cur + p.margin:
-            self.pending = Hypothesis(cloud[b], np.array(odom, dtype=np.float64), h.confirmations + 1, h.why)
+        od = np.array(odom, dtype=np.float64)
+        if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
+            self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why)
             return True
-        return False
+        if not h.by_network or f[b] < max(cur - p.margin, ctx[2]):
+            return False
+        est_pose, est_cov, _ = ctx
+        vote = 0
+        if votes:
+            if est_cov is not None and self._agrees(est_pose, est_cov, votes):
+                return False  # the network is back on the estimate
+            vote = int(self._agrees(cloud[b], self._hypothesis_cov(), votes))
+        self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
+        return True
 
-    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags) -> float:
+    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx) -> float:
         """Draw and refine candidates around each component's pose (``candidates`` split over the components);
-        the best refined hypothesis is compared with the estimate. Returns the (possibly refined) estimate fit."""
+        the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
+        as good within the margin, at the level and away from the estimate (look-alike places, with
+        ``network_confirmations`` > 0), a network hypothesis. Returns the (possibly refined) estimate fit."""
         p = self.params
         best, best_fit = self.best_of_components(comps, fits)
         if best is None:
@@ -126,8 +185,13 @@ class SwitchCheck:
             near = self.jitter_free(np.tile(est_pose, (max(p.candidates // 4, MIN_DRAWS), 1)),
                                     np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))
             cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits)[1])
+        od = np.array(odom, dtype=np.float64)
+        est_pose, est_cov, level = ctx
         if best_fit > cur + p.margin:
-            self.pending = Hypothesis(best, np.array(odom, dtype=np.float64), 1, why)
+            self.pending = Hypothesis(best, od, 1, why)
+        elif (p.network_confirmations > 0 and est_cov is not None and best_fit >= max(cur - p.margin, level)
+              and mahalanobis(best, self._hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
+            self.pending = Hypothesis(best, od, 0, why, 0, True)
         else:
             flags.append("network_hypothesis_rejected")
         return cur

@@ -5,6 +5,7 @@ import math
 import numpy as np
 
 from hybridloc.geometry import compose
+from hybridloc.grid import OccupancyGrid
 from hybridloc.hybrid import HybridLocalizer, HybridParams
 from hybridloc.mcl import MCLParams
 from hybridloc.net.predictor import Prediction
@@ -35,3 +36,16 @@ def path(n=60) -> np.ndarray:
     for _ in range(n - 1):
         poses.append(compose(poses[-1], np.array([0.08, 0.0, 0.02])))
     return np.array(poses)
+
+
+def aliased_corridor(res=0.05):
+    """A 40 m x 3 m corridor with a 0.3 m x 0.8 m jamb from each wall every 4 m (the lower one 1 m after the
+    upper one): places 4 m apart look alike (the ends lie beyond the 12 m LiDAR from the middle)."""
+    d = np.zeros((int(3.0 / res), int(40.0 / res)), dtype=np.int16)
+    d[:3, :] = d[-3:, :] = 100
+    d[:, :3] = d[:, -3:] = 100
+    for x in np.arange(2.0, 38.0, 4.0):
+        j = int(x / res)
+        d[3:19, j:j + 6] = 100
+        d[-19:-3, j + 20:j + 26] = 100
+    return OccupancyGrid(d, res, (0.0, 0.0, 0.0))

@@ -6,11 +6,19 @@ import re
 
 import numpy as np
 import pytest
-from hybridhelp import LIDAR, localizer, path, pred, scans_along
+from hybridhelp import LIDAR, aliased_corridor, localizer, path, pred, scans_along
 
 from hybridloc.errors import InputError
 from hybridloc.grid import OccupancyGrid, load_map
-from hybridloc.hybrid import HybridLocalizer, HybridParams, InitParams, InjectionParams, MoveParams, NetworkOutput
+from hybridloc.hybrid import (
+    HybridLocalizer,
+    HybridParams,
+    InitParams,
+    InjectionParams,
+    MoveParams,
+    NetworkOutput,
+    SwitchParams,
+)
 from hybridloc.mcl import LikelihoodFieldParams, MCLParams, MotionParams, ScanOdometryParams, mahalanobis
 
 
@@ -200,3 +208,31 @@ def test_no_accepted_output_starts_uniform_after_init_uniform_after_scans(lab_ma
     assert late.update(scans[1], gt[1], None).status == "uninitialized"
     assert late.update(scans[2], gt[2], None).status != "uninitialized"
     assert late.events[0]["reason"].endswith("(no confirmed network output in 2 scans)")
+
+
+def test_the_network_takes_the_robot_off_a_look_alike_the_scan_cannot_tell_apart():
+    """The estimate starts on a look-alike 4 m from the truth in a corridor that repeats every 4 m; the
+    network, accepted on every frame, says the truth. With ``switch.network_confirmations`` = 3 the three
+    disagreeing outputs (frames 0-2) make the estimate suspect, the truth becomes a network hypothesis on
+    frame 2 and wins on frame 5 after three more agreeing outputs, in every seed. With 0 (only a
+    hypothesis that beats the estimate on the scan wins) no switch happens: the estimate is still 4 m off
+    at frame 5 in every seed (the mixture proposal and the network measurement found the truth later in
+    three of the four seeds, at frames 6, 10 and 13, and not within 20 frames in the fourth: measured)."""
+    grid = aliased_corridor()
+    gt = np.array([[15.0 + 0.05 * k, 1.5, 0.0] for k in range(8)])
+    scans = scans_along(grid, gt)
+    for nc in (3, 0):
+        for seed in range(4):
+            hp = HybridParams(switch=SwitchParams(network_confirmations=nc))
+            loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=1000), hp, np.random.default_rng(seed))
+            loc.initialize(gt[0] + np.array([4.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
+            err = []
+            for k in range(6):
+                e = loc.update(scans[k], gt[k], NetworkOutput(pred(gt[k]), True))
+                err.append(float(np.hypot(*(e.pose[:2] - gt[k, :2]))))
+            switched = [ev for ev in loc.events[1:] if "look-alike place" in ev["reason"]]
+            if nc:
+                assert len(switched) == 1 and switched[0]["step"] == 6, (seed, loc.events)
+                assert min(err[:5]) > 3.9 and err[5] < 0.1, (seed, err)
+            else:
+                assert not switched and min(err) > 3.9, (seed, err)

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hybridhelp import LIDAR, path, scans_along
+from hybridhelp import LIDAR, aliased_corridor, path, scans_along
 
 from hybridloc.grid import load_map
 from hybridloc.hybrid import Hypothesis, SwitchCheck, SwitchParams
@@ -71,3 +71,68 @@ def test_each_mode_is_refined_and_the_best_is_proposed(lab_map_path):
     far = gt[0] + np.array([2.0, -0.5, 0.3])
     s = check.check(fits, far, float(fits(far[None])[0]), gt[0], [(off, cov, 0.8), (gt[0], cov, 0.2)], "scan fit")
     assert s is not None and np.hypot(*(s.hypothesis.pose[:2] - gt[0, :2])) < 0.1
+
+
+def _aliased_setup():
+    from hybridloc.mcl import LikelihoodField
+
+    grid = aliased_corridor()
+    truth = np.array([17.0, 1.5, 0.3])
+    est = truth + np.array([4.0, 0.0, 0.0])  # the look-alike place one pitch along
+    lf = LikelihoodField(grid, range_max_m=LIDAR.range_max_m)
+    fits = _fits(grid, scans_along(grid, truth[None])[0])
+    cov = np.diag([0.1**2, 0.1**2, 0.03**2])
+    est_cov = np.diag([0.05**2, 0.05**2, 0.02**2])
+    return grid, truth, est, fits, cov, est_cov, lf.fit_level(0.55)
+
+
+def test_a_look_alike_place_is_left_once_the_network_confirms_the_other(tmp_path):
+    """The estimate sits on a look-alike 4 m from the truth and fits the scan as well as the truth (within
+    0.05 per beam, measured), so no hypothesis can beat it on the scan; the network points at the truth.
+    With network_confirmations = 3 the truth becomes a network hypothesis on the first frame and wins on
+    the third agreeing output after it; with 0 it is rejected at once (the behaviour before)."""
+    grid, truth, est, fits, cov, est_cov, level = _aliased_setup()
+    f_est, f_truth = float(fits(est[None])[0]), float(fits(truth[None])[0])
+    assert abs(f_est - f_truth) < 0.05 and f_truth > level
+    net = [(truth, cov, 1.0)]
+    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(4))
+    flags: list[str] = []
+    why = "3 disagreeing network poses"
+    kw = {"votes": net, "est_cov": est_cov, "level": level}
+    assert check.check(fits, est, f_est, truth, net, why, flags, **kw) is None
+    h = check.pending
+    assert h is not None and h.by_network and h.votes == 0 and not flags
+    assert np.hypot(*(h.pose[:2] - truth[:2])) < 0.15
+    assert check.check(fits, est, f_est, truth, None, why, flags, **kw) is None and check.pending.votes == 1
+    assert check.check(fits, est, f_est, truth, None, why, flags, votes=None, est_cov=est_cov,
+                       level=level) is None and check.pending.votes == 1  # no accepted output: no vote
+    assert check.check(fits, est, f_est, truth, None, why, flags, **kw) is None and check.pending.votes == 2
+    s = check.check(fits, est, f_est, truth, None, why, flags, **kw)
+    assert s is not None and s.hypothesis.by_network and s.hypothesis.votes == 3 and check.pending is None
+    assert np.hypot(*(s.hypothesis.pose[:2] - truth[:2])) < 0.15 and not flags
+    off = SwitchCheck(SwitchParams(candidates=200, network_confirmations=0), grid.is_free, np.random.default_rng(4))
+    flags = []
+    assert off.check(fits, est, f_est, truth, net, why, flags, **kw) is None
+    assert off.pending is None and flags == ["network_hypothesis_rejected"]
+
+
+def test_a_network_hypothesis_is_dropped_when_the_network_agrees_with_the_estimate():
+    """One accepted output on the estimate drops a pending network hypothesis; so does a hypothesis that no
+    longer fits (the network pointing at a wall niche the scan does not show)."""
+    grid, truth, est, fits, cov, est_cov, level = _aliased_setup()
+    f_est = float(fits(est[None])[0])
+    net = [(truth, cov, 1.0)]
+    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(5))
+    flags: list[str] = []
+    kw = {"est_cov": est_cov, "level": level}
+    check.check(fits, est, f_est, truth, net, "3 disagreeing network poses", flags, votes=net, **kw)
+    assert check.pending is not None and check.pending.by_network
+    on_est = [(est, cov, 0.6), (truth, cov, 0.4)]  # one accepted mode agrees with the estimate
+    assert check.check(fits, est, f_est, truth, None, "x", flags, votes=on_est, **kw) is None
+    assert check.pending is None and flags == ["network_hypothesis_rejected"]
+    # the network at a place 2 m off the look-alike pitch: it fits worse than the estimate by far, rejected
+    wrong = truth + np.array([2.0, 0.0, 0.0])
+    flags = []
+    check.check(fits, est, f_est, truth, [(wrong, np.diag([0.02**2, 0.02**2, 0.01**2]), 1.0)], "x", flags,
+                votes=None, **kw)
+    assert check.pending is None and flags == ["network_hypothesis_rejected"]
