@@ -17,6 +17,7 @@ hybrid:
          verify: true, uniform_after: 25}   # cold start checked by the scan, else uniform (global)
   network: {enabled: true, outlier_eps: 0.3, cov_inflation: 4.0}
   injection: {fraction: 0.05, rejected_fraction: 0.05, agree_dist_m: 1.0, kidnap_prior: 0.01}
-  switch: {margin: 0.3, candidates: 1000, refine_rounds: 2, confirmations: 1}
+  switch: {margin: 0.3, candidates: 1000, refine_rounds: 2, confirmations: 1,
+           network_confirmations: 3}   # look-alike places: the network decides where the scan cannot
   move: {steps: 8, jump_m: 0.5, iterations: 2}
   status: {recovering_steps: 16, converged_std_m: 0.3}

@@ -362,7 +362,7 @@ class HybridLocalizer:
             fits = lf.fit_function(scan, self.lidar.mount_pose)
             propose = suspect and accepted
             s = self.switch.check(fits, est.pose, est.fit, self._odom, comps if propose else None, why, flags,
-                                  votes=comps if accepted else None, est_cov=est.cov,
+                                  votes=comps if accepted and self._mixture(net) else None, est_cov=est.cov,
                                   level=lf.fit_level(self.mcl_params.lost.fit_fraction))
             if s is not None:
                 sp, h = self.params.switch, s.hypothesis
@@ -371,6 +371,14 @@ class HybridLocalizer:
                 return self.mcl.estimate()
         self.status_machine.update(suspect, est.cov)
         return est
+
+    @staticmethod
+    def _mixture(net: NetworkOutput) -> bool:
+        """Whether the output comes from a mixture network (K > 1), the only kind whose outputs may decide between
+        look-alike places (``switch.network_confirmations``): a one-pose network cannot name the places it cannot
+        tell apart, so its disagreement with the estimate may be an average between them (hotel, K = 1: 3 false
+        re-initializations and 59 wrong switches in 500 kidnaps when it could)."""
+        return len(getattr(net.prediction, "modes", ())) > 1
 
     @staticmethod
     def _switch_reason(s) -> str:

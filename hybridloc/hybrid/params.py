@@ -160,7 +160,8 @@ class SwitchParams:
         network_confirmations: look-alike places (:mod:`hybridloc.hybrid.recovery`): a hypothesis that fits
             the scan as well as the estimate (within ``margin``, at least at the lost level) while the network
             disagrees with the estimate wins after this many more accepted network outputs agree with it and
-            none with the estimate (0 = off: only a hypothesis that beats the estimate on the scan wins).
+            none with the estimate (0 = off: only a hypothesis that beats the estimate on the scan wins). Mixture
+            networks (K > 1) only: a one-pose network's outputs never decide between look-alikes.
         confirm_samples: poses (the carried hypothesis and jittered copies) evaluated per confirmation.
         confirm_jitter_m / confirm_jitter_rad: their spread (m, rad).
         pos_std_m / yaw_std_rad: spread of the particles around a verified hypothesis (m, rad).

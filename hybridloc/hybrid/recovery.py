@@ -20,7 +20,9 @@ mode within ``disagree_mahalanobis`` of it) and none agrees with the estimate. O
 agrees with the estimate drops it. Together with the lost detector's ``disagree_after`` disagreeing
 outputs that made the estimate suspect, a switch of this kind needs ``disagree_after +
 network_confirmations`` accepted outputs in a row that point away from the estimate, and a place that
-explains the scan where they point.
+explains the scan where they point. Only a mixture network (K > 1) votes: a one-pose network cannot name
+the places it cannot tell apart, so its disagreement may be an average between them (the localizer passes
+no votes for it).
 """
 
 from __future__ import annotations
@@ -111,7 +113,8 @@ class SwitchCheck:
             why: what made the estimate suspect (for the reason text).
             flags: ``network_hypothesis_rejected`` is appended when a hypothesis loses.
             votes: this frame's accepted network components (as ``comps``), whether or not the estimate is
-                suspect, or None when no output was accepted: they confirm or drop a network hypothesis.
+                suspect, or None (no output accepted, or a network whose outputs may not decide between
+                look-alikes): they confirm or drop a network hypothesis, and none is proposed without them.
             est_cov: (3, 3) the estimate's covariance (for the agreement of ``votes`` with the estimate).
             level: the lost detector's fit level (mean per-beam log-likelihood): a network hypothesis must
                 fit at least this well.
@@ -126,7 +129,7 @@ class SwitchCheck:
             self.pending = None
             flags.append("network_hypothesis_rejected")
         if self.pending is None and comps:
-            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx)
+            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, votes)
         if self.pending is not None and self._won(self.pending):
             h, self.pending = self.pending, None
             return Switch(h, float(fits(h.pose[None])[0]), cur)
@@ -172,7 +175,7 @@ class SwitchCheck:
         self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
         return True
 
-    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx) -> float:
+    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx, votes) -> float:
         """Draw and refine candidates around each component's pose (``candidates`` split over the components);
         the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
         as good within the margin, at the level and away from the estimate (look-alike places, with
@@ -189,7 +192,7 @@ class SwitchCheck:
         est_pose, est_cov, level = ctx
         if best_fit > cur + p.margin:
             self.pending = Hypothesis(best, od, 1, why)
-        elif (p.network_confirmations > 0 and est_cov is not None and best_fit >= max(cur - p.margin, level)
+        elif (p.network_confirmations > 0 and votes and est_cov is not None and best_fit >= max(cur - p.margin, level)
               and mahalanobis(best, self._hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
             self.pending = Hypothesis(best, od, 0, why, 0, True)
         else:

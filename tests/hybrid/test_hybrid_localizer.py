@@ -210,29 +210,43 @@ def test_no_accepted_output_starts_uniform_after_init_uniform_after_scans(lab_ma
     assert late.events[0]["reason"].endswith("(no confirmed network output in 2 scans)")
 
 
+def _two_modes(pose, far, u_p=0.08, u_q=0.01):
+    """A mixture output: mode 0 at ``pose`` (weight 0.8, accepted), mode 1 at ``far`` (weight 0.2, rejected)."""
+    from hybridloc.net.prediction import ModePrediction, Prediction
+
+    def mode(p, w):
+        return ModePrediction(np.asarray(p, float), u_p, u_q, u_p / 2, u_p / 2, u_q / 2, u_q / 2, u_q, w)
+
+    return NetworkOutput(Prediction.from_modes((mode(pose, 0.8), mode(far, 0.2)), 0), True, (0,))
+
+
 def test_the_network_takes_the_robot_off_a_look_alike_the_scan_cannot_tell_apart():
-    """The estimate starts on a look-alike 4 m from the truth in a corridor that repeats every 4 m; the
-    network, accepted on every frame, says the truth. With ``switch.network_confirmations`` = 3 the three
-    disagreeing outputs (frames 0-2) make the estimate suspect, the truth becomes a network hypothesis on
-    frame 2 and wins on frame 5 after three more agreeing outputs, in every seed. With 0 (only a
-    hypothesis that beats the estimate on the scan wins) no switch happens: the estimate is still 4 m off
-    at frame 5 in every seed (the mixture proposal and the network measurement found the truth later in
-    three of the four seeds, at frames 6, 10 and 13, and not within 20 frames in the fourth: measured)."""
+    """The estimate starts on a look-alike 4 m from the truth in a corridor that repeats every 4 m; a mixture
+    network (K = 2), accepted on every frame, puts its accepted mode at the truth. With
+    ``switch.network_confirmations`` = 3 the three disagreeing outputs (frames 0-2) make the estimate suspect,
+    the truth becomes a network hypothesis on frame 2 and wins on frame 5 after three more agreeing outputs, in
+    every seed. With 0 (only a hypothesis that beats the estimate on the scan wins), and with the same outputs
+    from a one-pose network (which may not decide between look-alikes), no switch happens: the estimate is
+    still 4 m off at frame 5 in every seed (with 0, the mixture proposal and the network measurement found the
+    truth later in three of the four seeds, at frames 6, 10 and 13, and not within 20 frames in the fourth:
+    measured with the one-pose outputs)."""
     grid = aliased_corridor()
     gt = np.array([[15.0 + 0.05 * k, 1.5, 0.0] for k in range(8)])
     scans = scans_along(grid, gt)
-    for nc in (3, 0):
+    far = np.array([30.0, 1.5, 0.0])
+    for nc, mixture in ((3, True), (0, True), (3, False)):
         for seed in range(4):
             hp = HybridParams(switch=SwitchParams(network_confirmations=nc))
             loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=1000), hp, np.random.default_rng(seed))
             loc.initialize(gt[0] + np.array([4.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
             err = []
             for k in range(6):
-                e = loc.update(scans[k], gt[k], NetworkOutput(pred(gt[k]), True))
+                out = _two_modes(gt[k], far) if mixture else NetworkOutput(pred(gt[k]), True)
+                e = loc.update(scans[k], gt[k], out)
                 err.append(float(np.hypot(*(e.pose[:2] - gt[k, :2]))))
             switched = [ev for ev in loc.events[1:] if "look-alike place" in ev["reason"]]
-            if nc:
+            if nc and mixture:
                 assert len(switched) == 1 and switched[0]["step"] == 6, (seed, loc.events)
                 assert min(err[:5]) > 3.9 and err[5] < 0.1, (seed, err)
             else:
-                assert not switched and min(err) > 3.9, (seed, err)
+                assert not switched and min(err) > 3.9, (nc, mixture, seed, err)
