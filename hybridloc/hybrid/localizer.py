@@ -36,7 +36,7 @@ from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.hybrid.measurement import NetworkOutput, heavy_tailed_loglik, is_finite_prediction, prediction_covariance
 from hybridloc.hybrid.params import HybridParams
 from hybridloc.hybrid.proposal import MixtureProposal, injection_fraction
-from hybridloc.hybrid.recovery import SwitchCheck
+from hybridloc.hybrid.recovery import SwitchCheck, may_vote
 from hybridloc.hybrid.status import StatusMachine
 from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer, mahalanobis
 from hybridloc.sensors import LidarSpec, Scan, as_odometry, as_scan
@@ -359,36 +359,15 @@ class HybridLocalizer:
         if scan is not None and scan.valid.any() and self._odom is not None:
             why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
             lf = self.mcl.field_for(self.lidar.range_max_m)
-            fits = lf.fit_function(scan, self.lidar.mount_pose)
-            propose = suspect and accepted
-            s = self.switch.check(fits, est.pose, est.fit, self._odom, comps if propose else None, why, flags,
-                                  votes=comps if accepted and self._mixture(net) else None, est_cov=est.cov,
+            votes = comps if accepted and may_vote(net.prediction) else None
+            s = self.switch.check(lf.fit_function(scan, self.lidar.mount_pose), est.pose, est.fit, self._odom,
+                                  comps if suspect and accepted else None, why, flags, votes=votes, est_cov=est.cov,
                                   level=lf.fit_level(self.mcl_params.lost.fit_fraction))
             if s is not None:
-                sp, h = self.params.switch, s.hypothesis
-                self.initialize(h.pose, np.diag([sp.pos_std_m**2, sp.pos_std_m**2, sp.yaw_std_rad**2]),
-                                reason=self._switch_reason(s))
+                self.initialize(s.hypothesis.pose, self.switch.hypothesis_cov(), reason=s.reason())
                 return self.mcl.estimate()
         self.status_machine.update(suspect, est.cov)
         return est
-
-    @staticmethod
-    def _mixture(net: NetworkOutput) -> bool:
-        """Whether the output comes from a mixture network (K > 1), the only kind whose outputs may decide between
-        look-alike places (``switch.network_confirmations``): a one-pose network cannot name the places it cannot
-        tell apart, so its disagreement with the estimate may be an average between them (hotel, K = 1: 3 false
-        re-initializations and 59 wrong switches in 500 kidnaps when it could)."""
-        return len(getattr(net.prediction, "modes", ())) > 1
-
-    @staticmethod
-    def _switch_reason(s) -> str:
-        h = s.hypothesis
-        if h.by_network:
-            return (f"reinit: {h.why}; look-alike place: the network hypothesis fits the scan as well "
-                    f"({s.fit:.2f} vs {s.estimate_fit:.2f} per beam) and {h.votes} more accepted network "
-                    f"outputs agreed with it")
-        return (f"reinit: {h.why}; network hypothesis fits the scan better on {h.confirmations} frames "
-                f"({s.fit:.2f} vs {s.estimate_fit:.2f} per beam)")
 
     # ------------------------------------------------------------------ output
     def _report(self, est: Estimate, net, flags, timings, stamp) -> HybridEstimate:

@@ -36,7 +36,7 @@ from hybridloc.geometry import compose, relative, wrap_angle
 from hybridloc.hybrid.params import SwitchParams
 from hybridloc.mcl.lost import mahalanobis
 
-__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS"]
+__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "may_vote"]
 
 #: Fewest poses a refinement round or the estimate's like-for-like refinement draws.
 MIN_DRAWS = 10
@@ -73,6 +73,24 @@ class Switch:
     hypothesis: Hypothesis
     fit: float
     estimate_fit: float
+
+    def reason(self) -> str:
+        """The re-initialization's reason text."""
+        h = self.hypothesis
+        if h.by_network:
+            return (f"reinit: {h.why}; look-alike place: the network hypothesis fits the scan as well "
+                    f"({self.fit:.2f} vs {self.estimate_fit:.2f} per beam) and {h.votes} more accepted network "
+                    f"outputs agreed with it")
+        return (f"reinit: {h.why}; network hypothesis fits the scan better on {h.confirmations} frames "
+                f"({self.fit:.2f} vs {self.estimate_fit:.2f} per beam)")
+
+
+def may_vote(prediction) -> bool:
+    """Whether a network output may decide between look-alike places (``switch.network_confirmations``): only a
+    mixture network's (K > 1). A one-pose network cannot name the places it cannot tell apart, so its
+    disagreement with the estimate may be an average between them (hotel, K = 1 allowed to vote: 3 false
+    re-initializations and 59 wrong switches in 500 kidnaps)."""
+    return len(getattr(prediction, "modes", ())) > 1
 
 
 class SwitchCheck:
@@ -141,7 +159,8 @@ class SwitchCheck:
             return h.votes >= p.network_confirmations
         return h.confirmations >= p.confirmations
 
-    def _hypothesis_cov(self) -> np.ndarray:
+    def hypothesis_cov(self) -> np.ndarray:
+        """(3, 3) the spread of a hypothesis, and of the particles around a verified one (m², m², rad²)."""
         p = self.params
         return np.diag([p.pos_std_m**2, p.pos_std_m**2, p.yaw_std_rad**2])
 
@@ -171,7 +190,7 @@ class SwitchCheck:
         if votes:
             if est_cov is not None and self._agrees(est_pose, est_cov, votes):
                 return False  # the network is back on the estimate
-            vote = int(self._agrees(cloud[b], self._hypothesis_cov(), votes))
+            vote = int(self._agrees(cloud[b], self.hypothesis_cov(), votes))
         self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
         return True
 
@@ -193,7 +212,7 @@ class SwitchCheck:
         if best_fit > cur + p.margin:
             self.pending = Hypothesis(best, od, 1, why)
         elif (p.network_confirmations > 0 and votes and est_cov is not None and best_fit >= max(cur - p.margin, level)
-              and mahalanobis(best, self._hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
+              and mahalanobis(best, self.hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
             self.pending = Hypothesis(best, od, 0, why, 0, True)
         else:
             flags.append("network_hypothesis_rejected")
