@@ -34,7 +34,7 @@ import numpy as np
 
 from hybridloc.geometry import compose, relative, wrap_angle
 from hybridloc.hybrid.params import SwitchParams
-from hybridloc.mcl.lost import mahalanobis
+from hybridloc.mcl.lost import LostParams, mahalanobis
 
 __all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "may_vote"]
 
@@ -105,7 +105,7 @@ class SwitchCheck:
     """
 
     def __init__(self, params: SwitchParams, free: Callable, rng: np.random.Generator,
-                 disagree_mahalanobis: float = 4.0):
+                 disagree_mahalanobis: float = LostParams.disagree_mahalanobis):
         self.params = params
         self.free = free
         self.rng = rng
