@@ -7,8 +7,12 @@
    ones (the motion noise is what keeps the cloud diverse after each scan update; a likelihood as sharp
    as the sensor depletes it): the filter's settings are chosen among candidates — the base config, and
    the fitted models with the alphas inflated 1x, 4x or 16x and the hit spread as fitted or as in the
-   base — by tracking the first half from its known start (relation error with ``relations``, else the
-   mean position error).
+   base — by tracking the first half from its known start. A fitted candidate may replace the base only
+   where it tracks that half at least as well in every figure the user is promised (:func:`choose`): a
+   lower score (relation error with ``relations``, else the mean position error) and no larger p95 or
+   maximum position error. A fit that buys a better mean with a worse worst case is not taken (on Intel's
+   first half the best-scoring fit had done so, and its held-out maximum grew from 0.427 to 0.555 m).
+   Where no candidate qualifies the base is kept, and the report says so.
 3. The base config and the chosen one track the second half (held out from steps 1 and 2) from its
    known start: the before / after figures. The chosen config is written (a file of the one schema,
    :mod:`hybridloc.schema`: ``replay``, ``kidnap`` and ``from_config`` accept it).
@@ -24,12 +28,13 @@ import numpy as np
 
 from hybridloc.errors import SequenceError
 
-__all__ = ["CalibrationReport", "calibrate", "calibrated_params"]
+__all__ = ["CalibrationReport", "GUARDED", "calibrate", "calibrated_params", "choose"]
 
 
 @dataclass
 class CalibrationReport:
-    """What :func:`calibrate` returns: the fits, the before / after tracking figures, the written config."""
+    """What :func:`calibrate` returns: the fits, the before / after tracking figures on the held-out second half,
+    the written config, and ``candidates``: [(name, figures on the first half)] of every candidate, base first."""
 
     motion: object
     range_noise: object
@@ -37,6 +42,7 @@ class CalibrationReport:
     before: dict
     after: dict
     out: Path
+    candidates: list = dataclasses.field(default_factory=list)
 
     def summary_text(self) -> str:
         def row(name, m):
@@ -44,11 +50,15 @@ class CalibrationReport:
             return (f"  {name}: position error median {m['pos_median_m']:.3f} m, p95 {m['pos_p95_m']:.3f} m, "
                     f"max {m['pos_max_m']:.3f} m, > 0.5 m {100 * m['share_over_0p5']:.1f} %{rel}")
 
-        return "\n".join(["fitted on the first half (maximum likelihood):", f"  odometry noise: {self.motion}",
-                          f"  range noise: {self.range_noise}", f"  likelihood field: {self.likelihood}",
-                          f"chosen by tracking the first half: {self.after.get('chosen')}",
-                          "tracking the held-out second half from its known start (full rate):",
-                          row("base config", self.before), row("calibrated", self.after), f"config: {self.out}"])
+        lines = ["fitted on the first half (maximum likelihood):", f"  odometry noise: {self.motion}",
+                 f"  range noise: {self.range_noise}", f"  likelihood field: {self.likelihood}"]
+        if self.candidates:
+            lines.append("candidates tracking the first half (selection):")
+            lines += [row(name, m) for name, m in self.candidates]
+        return "\n".join(lines + [f"chosen by tracking the first half: {self.after.get('chosen')}",
+                                  "tracking the held-out second half from its known start (full rate):",
+                                  row("base config", self.before), row("calibrated", self.after),
+                                  f"config: {self.out}"])
 
 
 def calibrated_params(mcl, motion_fit=None, lf_fit=None, alpha_scale: float = 1.0, sigma: bool = True):
@@ -68,8 +78,29 @@ def calibrated_params(mcl, motion_fit=None, lf_fit=None, alpha_scale: float = 1.
 ALPHA_SCALES = (1.0, 4.0, 16.0)
 
 
+#: The figures a fitted candidate must not worsen against the base config on the selection half.
+GUARDED = ("pos_p95_m", "pos_max_m")
+
+
 def _score(m: dict) -> float:
     return m["rel_trans_m"] if "rel_trans_m" in m and np.isfinite(m["rel_trans_m"]) else m["pos_mean_m"]
+
+
+def choose(figures: list[dict]) -> int:
+    """The index of the chosen candidate from each candidate's tracking figures on the selection half
+    (``figures[0]`` the base config's; keys of :func:`~hybridloc.eval.tracking.trajectory_metrics` plus
+    ``pos_mean_m``). A candidate qualifies when its score (relation error, else mean position error) is below
+    the base's and none of :data:`GUARDED` is above the base's; the qualifying candidate with the lowest score
+    wins, else the base (0). A NaN figure never qualifies."""
+    base = figures[0]
+    best, best_score = 0, _score(base)
+    for i, m in enumerate(figures[1:], start=1):
+        s = _score(m)
+        if not (np.isfinite(s) and s < best_score):
+            continue
+        if all(np.isfinite(m[k]) and m[k] <= base[k] for k in GUARDED):
+            best, best_score = i, s
+    return best
 
 
 def calibrate(sequence, out, map_path=None, relations=None, config=None, tolerance_s: float = 0.002,
@@ -116,9 +147,11 @@ def calibrate(sequence, out, map_path=None, relations=None, config=None, toleran
     cands = [("base", base.mcl)] + [(f"fitted, alphas x{k:g}, sigma_hit {'fitted' if sg else 'base'}",
                                      calibrated_params(base.mcl, motion, lf, k, sg))
                                     for k in ALPHA_SCALES for sg in (True, False)]
-    scores = [(_score(run(p, fit, f"select {i + 1}/{len(cands)}")), i) for i, (_, p) in enumerate(cands)]
-    best = min(scores)[1]
+    figures = [run(p, fit, f"select {i + 1}/{len(cands)}") for i, (_, p) in enumerate(cands)]
+    best = choose(figures)
     chosen_name, cal = cands[best]
+    if best == 0:
+        chosen_name = "base (no fitted candidate tracked the first half better without a worse p95 or maximum)"
     res = {"before": run(base.mcl, held, "held-out: base"), "after": run(cal, held, "held-out: chosen")}
     res["after"]["chosen"] = chosen_name
     out = Path(out)
@@ -127,4 +160,5 @@ def calibrate(sequence, out, map_path=None, relations=None, config=None, toleran
             f"# range noise: {rn}\n# likelihood field: {lf}\n# chosen by tracking the first half: {chosen_name}\n")
     out.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out, head + yaml.safe_dump(doc, sort_keys=False))
-    return CalibrationReport(motion, rn, lf, res["before"], res["after"], out)
+    return CalibrationReport(motion, rn, lf, res["before"], res["after"], out,
+                             [(name, m) for (name, _), m in zip(cands, figures)])
