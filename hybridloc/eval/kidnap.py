@@ -11,6 +11,11 @@ Per method (issue 6): recovery rate within the budget, time to recover (median, 
 recovery, false re-initializations per 1,000 steady steps, tracking error before the first kidnap,
 and the time to a first correct estimate from a cold start (a separate cold-start run per trial:
 ``hybrid`` starts uninitialized, ``amcl`` starts uniform, ``mcl`` is given the start).
+
+For the network methods also what the network itself offered (:func:`network_offers`): after how many
+kidnaps one of its outputs put a mode near the truth (:data:`OFFER_RADIUS_M`, :data:`OFFER_HEADING_RAD`)
+within the budget — accepted modes for the gated methods, any mode for ``hybrid-nogate`` and ``e2e``. A
+hybrid that recovers about as often as its network offers is limited by the network, not by the filter.
 """
 
 from __future__ import annotations
@@ -23,16 +28,24 @@ import numpy as np
 
 from hybridloc.errors import ConfigError
 from hybridloc.eval.backends import run_tasks
-from hybridloc.eval.methods import METHODS, make_method
+from hybridloc.eval.methods import METHODS, NEEDS_NETWORK, make_method
 from hybridloc.eval.replay import run_stream, score_run
 from hybridloc.eval.streams import kidnap_stream
+from hybridloc.geometry import angle_diff
 
 if TYPE_CHECKING:
     from hybridloc.hybrid import HybridParams
     from hybridloc.mcl import MCLParams
 
 __all__ = ["KidnapConfig", "TrialRunner", "run_trial", "run_experiment", "summarize", "tracking_vs_mcl",
-           "summary_markdown", "config_dict"]
+           "summary_markdown", "config_dict", "network_offers", "OFFER_RADIUS_M", "OFFER_HEADING_RAD"]
+
+#: A network output offers the robot's place when one of its modes lies within this distance (m) ...
+OFFER_RADIUS_M = 1.0
+#: ... and this heading (rad, 10 deg: the recovery criterion's) of the truth.
+OFFER_HEADING_RAD = math.radians(10.0)
+#: The methods whose network outputs count ungated (every mode of every output).
+UNGATED = ("e2e", "hybrid-nogate")
 
 
 def _mcl_defaults():
@@ -87,14 +100,45 @@ class KidnapConfig:
             raise ConfigError("trials must be >= 1 and kidnaps_per_trial >= 0")
 
 
+def network_offers(stream, cache, budget_s: float, gated: bool = True, radius_m: float = OFFER_RADIUS_M,
+                   heading_rad: float = OFFER_HEADING_RAD) -> list[float]:
+    """What the network offered after each kidnap of ``stream``: per kidnap the time (s) from the teleport to the
+    first output within ``budget_s`` with a mode within ``radius_m`` and ``heading_rad`` of the truth (accepted
+    outputs and their accepted modes with ``gated``, else every mode of every output), NaN where none did.
+    ``cache``: the :class:`~hybridloc.eval.methods.PredictionCache` the methods run on."""
+    out = []
+    for k0 in stream.kidnap_steps:
+        first = float("nan")
+        for k in range(k0, len(stream)):
+            dt = float(stream.t[k] - stream.t[k0])
+            if dt > budget_s:
+                break
+            net = cache.output((int(stream.refs[k, 0]), int(stream.refs[k, 1])))
+            if gated and not net.accepted:
+                continue
+            modes = [m for m, _ in net.components()] if gated else list(getattr(net.prediction, "modes", ())) \
+                or [net.prediction]
+            gt = stream.gt[k]
+            if any(math.hypot(m.pose[0] - gt[0], m.pose[1] - gt[1]) <= radius_m
+                   and abs(float(angle_diff(m.pose[2], gt[2]))) <= heading_rad for m in modes):
+                first = dt
+                break
+        out.append(first)
+    return out
+
+
 def run_trial(trial: int, cfg: KidnapConfig, grid, sequences, cache, lidar) -> dict:
-    """One trial: build the stream from seed + trial, run every method on it, score each."""
+    """One trial: build the stream from seed + trial, run every method on it, score each; with a network
+    (``cache``), also :func:`network_offers` (``network_offers_s`` gated, ``network_offers_ungated_s``)."""
     mcl_params, hybrid_params = cfg.mcl, cfg.hybrid
     seed = cfg.seed + trial
     stream = kidnap_stream(sequences, cfg.kidnaps_per_trial, np.random.default_rng(seed), cfg.segment_s,
                            cfg.min_jump_m)
     out = {"trial": trial, "seed": seed, "steps": len(stream), "kidnap_steps": list(stream.kidnap_steps),
            "methods": {}}
+    if cache is not None and set(cfg.methods) & NEEDS_NETWORK:
+        out["network_offers_s"] = network_offers(stream, cache, cfg.budget_s, gated=True)
+        out["network_offers_ungated_s"] = network_offers(stream, cache, cfg.budget_s, gated=False)
     for k, name in enumerate(cfg.methods):
         rng = np.random.default_rng([seed, k])
         m = make_method(name, grid, lidar, rng, cache=cache, mcl_params=mcl_params, hybrid_params=hybrid_params,
@@ -179,6 +223,11 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
             "cold_start_found": int(sum(np.isfinite(c) for c in cold)),
             "step_ms_median": float(np.median(step_med)),
         }
+        if name in NEEDS_NETWORK and all("network_offers_s" in r for r in results):
+            key = "network_offers_ungated_s" if name in UNGATED else "network_offers_s"
+            offers = [t for r in results for t in r[key]]
+            summary[name]["network_offered"] = int(sum(np.isfinite(t) for t in offers))
+            summary[name]["network_offer_median_s"] = _pct(offers, 50)
     if "mcl" in cfg.methods:
         for name in cfg.methods:
             summary[name].update(tracking_vs_mcl(results, name))
@@ -228,6 +277,14 @@ def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping 
             f"{s.get('wrong_reinits', 0)} | "
             f"{_f(s['tracking_error_mean_m'], '{:.3f}')} | {_ratio(s)} | {_f(s['cold_start_median_s'])} "
             f"({s['cold_start_found']} found) | {_f(s['step_ms_median'], '{:.1f}')} |")
+    offered = [(n, s) for n, s in summary.items() if "network_offered" in s]
+    if offered:
+        lines += ["", f"What the network offered: kidnaps after which an output had a mode within {OFFER_RADIUS_M:g} m "
+                  f"and {math.degrees(OFFER_HEADING_RAD):g} deg of the truth within the budget (accepted modes; every "
+                  f"mode for {' and '.join(UNGATED)}); a method that recovers about as often is limited by its "
+                  "network.", ""]
+        lines += [f"- {n}: {s['network_offered']}/{s['kidnaps']}, first offer median "
+                  f"{_f(s['network_offer_median_s'])} s after the teleport" for n, s in offered]
     return "\n".join(lines) + "\n"
 
 

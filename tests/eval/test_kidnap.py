@@ -1,8 +1,10 @@
-"""The kidnapping experiment: settings, summary, and the same results on every backend."""
+"""The kidnapping experiment: settings, summary (with what the network offered), and the same results on every
+backend."""
 
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 from lab_data import LAB_LIDAR, lab_sequences
 
@@ -85,3 +87,59 @@ def test_tracking_is_compared_on_the_trials_where_both_converged():
     assert got["tracking_ratio_vs_mcl"] == pytest.approx(0.028 / 0.027)
     none = tracking_vs_mcl([_trial(math.nan, 0, 0.01)], "hybrid")
     assert none["tracking_paired_trials"] == 0 and math.isnan(none["tracking_ratio_vs_mcl"])
+
+
+def _mode(x, y, th, w):
+    from hybridloc.net import ModePrediction
+
+    return ModePrediction(np.array([x, y, th]), 0.1, 0.01, 0.05, 0.05, 0.005, 0.005, 0.01, w)
+
+
+def test_network_offers_times_the_first_output_near_the_truth_after_each_kidnap():
+    from hybridloc.eval.kidnap import network_offers
+    from hybridloc.eval.methods import PredictionCache
+    from hybridloc.eval.streams import ReplayStream
+    from hybridloc.net import Prediction
+
+    # 8 steps at 1 s; truth at (k, 0, 0); kidnaps at steps 2 and 5; budget 2 s
+    n = 8
+    gt = np.stack([np.arange(n, dtype=float), np.zeros(n), np.zeros(n)], 1)
+    stream = ReplayStream([], np.stack([np.zeros(n, int), np.arange(n)], 1), np.arange(n, dtype=float),
+                          np.zeros((n, 3)), gt, [2, 5])
+    preds, acc, modes = {}, {}, {}
+    for k in range(n):
+        far = _mode(k + 5.0, 0.0, 0.0, 0.6)
+        near = _mode(k + 0.8, 0.3, 0.1, 0.4)  # 0.85 m and 5.7 deg off: near
+        preds[(0, k)] = Prediction.from_modes((far, near), 0)
+        acc[(0, k)] = k != 2           # step 2 rejected by the gate
+        modes[(0, k)] = (0,) if k in (3, 5, 6, 7) else (0, 1)  # the near mode not accepted on steps 3, 5, 6, 7
+    cache = PredictionCache(preds, acc, "fusion", LAB_LIDAR, modes)
+    # kidnap at 2: step 2 rejected, step 3 only the far mode accepted, step 4 (2 s later) offers
+    # kidnap at 5: steps 5..7 accept only the far mode: no offer
+    got = network_offers(stream, cache, 2.0)
+    assert got[0] == 2.0 and math.isnan(got[1])
+    assert math.isnan(network_offers(stream, cache, 1.0)[0])  # step 4 is 2 s after the teleport
+    assert network_offers(stream, cache, 2.0, gated=False) == [0.0, 0.0]  # every mode, every output
+    assert math.isnan(network_offers(stream, cache, 2.0, gated=False, heading_rad=math.radians(5))[0])
+    assert math.isnan(network_offers(stream, cache, 2.0, gated=False, radius_m=0.8)[0])
+
+
+def _method_result():
+    return {"events": [{"recovered": True, "time_to_recover_s": 0.5, "error_after_m": 0.1},
+                       {"recovered": False, "time_to_recover_s": math.nan, "error_after_m": math.nan}],
+            "steady_steps": 10, "false_reinits": 0, "tracking_error_m": {"mean": 0.02, "count": 5},
+            "step_ms": {"median": 1.0}}
+
+
+def test_the_summary_counts_what_the_network_offered_gated_and_ungated():
+    from hybridloc.eval.kidnap import summary_markdown
+
+    cfg = KidnapConfig(methods=("amcl", "hybrid", "hybrid-nogate"), trials=2, kidnaps_per_trial=2)
+    res = [{"methods": {m: _method_result() for m in cfg.methods}, "network_offers_s": [0.25, math.nan],
+            "network_offers_ungated_s": [0.0, 1.5]} for _ in range(2)]
+    s = summarize(res, cfg)
+    assert "network_offered" not in s["amcl"]
+    assert s["hybrid"]["network_offered"] == 2 and s["hybrid"]["network_offer_median_s"] == 0.25
+    assert s["hybrid-nogate"]["network_offered"] == 4 and s["hybrid-nogate"]["network_offer_median_s"] == 0.75
+    md = summary_markdown(s, cfg)
+    assert "- hybrid: 2/4, first offer median 0.25 s" in md and "- hybrid-nogate: 4/4" in md
