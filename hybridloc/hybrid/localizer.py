@@ -90,7 +90,8 @@ class HybridLocalizer:
         area_m2 = float(grid.free_mask.sum()) * grid.resolution**2
         self.log_uniform = -math.log(max(area_m2, 1e-9) * 2.0 * math.pi)  # uniform over free space x headings
         self.proposal = MixtureProposal(self.params.injection, grid, self.log_uniform, rng)
-        self.switch = SwitchCheck(self.params.switch, grid.is_free, rng, self.mcl_params.lost.disagree_mahalanobis)
+        self.switch = SwitchCheck(self.params.switch, grid.is_free, rng, self.mcl_params.lost.disagree_mahalanobis,
+                                  self.params.injection.agree_dist_m, self.mcl_params.lost.disagree_after)
         self.status_machine = StatusMachine(self.params.status)
         self.reason: str | None = None
         self.n_steps = 0
@@ -361,8 +362,8 @@ class HybridLocalizer:
             lf = self.mcl.field_for(self.lidar.range_max_m)
             votes = comps if accepted and may_vote(net.prediction) else None
             s = self.switch.check(lf.fit_function(scan, self.lidar.mount_pose), est.pose, est.fit, self._odom,
-                                  comps if suspect and accepted else None, why, flags, votes=votes, est_cov=est.cov,
-                                  level=lf.fit_level(self.mcl_params.lost.fit_fraction))
+                                  comps if accepted else None, why, flags, votes=votes, est_cov=est.cov,
+                                  level=lf.fit_level(self.mcl_params.lost.fit_fraction), suspect=suspect)
             if s is not None:
                 self.initialize(s.hypothesis.pose, self.switch.hypothesis_cov(), reason=s.reason())
                 return self.mcl.estimate()

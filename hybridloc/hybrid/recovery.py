@@ -23,23 +23,40 @@ network_confirmations`` accepted outputs in a row that point away from the estim
 explains the scan where they point. Only a mixture network (K > 1) votes: a one-pose network cannot name
 the places it cannot tell apart, so its disagreement may be an average between them (the localizer passes
 no votes for it).
+
+**A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`): the lost detector's
+Mahalanobis test lets an output with a wide covariance "agree" with an estimate metres away (office, a
+K = 1 output 0.7 m from the truth with u_p = 4 m² against an estimate 4.7 m off, for the whole 10 s after a
+kidnap: never suspect, never checked). The mixture proposal already treats a mode farther than
+``injection.agree_dist_m`` as disagreeing whatever its Mahalanobis distance; the switch check applies the same
+test: each run of ``lost.disagree_after`` accepted outputs in a row with every accepted mode that far (the
+3rd, 6th, 9th, ... far output) buys one check of the output's hypotheses, as for a suspect estimate but
+only as scan hypotheses (they must beat the estimate's fit by the margin) and with a quarter of the
+candidates (:data:`FAR_SHARE`): a far output does not make the estimate suspect and does not open a
+look-alike vote. A poor network is far from a correct track on most frames (hotel, K = 4: 60 % of the
+frames); checking every one of them, with every candidate, raised the lost check's p95 from 0.3 to 18.6 ms
+in a hotel trial.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from hybridloc.geometry import compose, relative, wrap_angle
-from hybridloc.hybrid.params import SwitchParams
+from hybridloc.hybrid.params import InjectionParams, SwitchParams
 from hybridloc.mcl.lost import LostParams, mahalanobis
 
-__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "may_vote"]
+__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "may_vote"]
 
 #: Fewest poses a refinement round or the estimate's like-for-like refinement draws.
 MIN_DRAWS = 10
+#: The share of ``switch.candidates`` a check of far network outputs draws (module docstring).
+FAR_SHARE = 0.25
 
 
 @dataclass
@@ -102,32 +119,51 @@ class SwitchCheck:
         rng: the localizer's generator.
         disagree_mahalanobis: an accepted network mode within this Mahalanobis distance (3 dof) of a pose
             agrees with it (the lost detector's ``disagree_mahalanobis``).
+        far_m, far_after: ``far_after`` accepted outputs in a row with every mode farther than ``far_m`` (m) from
+            the estimate are checked as scan hypotheses though the estimate is not suspect (module docstring;
+            the localizer passes ``injection.agree_dist_m`` and ``lost.disagree_after``).
     """
 
     def __init__(self, params: SwitchParams, free: Callable, rng: np.random.Generator,
-                 disagree_mahalanobis: float = LostParams.disagree_mahalanobis):
+                 disagree_mahalanobis: float = LostParams.disagree_mahalanobis,
+                 far_m: float = InjectionParams.agree_dist_m, far_after: int = LostParams.disagree_after):
         self.params = params
         self.free = free
         self.rng = rng
         self.disagree_mahalanobis = float(disagree_mahalanobis)
+        self.far_m, self.far_after = float(far_m), int(far_after)
+        self._far_params = dataclasses.replace(params, candidates=max(int(params.candidates * FAR_SHARE), MIN_DRAWS))
         self.pending: Hypothesis | None = None
+        self.far = 0
 
     def reset(self) -> None:
-        """Drop the pending hypothesis (after a (re-)initialization)."""
+        """Drop the pending hypothesis and the far count (after a (re-)initialization)."""
         self.pending = None
+        self.far = 0
+
+    def observe_far(self, comps, est_pose) -> bool:
+        """Count consecutive accepted outputs whose every component [(pose (3,), cov, weight)] lies farther than
+        ``far_m`` from ``est_pose`` (3,) (``comps`` None, no accepted output, leaves the count); True when this
+        output completes a run of ``far_after`` (the count a positive multiple of it)."""
+        if comps is None:
+            return False
+        far = all(math.dist(m[:2], est_pose[:2]) > self.far_m for m, _, _ in comps)
+        self.far = self.far + 1 if far else 0
+        return far and self.far % self.far_after == 0
 
     def check(self, fits: Callable, est_pose, est_fit: float, odom, comps=None,
               why: str | None = None, flags: list | None = None, *, votes=None, est_cov=None,
-              level: float = -np.inf) -> Switch | None:
+              level: float = -np.inf, suspect: bool = True) -> Switch | None:
         """One frame of the check.
 
         Args:
             fits: ``fits(poses (M, 3)) -> (M,)`` scan fit of this frame's scan at poses.
             est_pose, est_fit: the estimate (3,) and its scan fit.
             odom: (3,) this frame's odometry.
-            comps: the accepted network components [(pose (3,), cov (3, 3), weight)] (one for a one-mode
-                network, one per accepted mode of a mixture) when the estimate is suspect (None: no new
-                hypothesis is proposed this frame). Each component's hypothesis is refined on its own.
+            comps: this frame's accepted network components [(pose (3,), cov (3, 3), weight)] (one for a one-mode
+                network, one per accepted mode of a mixture), or None (no output accepted). Hypotheses are
+                proposed from them when the estimate is ``suspect`` or the outputs have been far from it
+                (:meth:`observe_far`); each component's hypothesis is refined on its own.
             why: what made the estimate suspect (for the reason text).
             flags: ``network_hypothesis_rejected`` is appended when a hypothesis loses.
             votes: this frame's accepted network components (as ``comps``), whether or not the estimate is
@@ -136,6 +172,8 @@ class SwitchCheck:
             est_cov: (3, 3) the estimate's covariance (for the agreement of ``votes`` with the estimate).
             level: the lost detector's fit level (mean per-beam log-likelihood): a network hypothesis must
                 fit at least this well.
+            suspect: the lost detector's verdict. Only a suspect estimate opens a network hypothesis (look-alike
+                places); far outputs alone propose scan hypotheses.
 
         Returns:
             a :class:`Switch` when a hypothesis is verified, else None.
@@ -146,8 +184,16 @@ class SwitchCheck:
         if self.pending is not None and not self._confirm(fits, cur, odom, votes, ctx):
             self.pending = None
             flags.append("network_hypothesis_rejected")
-        if self.pending is None and comps:
+        far = self.observe_far(comps, ctx[0])
+        if self.pending is None and comps and suspect:
             cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, votes)
+        elif self.pending is None and comps and far:
+            params, self.params = self.params, self._far_params
+            try:
+                why = f"{self.far} network poses > {self.far_m:g} m away"
+                cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, None)
+            finally:
+                self.params = params
         if self.pending is not None and self._won(self.pending):
             h, self.pending = self.pending, None
             return Switch(h, float(fits(h.pose[None])[0]), cur)

@@ -136,3 +136,61 @@ def test_a_network_hypothesis_is_dropped_when_the_network_agrees_with_the_estima
     check.check(fits, est, f_est, truth, [(wrong, np.diag([0.02**2, 0.02**2, 0.01**2]), 1.0)], "x", flags,
                 votes=None, **kw)
     assert check.pending is None and flags == ["network_hypothesis_rejected"]
+
+
+def test_far_outputs_are_checked_though_the_estimate_is_not_suspect(lab_map_path):
+    """An estimate 1.5 m off the truth that the lost detector does not suspect (a broad network output
+    "agrees" with it by Mahalanobis distance): after lost.disagree_after (3) accepted outputs in a row with
+    every mode farther than injection.agree_dist_m (1 m) from it, the outputs' hypotheses are checked like a
+    suspect estimate's (with a quarter of the candidates), and the truth, which fits better by the margin,
+    wins. Two far outputs are not enough; one output near the estimate restarts the count; no accepted output
+    leaves it; a correct estimate is checked once per run of 3 far outputs, and kept."""
+    grid = load_map(lab_map_path)
+    gt = path(2)
+    fits = _fits(grid, scans_along(grid, gt)[0])
+    broad = np.diag([1.5**2, 1.5**2, 0.05**2])
+    off = gt[0] + np.array([1.5, 0.5, 0.0])
+    f_off = float(fits(off[None])[0])
+    assert float(fits(gt[0][None])[0]) > f_off + 0.3
+    net = [(gt[0] + np.array([0.3, -0.2, 0.02]), broad, 1.0)]  # 0.36 m from the truth, 1.6 m from the estimate
+    near = [(off + np.array([0.5, 0.0, 0.0]), broad, 1.0)]
+    check = SwitchCheck(SwitchParams(candidates=300), grid.is_free, np.random.default_rng(5), far_m=1.0, far_after=3)
+    args = (fits, off, f_off, gt[0])
+    assert check.check(*args, net, "", [], suspect=False) is None and check.far == 1
+    assert check.check(*args, net, "", [], suspect=False) is None and check.far == 2
+    assert check.check(*args, None, "", [], suspect=False) is None and check.far == 2  # nothing accepted
+    assert check.check(*args, near, "", [], suspect=False) is None and check.far == 0  # near: count restarts
+    assert check.pending is None
+    for _ in range(2):
+        assert check.check(*args, net, "", [], suspect=False) is None
+    s = check.check(*args, net, "", [], suspect=False)
+    assert s is not None and not s.hypothesis.by_network and s.hypothesis.why == "3 network poses > 1 m away"
+    assert np.hypot(*(s.hypothesis.pose[:2] - gt[0, :2])) < 0.15 and s.fit > s.estimate_fit + 0.3
+    check.reset()
+    assert check.far == 0
+    # the estimate at the truth, the outputs 1.6 m off: each run of 3 far outputs buys one check (rejected)
+    flags: list[str] = []
+    at = (fits, gt[0], float(fits(gt[0][None])[0]), gt[0])
+    bad = [(off, broad, 1.0)]
+    checked = []
+    for _ in range(7):
+        n = len(flags)
+        assert check.check(*at, bad, "", flags, suspect=False) is None
+        checked.append(len(flags) > n)
+    assert checked == [False, False, True, False, False, True, False] and check.pending is None
+
+
+def test_far_outputs_do_not_open_a_look_alike_vote():
+    """On a look-alike 4 m from the truth (the scan fits both as well) a mixture network's far outputs alone do
+    not make a network hypothesis: only a suspect estimate opens the vote (the lost detector's 3 disagreeing
+    outputs). Suspect, the same outputs open it."""
+    grid, truth, est, fits, cov, est_cov, level = _aliased_setup()
+    f_est = float(fits(est[None])[0])
+    net = [(truth, cov, 0.7), (truth + np.array([-4.0, 0.0, 0.0]), cov, 0.3)]
+    kw = {"votes": net, "est_cov": est_cov, "level": level}
+    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(6), far_after=1)
+    flags: list[str] = []
+    assert check.check(fits, est, f_est, truth, net, "", flags, suspect=False, **kw) is None
+    assert check.pending is None and flags == ["network_hypothesis_rejected"]
+    assert check.check(fits, est, f_est, truth, net, "3 disagreeing network poses", [], suspect=True, **kw) is None
+    assert check.pending is not None and check.pending.by_network
