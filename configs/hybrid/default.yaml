@@ -18,6 +18,7 @@ hybrid:
   network: {enabled: true, outlier_eps: 0.3, cov_inflation: 4.0}
   injection: {fraction: 0.05, rejected_fraction: 0.05, agree_dist_m: 1.0, kidnap_prior: 0.01}
   switch: {margin: 0.3, candidates: 1000, refine_rounds: 2, confirmations: 1,
-           network_confirmations: 3}   # look-alike places: the network decides where the scan cannot
+           network_confirmations: 3,   # look-alike places: the network decides where the scan cannot
+           far_checks: false}          # check far, broad network outputs too (docs/hybrid_params.md: off, Intel)
   move: {steps: 8, jump_m: 0.5, iterations: 2}
   status: {recovering_steps: 16, converged_std_m: 0.3}

@@ -162,6 +162,10 @@ class SwitchParams:
             disagrees with the estimate wins after this many more accepted network outputs agree with it and
             none with the estimate (0 = off: only a hypothesis that beats the estimate on the scan wins). Mixture
             networks (K > 1) only: a one-pose network's outputs never decide between look-alikes.
+        far_checks: also check far network outputs (:meth:`hybridloc.hybrid.recovery.SwitchCheck.observe_far`):
+            each run of ``lost.disagree_after`` accepted outputs with every mode farther than
+            ``injection.agree_dist_m`` from an estimate that is not suspect buys one scan-hypothesis check. Off by
+            default: on Intel it made 1 false re-initialization (docs/hybrid_params.md).
         confirm_samples: poses (the carried hypothesis and jittered copies) evaluated per confirmation.
         confirm_jitter_m / confirm_jitter_rad: their spread (m, rad).
         pos_std_m / yaw_std_rad: spread of the particles around a verified hypothesis (m, rad).
@@ -177,6 +181,7 @@ class SwitchParams:
     estimate_jitter_rad: float = 0.05
     confirmations: int = 1
     network_confirmations: int = 3
+    far_checks: bool = False
     confirm_samples: int = 64
     confirm_jitter_m: float = 0.05
     confirm_jitter_rad: float = 0.03

@@ -24,7 +24,9 @@ explains the scan where they point. Only a mixture network (K > 1) votes: a one-
 the places it cannot tell apart, so its disagreement may be an average between them (the localizer passes
 no votes for it).
 
-**A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`): the lost detector's
+**A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`, ``switch.far_checks``, off
+by default: on the real Intel log it made 1 false re-initialization and 3 more wrong switches in 24 kidnaps
+while recovering 22 against 19; the count is kept either way, a check runs only when it is on): the lost detector's
 Mahalanobis test lets an output with a wide covariance "agree" with an estimate metres away (office, a
 K = 1 output 0.7 m from the truth with u_p = 4 m² against an estimate 4.7 m off, for the whole 10 s after a
 kidnap: never suspect, never checked). The mixture proposal already treats a mode farther than
@@ -184,7 +186,7 @@ class SwitchCheck:
         if self.pending is not None and not self._confirm(fits, cur, odom, votes, ctx):
             self.pending = None
             flags.append("network_hypothesis_rejected")
-        far = self.observe_far(comps, ctx[0])
+        far = self.observe_far(comps, ctx[0]) and self.params.far_checks
         if self.pending is None and comps and suspect:
             cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, votes)
         elif self.pending is None and comps and far:

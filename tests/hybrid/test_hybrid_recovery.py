@@ -154,7 +154,8 @@ def test_far_outputs_are_checked_though_the_estimate_is_not_suspect(lab_map_path
     assert float(fits(gt[0][None])[0]) > f_off + 0.3
     net = [(gt[0] + np.array([0.3, -0.2, 0.02]), broad, 1.0)]  # 0.36 m from the truth, 1.6 m from the estimate
     near = [(off + np.array([0.5, 0.0, 0.0]), broad, 1.0)]
-    check = SwitchCheck(SwitchParams(candidates=300), grid.is_free, np.random.default_rng(5), far_m=1.0, far_after=3)
+    check = SwitchCheck(SwitchParams(candidates=300, far_checks=True), grid.is_free, np.random.default_rng(5),
+                        far_m=1.0, far_after=3)
     args = (fits, off, f_off, gt[0])
     assert check.check(*args, net, "", [], suspect=False) is None and check.far == 1
     assert check.check(*args, net, "", [], suspect=False) is None and check.far == 2
@@ -168,6 +169,10 @@ def test_far_outputs_are_checked_though_the_estimate_is_not_suspect(lab_map_path
     assert np.hypot(*(s.hypothesis.pose[:2] - gt[0, :2])) < 0.15 and s.fit > s.estimate_fit + 0.3
     check.reset()
     assert check.far == 0
+    quiet = SwitchCheck(SwitchParams(candidates=300), grid.is_free, np.random.default_rng(5), far_m=1.0, far_after=3)
+    for _ in range(3):
+        assert quiet.check(*args, net, "", [], suspect=False) is None  # far_checks off (the default): counted only
+    assert quiet.far == 3 and quiet.pending is None
     # the estimate at the truth, the outputs 1.6 m off: each run of 3 far outputs buys one check (rejected)
     flags: list[str] = []
     at = (fits, gt[0], float(fits(gt[0][None])[0]), gt[0])
@@ -188,7 +193,8 @@ def test_far_outputs_do_not_open_a_look_alike_vote():
     f_est = float(fits(est[None])[0])
     net = [(truth, cov, 0.7), (truth + np.array([-4.0, 0.0, 0.0]), cov, 0.3)]
     kw = {"votes": net, "est_cov": est_cov, "level": level}
-    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(6), far_after=1)
+    check = SwitchCheck(SwitchParams(candidates=200, far_checks=True), grid.is_free, np.random.default_rng(6),
+                        far_after=1)
     flags: list[str] = []
     assert check.check(fits, est, f_est, truth, net, "", flags, suspect=False, **kw) is None
     assert check.pending is None and flags == ["network_hypothesis_rejected"]
