@@ -35,14 +35,13 @@ test: each run of ``lost.disagree_after`` accepted outputs in a row with every a
 3rd, 6th, 9th, ... far output) buys one check of the output's hypotheses, as for a suspect estimate but
 only as scan hypotheses (they must beat the estimate's fit by the margin) and with a quarter of the
 candidates (:data:`FAR_SHARE`): a far output does not make the estimate suspect and does not open a
-look-alike vote. A poor network is far from a correct track on most frames (hotel, K = 4: 60 % of the
+look-alike vote. A poor network is far from a correct track on most frames (hotel, K = 4: 64 % of the
 frames); checking every one of them, with every candidate, raised the lost check's p95 from 0.3 to 18.6 ms
 in a hotel trial.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -134,7 +133,7 @@ class SwitchCheck:
         self.rng = rng
         self.disagree_mahalanobis = float(disagree_mahalanobis)
         self.far_m, self.far_after = float(far_m), int(far_after)
-        self._far_params = dataclasses.replace(params, candidates=max(int(params.candidates * FAR_SHARE), MIN_DRAWS))
+        self.far_candidates = max(int(params.candidates * FAR_SHARE), MIN_DRAWS)
         self.pending: Hypothesis | None = None
         self.far = 0
 
@@ -164,8 +163,8 @@ class SwitchCheck:
             odom: (3,) this frame's odometry.
             comps: this frame's accepted network components [(pose (3,), cov (3, 3), weight)] (one for a one-mode
                 network, one per accepted mode of a mixture), or None (no output accepted). Hypotheses are
-                proposed from them when the estimate is ``suspect`` or the outputs have been far from it
-                (:meth:`observe_far`); each component's hypothesis is refined on its own.
+                proposed from them when the estimate is ``suspect`` or, with ``switch.far_checks``, the outputs have
+                been far from it (:meth:`observe_far`); each component's hypothesis is refined on its own.
             why: what made the estimate suspect (for the reason text).
             flags: ``network_hypothesis_rejected`` is appended when a hypothesis loses.
             votes: this frame's accepted network components (as ``comps``), whether or not the estimate is
@@ -190,12 +189,8 @@ class SwitchCheck:
         if self.pending is None and comps and suspect:
             cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, votes)
         elif self.pending is None and comps and far:
-            params, self.params = self.params, self._far_params
-            try:
-                why = f"{self.far} network poses > {self.far_m:g} m away"
-                cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, None)
-            finally:
-                self.params = params
+            why = f"{self.far} network poses > {self.far_m:g} m away"
+            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, None, self.far_candidates)
         if self.pending is not None and self._won(self.pending):
             h, self.pending = self.pending, None
             return Switch(h, float(fits(h.pose[None])[0]), cur)
@@ -242,19 +237,20 @@ class SwitchCheck:
         self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
         return True
 
-    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx, votes) -> float:
-        """Draw and refine candidates around each component's pose (``candidates`` split over the components);
+    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx, votes, n: int | None = None) -> float:
+        """Draw and refine ``n`` candidates (None: ``candidates``) around each component's pose (split over them);
         the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
         as good within the margin, at the level and away from the estimate (look-alike places, with
         ``network_confirmations`` > 0), a network hypothesis. Returns the (possibly refined) estimate fit."""
         p = self.params
-        best, best_fit = self.best_of_components(comps, fits)
+        n = p.candidates if n is None else n
+        best, best_fit = self.best_of_components(comps, fits, n)
         if best is None:
             return cur
         if best_fit > cur + p.margin and p.refine_rounds > 0:
-            near = self.jitter_free(np.tile(est_pose, (max(p.candidates // 4, MIN_DRAWS), 1)),
+            near = self.jitter_free(np.tile(est_pose, (max(n // 4, MIN_DRAWS), 1)),
                                     np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))
-            cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits)[1])
+            cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits, n)[1])
         od = np.array(odom, dtype=np.float64)
         est_pose, est_cov, level = ctx
         if best_fit > cur + p.margin:
@@ -266,19 +262,20 @@ class SwitchCheck:
             flags.append("network_hypothesis_rejected")
         return cur
 
-    def best_of_components(self, comps, fits: Callable) -> tuple[np.ndarray | None, float]:
-        """Draw ``candidates`` poses (split over the components [(pose (3,), cov (3, 3), weight)]) in free space
-        and refine each component's best (:meth:`best_candidate`). Returns (the best refined pose (3,), its
+    def best_of_components(self, comps, fits: Callable, n: int | None = None) -> tuple[np.ndarray | None, float]:
+        """Draw ``n`` (None: ``candidates``) poses (split over the components [(pose (3,), cov (3, 3), weight)]) in
+        free space and refine each component's best (:meth:`best_candidate`). Returns (the best refined pose (3,), its
         scan fit), or (None, -inf) when no draw falls in free space."""
         p = self.params
-        share = p.candidates if len(comps) == 1 else max(p.candidates // len(comps), MIN_DRAWS)
+        n = p.candidates if n is None else n
+        share = n if len(comps) == 1 else max(n // len(comps), MIN_DRAWS)
         best, best_fit = None, -np.inf
         for mean, cov, _ in comps:
             cand = self.rng.multivariate_normal(mean, cov, size=share)
             cand[:, 2] = wrap_angle(cand[:, 2])
             cand = cand[self.free(cand[:, :2])]
             if len(cand):
-                b, f = self.best_candidate(cand, fits)
+                b, f = self.best_candidate(cand, fits, n)
                 if f > best_fit:
                     best, best_fit = b, f
         return best, best_fit
@@ -289,16 +286,17 @@ class SwitchCheck:
         x[:, 2] = wrap_angle(x[:, 2])
         return x[self.free(x[:, :2])]
 
-    def best_candidate(self, cand: np.ndarray, fits: Callable) -> tuple[np.ndarray, float]:
+    def best_candidate(self, cand: np.ndarray, fits: Callable, n: int | None = None) -> tuple[np.ndarray, float]:
         """The best-fitting of candidate poses (N, 3), refined coarse to fine: each of ``refine_rounds``
-        rounds draws ``candidates // 2`` poses around the ``refine_keep`` best so far with the step halved
-        (``refine_step_m`` / ``refine_step_rad`` first). Returns (pose (3,), its scan fit)."""
+        rounds draws ``n // 2`` poses (None: ``candidates // 2``) around the ``refine_keep`` best so far with the
+        step halved (``refine_step_m`` / ``refine_step_rad`` first). Returns (pose (3,), its scan fit)."""
         p = self.params
+        draws = max((p.candidates if n is None else n) // 2, MIN_DRAWS)
         f = fits(cand)
         step = np.array([p.refine_step_m, p.refine_step_m, p.refine_step_rad])
         for _ in range(p.refine_rounds):
             top = cand[np.argsort(f)[-p.refine_keep:]]
-            new = self.jitter_free(top[self.rng.integers(0, len(top), max(p.candidates // 2, MIN_DRAWS))], step)
+            new = self.jitter_free(top[self.rng.integers(0, len(top), draws)], step)
             if len(new):
                 cand = np.vstack([top, new])
                 f = np.concatenate([np.sort(f)[-p.refine_keep:], fits(new)])
