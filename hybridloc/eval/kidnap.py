@@ -116,8 +116,7 @@ def network_offers(stream, cache, budget_s: float, gated: bool = True, radius_m:
             net = cache.output((int(stream.refs[k, 0]), int(stream.refs[k, 1])))
             if gated and not net.accepted:
                 continue
-            modes = [m for m, _ in net.components()] if gated else list(getattr(net.prediction, "modes", ())) \
-                or [net.prediction]
+            modes = [m for m, _ in net.components()] if gated else net.prediction.modes  # never empty
             gt = stream.gt[k]
             if any(math.hypot(m.pose[0] - gt[0], m.pose[1] - gt[1]) <= radius_m
                    and abs(float(angle_diff(m.pose[2], gt[2]))) <= heading_rad for m in modes):
