@@ -122,9 +122,6 @@ class TrainParams:
             aleatoric σ_p², in m: rewards accuracy and a useful ranking, what the gate needs).
         num_threads: torch threads per process.
         time_budget_min: stop after the epoch that crosses this wall-clock budget (0 = none).
-        ema_epochs: validate, keep and ship an exponential moving average of the weights over about this many
-            epochs of steps instead of the last step's weights (:mod:`hybridloc.net.averaging`); 0 = off (the
-            last step's weights, as before).
         finetune_lr_scale: a fine-tuning (``train --init RUN``) runs at ``lr`` times this (0 < scale <= 1). 1 by
             choice on held-out labels: fine-tuning the Intel map-only network on its MCL-labelled log, the
             labelled validation AURC was 2.36 m at 1.0 and 2.62 m at 0.1 (docs/map_training.md).
@@ -151,7 +148,6 @@ class TrainParams:
     num_threads: int = 2
     time_budget_min: float = 0.0
     finetune_lr_scale: float = 1.0
-    ema_epochs: float = 0.0
 
     def __post_init__(self):
         if self.epochs < 1 or self.batch_size < 1:
@@ -173,8 +169,6 @@ class TrainParams:
                 raise ConfigError(f"train.{name} must be in [0, 10], got {getattr(self, name)}")
         if self.frame_stride < 1:
             raise ConfigError("train.frame_stride must be >= 1")
-        if not 0 <= self.ema_epochs <= 100:
-            raise ConfigError(f"train.ema_epochs must be in [0, 100], got {self.ema_epochs}")
         if not 0 < self.finetune_lr_scale <= 1:
             raise ConfigError(f"train.finetune_lr_scale must be in (0, 1], got {self.finetune_lr_scale}")
 

@@ -14,9 +14,6 @@ which a notebook or a test can call on in-memory :class:`FrameArrays`.
   validation criterion improves (``select_by``: the paper's loss with dropout off, or the area under
   the risk–coverage curve of position error ranked by σ_p²); warm-up epochs only count when every
   epoch is warm-up. All writes are atomic. At the end RUN/gate.json is fitted on validation.
-- ``train.ema_epochs`` > 0: an exponential moving average of the weights (:mod:`hybridloc.net.averaging`) is
-  what is validated and written as ``state_dict`` (best.pt, the gate, inference); last.pt also keeps the
-  optimizer's own weights (``train_state_dict``) to resume from.
 - ``resume=True`` continues from RUN/last.pt (same config required).
 - Under ``torchrun`` (WORLD_SIZE > 1) it joins a gloo process group, each rank takes its share of
   each epoch's permutation, gradients are averaged by DistributedDataParallel and rank 0 writes files.
@@ -40,7 +37,6 @@ import yaml
 from hybridloc.config import params_to_dict
 from hybridloc.errors import CheckpointError, InputError
 from hybridloc.io_utils import atomic_write_text
-from hybridloc.net.averaging import WeightAverage, ema_decay
 from hybridloc.net.checkpoint import load_checkpoint, read_run_config, save_checkpoint
 from hybridloc.net.data import (
     FrameArrays,
@@ -166,7 +162,7 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=tp.weight_decay)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=lr * 0.05)
     gen = torch.Generator().manual_seed(int(seed) * 1000003 + 17)
-    start_epoch, best, best_epoch, history, resumed = 0, math.inf, -1, [], None
+    start_epoch, best, best_epoch, history = 0, math.inf, -1, []
     if resume and (out / "last.pt").is_file():
         prev = read_run_config(out)
         if prev.model.modes != mp.modes:
@@ -174,8 +170,8 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
                                   f"K = {prev.model.modes}")
         if params_hash(prev.model) != params_hash(mp):
             raise CheckpointError(f"{out}: --resume with another model configuration than the run's config.yaml")
-        ck = resumed = load_checkpoint(out / "last.pt", expect=params)
-        model.load_state_dict(ck.get("train_state_dict", ck["state_dict"]))
+        ck = load_checkpoint(out / "last.pt", expect=params)
+        model.load_state_dict(ck["state_dict"])
         opt.load_state_dict(ck["optimizer"])
         sched.load_state_dict(ck["scheduler"])
         gen.set_state(ck["torch_rng"])
@@ -187,13 +183,6 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     elif rank == 0:
         out.mkdir(parents=True, exist_ok=True)
         atomic_write_text(out / "config.yaml", yaml.safe_dump(params_to_dict(params), sort_keys=False))
-    avg = None
-    if tp.ema_epochs > 0:
-        per_epoch = max(1, len(range(0, len(train_arr), tp.frame_stride)) // world // tp.batch_size)
-        avg = WeightAverage(model, ema_decay(tp.ema_epochs, per_epoch))
-        if resumed is not None and "train_state_dict" in resumed:  # resume the average too
-            avg.module.load_state_dict(resumed["state_dict"])
-            avg.updates = int(resumed.get("average_updates", 0))
     ddp = model
     if world > 1:
         from torch.nn.parallel import DistributedDataParallel
@@ -245,15 +234,12 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             opt.step()
-            if avg is not None:
-                avg.update(model)
             tot += float(loss.detach())
             if progress and rank == 0 and hasattr(it, "set_postfix"):
                 it.set_postfix(loss=f"{tot / (b + 1):.4f}")
         lr = opt.param_groups[0]["lr"]
         sched.step()
-        shipped = model if avg is None else avg.module  # the weights validated, kept and shipped
-        v = evaluate_loss(shipped, val_arr, norm)
+        v = evaluate_loss(model, val_arr, norm)
         row = {"epoch": epoch, "train_loss": tot / nb, **v, "lr": lr, "use_variance": int(use_var),
                "seconds": round(time.monotonic() - t0, 2)}
         history.append(row)
@@ -263,13 +249,12 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
         if improved:
             best, best_epoch = crit, epoch
         if rank == 0:
-            ck = dict(base, state_dict=shipped.state_dict(), epoch=epoch, val_loss=v["val_loss"], best_val_loss=best,
+            ck = dict(base, state_dict=model.state_dict(), epoch=epoch, val_loss=v["val_loss"], best_val_loss=best,
                       best_epoch=best_epoch)
             if improved:
                 save_checkpoint(out / "best.pt", ck)
-            extra = {} if avg is None else {"train_state_dict": model.state_dict(), "average_updates": avg.updates}
             save_checkpoint(out / "last.pt", dict(ck, optimizer=opt.state_dict(), scheduler=sched.state_dict(),
-                                                  torch_rng=gen.get_state(), history=history, **extra))
+                                                  torch_rng=gen.get_state(), history=history))
             _write_log(out, history)
             log.info("epoch %d: train %.4f val %.4f pos %.3f m ori %.2f deg", epoch, row["train_loss"],
                      v["val_loss"], v["val_pos_err_m"], v["val_ori_err_deg"])
