@@ -23,6 +23,9 @@ def register(sub) -> None:
     p.add_argument("--out", required=True, help="run folder to write (config.yaml, best.pt, last.pt, gate.json)")
     p.add_argument("--epochs", type=int, default=None, help="override train.epochs")
     p.add_argument("--seed", type=int, default=0, help="seed of weights, batches, augmentation and dropout")
+    p.add_argument("--restarts", type=int, default=1, metavar="N",
+                   help="train seeds SEED .. SEED+N-1 into OUT/restarts/seed_<s>/ and keep the one with the best "
+                        "validation criterion (train.select_by) in OUT; OUT/restarts.json lists them (N x the time)")
     p.add_argument("--mode", choices=["fusion", "scan", "image"], default=None, help="override model.mode")
     p.add_argument("--modes", type=int, default=None, metavar="K",
                    help="override model.modes: K mixture modes of the pose head (1 = the paper's single pose; "
@@ -71,6 +74,10 @@ def cmd_train(args) -> int:
         raise ConfigError("--init fine-tunes on recorded data: use it with --data, not --map")
     if args.map and args.resume:
         raise ConfigError("--resume is for --data runs")
+    if args.restarts < 1:
+        raise ConfigError(f"--restarts must be >= 1, got {args.restarts}")
+    if args.restarts > 1 and args.resume:
+        raise ConfigError("--resume continues one run; --restarts trains several: rerun without --resume")
     mode = "scan" if args.map else args.mode
     if mode:
         params = dataclasses.replace(params, model=dataclasses.replace(params.model, mode=mode))
@@ -79,16 +86,31 @@ def cmd_train(args) -> int:
     if args.map:
         from hybridloc.net.maptrain import load_lidar_spec, train_from_map
 
-        res = train_from_map(args.map, params, args.out, lidar=load_lidar_spec(args.lidar),
-                             n_train=args.map_samples[0], n_val=args.map_samples[1], seed=args.seed,
-                             progress=not args.quiet)
+        lidar = load_lidar_spec(args.lidar)
+
+        def train_one(out, seed):
+            return train_from_map(args.map, params, out, lidar=lidar, n_train=args.map_samples[0],
+                                  n_val=args.map_samples[1], seed=seed, progress=not args.quiet)
     else:
         if args.lidar:
             raise ConfigError("--lidar goes with --map (a dataset's sequences carry their own LiDAR)")
-        res = train(args.data, params, args.out, seed=args.seed, resume=args.resume, progress=not args.quiet,
-                    init=args.init)
+
+        def train_one(out, seed):
+            return train(args.data, params, out, seed=seed, resume=args.resume, progress=not args.quiet,
+                         init=args.init)
+    if args.restarts == 1:
+        res = train_one(args.out, args.seed)
+    else:
+        from hybridloc.net.restarts import train_restarts
+
+        res = train_restarts(train_one, args.out, range(args.seed, args.seed + args.restarts),
+                             params.train.select_by)
     if os.environ.get("RANK", "0") != "0":
         return 0
+    for r in res.get("restarts", ()):
+        crit = "never validated" if r["criterion"] is None else f"{r['criterion']:.4f}"
+        print(f"seed {r['seed']}: val {params.train.select_by} {crit} (best epoch {r['best_epoch'] + 1} of "
+              f"{r['epochs_run']}, {r['minutes']:.1f} min){'  <- kept' if r['seed'] == res['seed'] else ''}")
     print(f"trained {res['epochs_run']} epochs in {res['seconds'] / 60:.1f} min; best epoch {res['best_epoch'] + 1} "
           f"(val {params.train.select_by} {res['best_val_loss']:.4f}); run in {args.out}")
     return 0
