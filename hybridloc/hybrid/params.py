@@ -158,7 +158,8 @@ class SwitchParams:
         confirmations: consecutive frames on which the hypothesis (carried by odometry, refined
             locally) must beat the estimate before the switch.
         network_confirmations: look-alike places (:mod:`hybridloc.hybrid.recovery`): a hypothesis that fits
-            the scan as well as the estimate (within ``margin``, at least at the lost level) while the network
+            the scan as well as the estimate (at most one nat of the filter's scan likelihood below it,
+            :data:`hybridloc.hybrid.recovery.NETWORK_NATS`; at least at the lost level) while the network
             disagrees with the estimate wins after this many more accepted network outputs agree with it and
             none with the estimate (0 = off: only a hypothesis that beats the estimate on the scan wins). Mixture
             networks (K > 1) only: a one-pose network's outputs never decide between look-alikes.

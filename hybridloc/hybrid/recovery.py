@@ -9,20 +9,27 @@ than a refined look-alike elsewhere). If the best candidate beats the estimate b
 (mean per-beam log-likelihood), it becomes a pending :class:`Hypothesis`, carried by odometry and
 refined locally on each following frame until it has won ``switch.confirmations`` frames in a row.
 
-**Look-alike places** (``switch.network_confirmations``): where the map repeats (a hotel's rooms every
-4 m), a kidnap can leave the estimate on a look-alike of the true place. The scan fits there as well as
-at the truth, so no hypothesis can beat it by the margin, and only the network can tell the places
-apart. A hypothesis that fits the scan about as well as the estimate (no more than ``margin`` below it,
-and at least at the lost detector's level) while the network disagrees with the estimate is therefore
-kept as a *network* hypothesis: it is carried and refined like the others, must keep that fit on every
-frame, and wins once ``network_confirmations`` more accepted network outputs agree with it (an accepted
-mode within ``disagree_mahalanobis`` of it) and none agrees with the estimate. One accepted output that
-agrees with the estimate drops it. Together with the lost detector's ``disagree_after`` disagreeing
-outputs that made the estimate suspect, a switch of this kind needs ``disagree_after +
-network_confirmations`` accepted outputs in a row that point away from the estimate, and a place that
-explains the scan where they point. Only a mixture network (K > 1) votes: a one-pose network cannot name
-the places it cannot tell apart, so its disagreement may be an average between them (the localizer passes
-no votes for it).
+**Look-alike places** (``switch.network_confirmations``): where the map repeats (a hotel's rooms every 4 m), a
+kidnap can leave the estimate on a look-alike of the true place. The scan fits there as well as at the truth,
+so no hypothesis can beat it by the margin, and only the network can tell the places apart. A hypothesis that
+fits the scan about as well as the estimate (at most :data:`NETWORK_NATS` of the filter's own scan evidence
+below it, and at least at the lost detector's level) while the network disagrees with the estimate is
+therefore kept as a *network* hypothesis: it is carried and refined like the others, must keep that fit on
+every frame, and wins once ``network_confirmations`` more accepted network outputs agree with it (an accepted
+mode within ``disagree_mahalanobis`` of it) and none agrees with the estimate. One accepted output that agrees
+with the estimate drops it. Together with the lost detector's ``disagree_after`` disagreeing outputs that made
+the estimate suspect, a switch of this kind needs ``disagree_after + network_confirmations`` accepted outputs
+in a row that point away from the estimate, and a place that explains the scan where they point. Only a
+mixture network (K > 1) votes: a one-pose network cannot name the places it cannot tell apart, so its
+disagreement may be an average between them (the localizer passes no votes for it). "About as well" is
+measured in the filter's own currency: a fit difference Δ (mean per-beam log-likelihood) is Δ · ``fits.nats``
+nats of the tempered scan likelihood the particles are weighed by (:class:`~hybridloc.mcl.likelihood.ScanFit`;
+about 48 in the hotel corridor), and the scan may prefer the estimate by at most one nat (a likelihood ratio
+of e): the network decides where the scan cannot tell the places apart, never against it. With the switch
+margin (0.3 per beam, about 14 nats there) as the tolerance instead, a hotel K = 4 network made 6 false
+re-initializations in 500 kidnaps; of its 92 look-alike switches, the 49 that put a wrong estimate right all
+had the refined hypothesis fitting at least as well as the estimate (0.00 to +0.29 per beam), the 10 that
+moved a correct estimate away all fitted worse (−0.14 to −0.01).
 
 **A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`, ``switch.far_checks``, off
 by default: on the real Intel log it made 1 false re-initialization and 3 more wrong switches in 24 kidnaps
@@ -52,12 +59,15 @@ from hybridloc.geometry import compose, relative, wrap_angle
 from hybridloc.hybrid.params import InjectionParams, SwitchParams
 from hybridloc.mcl.lost import LostParams, mahalanobis
 
-__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "may_vote"]
+__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "NETWORK_NATS", "may_vote"]
 
 #: Fewest poses a refinement round or the estimate's like-for-like refinement draws.
 MIN_DRAWS = 10
 #: The share of ``switch.candidates`` a check of far network outputs draws (module docstring).
 FAR_SHARE = 0.25
+#: A network hypothesis may fit the scan worse than the estimate by at most this much of the filter's scan
+#: log-likelihood (nats; module docstring): where the scan prefers the estimate, the network does not decide.
+NETWORK_NATS = 1.0
 
 
 @dataclass
@@ -158,7 +168,9 @@ class SwitchCheck:
         """One frame of the check.
 
         Args:
-            fits: ``fits(poses (M, 3)) -> (M,)`` scan fit of this frame's scan at poses.
+            fits: ``fits(poses (M, 3)) -> (M,)`` scan fit of this frame's scan at poses; a
+                :class:`~hybridloc.mcl.likelihood.ScanFit` also gives its ``nats``, the scale of the network
+                hypothesis's tolerance (a plain function: no tolerance, the hypothesis must fit as well).
             est_pose, est_fit: the estimate (3,) and its scan fit.
             odom: (3,) this frame's odometry.
             comps: this frame's accepted network components [(pose (3,), cov (3, 3), weight)] (one for a one-mode
@@ -181,7 +193,9 @@ class SwitchCheck:
         """
         flags = [] if flags is None else flags
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
-        ctx = (np.asarray(est_pose, dtype=np.float64), est_cov, float(level))
+        nats = float(getattr(fits, "nats", math.inf))
+        tol = NETWORK_NATS / nats if nats > 0 else 0.0
+        ctx = (np.asarray(est_pose, dtype=np.float64), est_cov, float(level), tol)
         if self.pending is not None and not self._confirm(fits, cur, odom, votes, ctx):
             self.pending = None
             flags.append("network_hypothesis_rejected")
@@ -213,8 +227,9 @@ class SwitchCheck:
 
     def _confirm(self, fits, cur: float, odom, votes, ctx) -> bool:
         """Carry the pending hypothesis by odometry, refine it locally; True if it still holds: a scan
-        hypothesis must still beat ``cur`` by the margin; a network hypothesis must still fit within the
-        margin of ``cur`` and at the level, and no accepted output (``votes``) may agree with the estimate."""
+        hypothesis must still beat ``cur`` by the margin; a network hypothesis must still fit within
+        :data:`NETWORK_NATS` of ``cur`` and at the level, and no accepted output (``votes``) may agree with the
+        estimate."""
         p, h = self.params, self.pending
         moved = compose(h.pose, relative(h.odom, odom))
         jitter = np.array([p.confirm_jitter_m, p.confirm_jitter_m, p.confirm_jitter_rad])
@@ -226,9 +241,9 @@ class SwitchCheck:
         if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
             self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why)
             return True
-        if not h.by_network or f[b] < max(cur - p.margin, ctx[2]):
+        if not h.by_network or f[b] < max(cur - ctx[3], ctx[2]):
             return False
-        est_pose, est_cov, _ = ctx
+        est_pose, est_cov = ctx[:2]
         vote = 0
         if votes:
             if est_cov is not None and self._agrees(est_pose, est_cov, votes):
@@ -240,7 +255,7 @@ class SwitchCheck:
     def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx, votes, n: int | None = None) -> float:
         """Draw and refine ``n`` candidates (None: ``candidates``) around each component's pose (split over them);
         the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
-        as good within the margin, at the level and away from the estimate (look-alike places, with
+        as good within :data:`NETWORK_NATS`, at the level and away from the estimate (look-alike places, with
         ``network_confirmations`` > 0), a network hypothesis. Returns the (possibly refined) estimate fit."""
         p = self.params
         n = p.candidates if n is None else n
@@ -252,10 +267,10 @@ class SwitchCheck:
                                     np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))
             cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits, n)[1])
         od = np.array(odom, dtype=np.float64)
-        est_pose, est_cov, level = ctx
+        est_pose, est_cov, level, tol = ctx
         if best_fit > cur + p.margin:
             self.pending = Hypothesis(best, od, 1, why)
-        elif (p.network_confirmations > 0 and votes and est_cov is not None and best_fit >= max(cur - p.margin, level)
+        elif (p.network_confirmations > 0 and votes and est_cov is not None and best_fit >= max(cur - tol, level)
               and mahalanobis(best, self.hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
             self.pending = Hypothesis(best, od, 0, why, 0, True)
         else:

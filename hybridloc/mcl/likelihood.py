@@ -39,7 +39,7 @@ from hybridloc.mcl.params import LikelihoodFieldParams
 from hybridloc.sensors import Scan
 from hybridloc.threadchoice import ThreadChoice
 
-__all__ = ["LikelihoodField", "beam_subset", "effective_beams", "THREADS"]
+__all__ = ["LikelihoodField", "ScanFit", "beam_subset", "effective_beams", "THREADS"]
 
 #: The measured serial / multi-threaded choice of the scan kernels (``likelihood.parallel_min_evals: null``),
 #: one per storage kind: ``THREADS[False]`` the float32 field, ``THREADS[True]`` the coded ones. Below 20,000
@@ -208,11 +208,29 @@ class LikelihoodField:
         k = np.asarray(endpoints_m).reshape(-1, 2).shape[0]
         return self.sum_log_likelihood(poses, endpoints_m) / max(k, 1)
 
-    def fit_function(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)):
+    def fit_function(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)) -> ScanFit:
         """``fits(poses (M, 3)) -> (M,)``: :meth:`mean_log_likelihood_endpoints` of this scan's used beams
-        (the endpoints are computed once)."""
+        (the endpoints are computed once), a :class:`ScanFit`."""
         e = self.endpoints(scan, mount_pose)
-        return lambda poses: self.mean_log_likelihood_endpoints(poses, e)
+        return ScanFit(self, e, self.scan_weight(e) * e.shape[0])
+
+
+class ScanFit:
+    """The scan fit of one scan as a function of pose: ``fits(poses (M, 3)) -> (M,)`` mean per-beam
+    log-likelihood (:meth:`LikelihoodField.mean_log_likelihood_endpoints`).
+
+    ``nats``: the filter's log-likelihood ratio between two poses whose fits differ by 1 (the beams used times
+    the scan weight, i.e. beam_weight × min(K, N_eff)): a fit difference Δ is Δ · nats of the evidence the
+    filter weighs particles by (hotel corridor, 180 beams used: about 48, so 0.02 per beam is one nat).
+    """
+
+    __slots__ = ("field", "endpoints", "nats")
+
+    def __init__(self, field: LikelihoodField, endpoints: np.ndarray, nats: float):
+        self.field, self.endpoints, self.nats = field, endpoints, float(nats)
+
+    def __call__(self, poses) -> np.ndarray:
+        return self.field.mean_log_likelihood_endpoints(poses, self.endpoints)
 
     def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
                        reference: bool = False) -> tuple[np.ndarray, int]:

@@ -10,9 +10,7 @@ from hybridloc.mcl import LikelihoodField
 
 
 def _fits(grid, scan):
-    lf = LikelihoodField(grid, range_max_m=LIDAR.range_max_m)
-    e = lf.endpoints(scan, LIDAR.mount_pose)
-    return lambda poses: lf.mean_log_likelihood_endpoints(poses, e)
+    return LikelihoodField(grid, range_max_m=LIDAR.range_max_m).fit_function(scan, LIDAR.mount_pose)
 
 
 def test_switch_candidates_are_refined_coarse_to_fine(lab_map_path):
@@ -200,3 +198,27 @@ def test_far_outputs_do_not_open_a_look_alike_vote():
     assert check.pending is None and flags == ["network_hypothesis_rejected"]
     assert check.check(fits, est, f_est, truth, net, "3 disagreeing network poses", [], suspect=True, **kw) is None
     assert check.pending is not None and check.pending.by_network
+
+
+def test_a_network_hypothesis_may_fit_worse_than_the_estimate_by_one_nat_at_most():
+    """The network decides between look-alikes only where the scan cannot tell them apart: its hypothesis may
+    fit worse than the estimate by at most NETWORK_NATS / fits.nats per beam (one nat of the filter's scan
+    likelihood), not by the switch margin. A hypothesis 0.1 m off the truth (no refinement) fits worse by d:
+    with nats = 0.5 / d (tolerance 2 d) it is kept, with nats = 2 / d (tolerance d / 2) it is rejected."""
+    from hybridloc.mcl.likelihood import ScanFit
+
+    grid, truth, est, fits, cov, est_cov, level = _aliased_setup()
+    hyp = truth + np.array([0.1, 0.0, 0.0])
+    f_est = float(fits(est[None])[0])
+    d = f_est - float(fits(hyp[None])[0])
+    assert 0.005 < d < SwitchParams().margin, d
+    assert 30 < fits.nats < 400  # beams used x tempering of this scan
+    net = [(hyp, np.diag([1e-8, 1e-8, 1e-10]), 1.0)]
+    for nats, kept in ((0.5 / d, True), (2.0 / d, False)):
+        check = SwitchCheck(SwitchParams(candidates=40, refine_rounds=0), grid.is_free, np.random.default_rng(0))
+        flags: list[str] = []
+        f = ScanFit(fits.field, fits.endpoints, nats)
+        assert check.check(f, est, f_est, truth, net, "3 disagreeing network poses", flags, votes=net,
+                           est_cov=est_cov, level=level) is None
+        assert (check.pending is not None and check.pending.by_network) == kept, (nats, flags)
+        assert flags == ([] if kept else ["network_hypothesis_rejected"])
