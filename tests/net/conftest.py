@@ -28,6 +28,20 @@ def tiny_params():
 
 
 @pytest.fixture
+def tiny_config(tiny_params, tmp_path):
+    """Write ``tiny_params(mode, **train_kw)`` as a config file (``net:`` section) and return its path."""
+    import yaml
+
+    from hybridloc.config import params_to_dict
+
+    def make(mode="fusion", **train_kw):
+        cfg = tmp_path / "tiny.yaml"
+        cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params(mode, **train_kw))}))
+        return cfg
+    return make
+
+
+@pytest.fixture
 def room_arrays():
     """FrameArrays of n synthetic frames (images resized to the tiny model's 16 x 16)."""
     from hybridloc.net.data import resize_images

@@ -5,14 +5,9 @@ import pytest
 from hybridloc.cli.main import main
 
 
-def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
-    import yaml
-
-    from hybridloc.config import params_to_dict
-
+def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_config):
     data = room_dataset(20)
-    cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("fusion", epochs=2))}))
+    cfg = tiny_config("fusion", epochs=2)
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"]) == 0
     rep = tmp_path / "rep"
@@ -33,16 +28,13 @@ def test_train_and_evaluate_commands(room_dataset, tmp_path, tiny_params):
     assert mm["gate"]["70"]["gated_frames"] == m["table2"]["val_fit"]["joint_position"]["70"]["count"]
 
 
-def test_train_and_evaluate_a_mixture(room_dataset, tmp_path, tiny_params):
+def test_train_and_evaluate_a_mixture(room_dataset, tmp_path, tiny_config):
     """K = 2 through the commands (train --modes 2): the report has the modes section and figure, Table 2 is
     on the top mode, the gate file has the weight floor."""
     import yaml
 
-    from hybridloc.config import params_to_dict
-
     data = room_dataset(16)
-    cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=2))}))
+    cfg = tiny_config("scan", epochs=2)
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet", "--modes", "2"]) == 0
     assert yaml.safe_load((run / "config.yaml").read_text())["model"]["modes"] == 2
@@ -60,14 +52,11 @@ def test_train_and_evaluate_a_mixture(room_dataset, tmp_path, tiny_params):
     assert (rep / "modes_on_map.png").is_file() and "## Mixture modes (K = 2" in (rep / "report.md").read_text()
 
 
-def test_train_set_override_and_bad_override(room_dataset, tmp_path, tiny_params, capsys):
+def test_train_set_override_and_bad_override(room_dataset, tmp_path, tiny_config, capsys):
     import yaml
 
-    from hybridloc.config import params_to_dict
-
     data = room_dataset(8)
-    cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=1))}))
+    cfg = tiny_config("scan", epochs=1)
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet",
                  "--set", "train.rotate_share=0.5", "--set", "model.dropout_p=0.4"]) == 0
@@ -87,23 +76,18 @@ def test_evaluate_missing_run_is_one_line_error(tmp_path, capsys, room_dataset):
 
 
 @pytest.mark.slow
-def test_train_under_torchrun_two_processes(room_dataset, tmp_path, tiny_params):
+def test_train_under_torchrun_two_processes(room_dataset, tmp_path, tiny_config):
     """DDP with gloo on CPU: two ranks, rank 0 writes the run (about 10 s)."""
     import shutil
     import subprocess
     import sys
     from pathlib import Path
 
-    import yaml
-
-    from hybridloc.config import params_to_dict
-
     torchrun = Path(sys.executable).with_name("torchrun")
     if not torchrun.exists():
         torchrun = shutil.which("torchrun")
     data = room_dataset(16)
-    cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("fusion", epochs=2))}))
+    cfg = tiny_config("fusion", epochs=2)
     run = tmp_path / "run"
     r = subprocess.run([str(torchrun), "--nproc_per_node", "2", "--master_port", "29531", "-m", "hybridloc", "train",
                         "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"],
@@ -114,21 +98,18 @@ def test_train_under_torchrun_two_processes(room_dataset, tmp_path, tiny_params)
     assert len((run / "train_log.csv").read_text().strip().splitlines()) == 3
 
 
-def test_export_writes_the_runs_model_onnx_that_the_onnx_runtime_loads(room_dataset, tmp_path, tiny_params, capsys):
+def test_export_writes_the_runs_model_onnx_that_the_onnx_runtime_loads(room_dataset, tmp_path, tiny_config, capsys):
     """``hybridloc export --run RUN`` with no --out writes RUN/model.onnx, where ``load_predictor(RUN, "onnx")``
     (``--runtime onnx``) looks, and its predictions are those of the torch predictor for the same masks."""
     pytest.importorskip("onnxruntime")
     import numpy as np
     import torch
-    import yaml
 
-    from hybridloc.config import params_to_dict
     from hybridloc.net.mc_dropout import draw_masks
     from hybridloc.net.runtime import load_predictor
 
     data = room_dataset(16)
-    cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=1))}))
+    cfg = tiny_config("scan", epochs=1)
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet"]) == 0
     capsys.readouterr()

@@ -3,10 +3,7 @@
 import csv
 import json
 
-import yaml
-
 from hybridloc.cli.main import main
-from hybridloc.config import params_to_dict
 from hybridloc.net.restarts import choose_restart
 
 
@@ -17,10 +14,9 @@ def test_the_lowest_criterion_wins_and_a_run_that_never_validated_never_does():
     assert choose_restart([{"criterion": None}]) == 0
 
 
-def test_train_keeps_the_seed_with_the_best_validation_figure(room_dataset, tmp_path, tiny_params, capsys):
+def test_train_keeps_the_seed_with_the_best_validation_figure(room_dataset, tmp_path, tiny_config, capsys):
     data = room_dataset(16)
-    cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(yaml.safe_dump({"net": params_to_dict(tiny_params("scan", epochs=2))}))
+    cfg = tiny_config("scan", epochs=2)
     run = tmp_path / "run"
     assert main(["train", "--data", str(data), "--config", str(cfg), "--out", str(run), "--quiet",
                  "--restarts", "3", "--seed", "4"]) == 0
