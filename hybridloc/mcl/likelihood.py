@@ -214,6 +214,15 @@ class LikelihoodField:
         e = self.endpoints(scan, mount_pose)
         return ScanFit(self, e, self.scan_weight(e) * e.shape[0])
 
+    def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
+                       reference: bool = False) -> tuple[np.ndarray, int]:
+        """Scan log-likelihood of robot poses (N, 3): ((N,) float64, number of beams used K).
+
+        With no usable beam the log-likelihood is 0 for every pose and K = 0.
+        """
+        e = self.endpoints(scan, mount_pose)
+        return self.log_likelihood_endpoints(poses, e, reference=reference), int(e.shape[0])
+
 
 class ScanFit:
     """The scan fit of one scan as a function of pose: ``fits(poses (M, 3)) -> (M,)`` mean per-beam
@@ -231,12 +240,3 @@ class ScanFit:
 
     def __call__(self, poses) -> np.ndarray:
         return self.field.mean_log_likelihood_endpoints(poses, self.endpoints)
-
-    def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
-                       reference: bool = False) -> tuple[np.ndarray, int]:
-        """Scan log-likelihood of robot poses (N, 3): ((N,) float64, number of beams used K).
-
-        With no usable beam the log-likelihood is 0 for every pose and K = 0.
-        """
-        e = self.endpoints(scan, mount_pose)
-        return self.log_likelihood_endpoints(poses, e, reference=reference), int(e.shape[0])
