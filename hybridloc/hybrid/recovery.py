@@ -52,6 +52,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -68,6 +69,16 @@ FAR_SHARE = 0.25
 #: A network hypothesis may fit the scan worse than the estimate by at most this much of the filter's scan
 #: log-likelihood (nats; module docstring): where the scan prefers the estimate, the network does not decide.
 NETWORK_NATS = 1.0
+
+
+class _Frame(NamedTuple):
+    """What one frame's check compares hypotheses with: the estimate (3,) and its covariance (3, 3) or None, the
+    lost detector's fit level and the network hypothesis's fit tolerance (mean per-beam log-likelihood)."""
+
+    est_pose: np.ndarray
+    est_cov: np.ndarray | None
+    level: float
+    tol: float
 
 
 @dataclass
@@ -195,11 +206,11 @@ class SwitchCheck:
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
         nats = float(getattr(fits, "nats", math.inf))
         tol = NETWORK_NATS / nats if nats > 0 else 0.0
-        ctx = (np.asarray(est_pose, dtype=np.float64), est_cov, float(level), tol)
+        ctx = _Frame(np.asarray(est_pose, dtype=np.float64), est_cov, float(level), tol)
         if self.pending is not None and not self._confirm(fits, cur, odom, votes, ctx):
             self.pending = None
             flags.append("network_hypothesis_rejected")
-        far = self.observe_far(comps, ctx[0]) and self.params.far_checks
+        far = self.observe_far(comps, ctx.est_pose) and self.params.far_checks
         if self.pending is None and comps and suspect:
             cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, votes)
         elif self.pending is None and comps and far:
@@ -225,7 +236,7 @@ class SwitchCheck:
         """Whether an accepted network component lies within ``disagree_mahalanobis`` of pose (3,) with cov."""
         return any(mahalanobis(m, c, pose, cov) <= self.disagree_mahalanobis for m, c, _ in comps)
 
-    def _confirm(self, fits, cur: float, odom, votes, ctx) -> bool:
+    def _confirm(self, fits, cur: float, odom, votes, ctx: _Frame) -> bool:
         """Carry the pending hypothesis by odometry, refine it locally; True if it still holds: a scan
         hypothesis must still beat ``cur`` by the margin; a network hypothesis must still fit within
         :data:`NETWORK_NATS` of ``cur`` and at the level, and no accepted output (``votes``) may agree with the
@@ -241,9 +252,9 @@ class SwitchCheck:
         if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
             self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why)
             return True
-        if not h.by_network or f[b] < max(cur - ctx[3], ctx[2]):
+        if not h.by_network or f[b] < max(cur - ctx.tol, ctx.level):
             return False
-        est_pose, est_cov = ctx[:2]
+        est_pose, est_cov = ctx.est_pose, ctx.est_cov
         vote = 0
         if votes:
             if est_cov is not None and self._agrees(est_pose, est_cov, votes):
@@ -252,7 +263,8 @@ class SwitchCheck:
         self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
         return True
 
-    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx, votes, n: int | None = None) -> float:
+    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx: _Frame, votes,
+                 n: int | None = None) -> float:
         """Draw and refine ``n`` candidates (None: ``candidates``) around each component's pose (split over them);
         the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
         as good within :data:`NETWORK_NATS`, at the level and away from the estimate (look-alike places, with
