@@ -60,7 +60,8 @@ from hybridloc.geometry import compose, relative, wrap_angle
 from hybridloc.hybrid.params import InjectionParams, SwitchParams
 from hybridloc.mcl.lost import LostParams, mahalanobis
 
-__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "NETWORK_NATS", "may_vote"]
+__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "NETWORK_NATS", "may_vote",
+           "network_tolerance"]
 
 #: Fewest poses a refinement round or the estimate's like-for-like refinement draws.
 MIN_DRAWS = 10
@@ -72,13 +73,20 @@ NETWORK_NATS = 1.0
 
 
 class _Frame(NamedTuple):
-    """What one frame's check compares hypotheses with: the estimate (3,) and its covariance (3, 3) or None, the
-    lost detector's fit level and the network hypothesis's fit tolerance (mean per-beam log-likelihood)."""
+    """What one frame's check compares hypotheses with: the estimate (3,) and its covariance (3, 3) or None, and
+    the lost detector's fit level (mean per-beam log-likelihood)."""
 
     est_pose: np.ndarray
     est_cov: np.ndarray | None
     level: float
-    tol: float
+
+
+def network_tolerance(fits) -> float:
+    """How much worse than the estimate a network hypothesis may fit this frame's scan (mean per-beam
+    log-likelihood): :data:`NETWORK_NATS` of the filter's scan likelihood, ``fits.nats`` per unit fit (0 for a
+    scan without beams)."""
+    nats = fits.nats
+    return NETWORK_NATS / nats if nats > 0 else 0.0
 
 
 @dataclass
@@ -179,9 +187,9 @@ class SwitchCheck:
         """One frame of the check.
 
         Args:
-            fits: ``fits(poses (M, 3)) -> (M,)`` scan fit of this frame's scan at poses; a
-                :class:`~hybridloc.mcl.likelihood.ScanFit` also gives its ``nats``, the scale of the network
-                hypothesis's tolerance (a plain function: no tolerance, the hypothesis must fit as well).
+            fits: a :class:`~hybridloc.mcl.likelihood.ScanFit`, ``fits(poses (M, 3)) -> (M,)`` the scan fit of
+                this frame's scan at poses; its ``nats`` scale the network hypothesis's tolerance
+                (:func:`network_tolerance`).
             est_pose, est_fit: the estimate (3,) and its scan fit.
             odom: (3,) this frame's odometry.
             comps: this frame's accepted network components [(pose (3,), cov (3, 3), weight)] (one for a one-mode
@@ -204,9 +212,7 @@ class SwitchCheck:
         """
         flags = [] if flags is None else flags
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
-        nats = float(getattr(fits, "nats", math.inf))
-        tol = NETWORK_NATS / nats if nats > 0 else 0.0
-        ctx = _Frame(np.asarray(est_pose, dtype=np.float64), est_cov, float(level), tol)
+        ctx = _Frame(np.asarray(est_pose, dtype=np.float64), est_cov, float(level))
         if self.pending is not None and not self._confirm(fits, cur, odom, votes, ctx):
             self.pending = None
             flags.append("network_hypothesis_rejected")
@@ -252,7 +258,7 @@ class SwitchCheck:
         if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
             self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why)
             return True
-        if not h.by_network or f[b] < max(cur - ctx.tol, ctx.level):
+        if not h.by_network or f[b] < max(cur - network_tolerance(fits), ctx.level):
             return False
         est_pose, est_cov = ctx.est_pose, ctx.est_cov
         vote = 0
@@ -279,10 +285,11 @@ class SwitchCheck:
                                     np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))
             cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits, n)[1])
         od = np.array(odom, dtype=np.float64)
-        est_pose, est_cov, level, tol = ctx
+        est_pose, est_cov, level = ctx
         if best_fit > cur + p.margin:
             self.pending = Hypothesis(best, od, 1, why)
-        elif (p.network_confirmations > 0 and votes and est_cov is not None and best_fit >= max(cur - tol, level)
+        elif (p.network_confirmations > 0 and votes and est_cov is not None
+              and best_fit >= max(cur - network_tolerance(fits), level)
               and mahalanobis(best, self.hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
             self.pending = Hypothesis(best, od, 0, why, 0, True)
         else:

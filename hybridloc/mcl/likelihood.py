@@ -211,8 +211,7 @@ class LikelihoodField:
     def fit_function(self, scan: Scan, mount_pose=(0.0, 0.0, 0.0)) -> ScanFit:
         """``fits(poses (M, 3)) -> (M,)``: :meth:`mean_log_likelihood_endpoints` of this scan's used beams
         (the endpoints are computed once), a :class:`ScanFit`."""
-        e = self.endpoints(scan, mount_pose)
-        return ScanFit(self, e, self.scan_weight(e) * e.shape[0])
+        return ScanFit(self, self.endpoints(scan, mount_pose))
 
     def log_likelihood(self, poses, scan: Scan, mount_pose=(0.0, 0.0, 0.0),
                        reference: bool = False) -> tuple[np.ndarray, int]:
@@ -231,12 +230,20 @@ class ScanFit:
     ``nats``: the filter's log-likelihood ratio between two poses whose fits differ by 1 (the beams used times
     the scan weight, i.e. beam_weight × min(K, N_eff)): a fit difference Δ is Δ · nats of the evidence the
     filter weighs particles by (hotel corridor, 180 beams used: about 48, so 0.02 per beam is one nat).
+    Computed on first use (None) or given.
     """
 
-    __slots__ = ("field", "endpoints", "nats")
+    __slots__ = ("field", "endpoints", "_nats")
 
-    def __init__(self, field: LikelihoodField, endpoints: np.ndarray, nats: float):
-        self.field, self.endpoints, self.nats = field, endpoints, float(nats)
+    def __init__(self, field: LikelihoodField, endpoints: np.ndarray, nats: float | None = None):
+        self.field, self.endpoints = field, endpoints
+        self._nats = None if nats is None else float(nats)
+
+    @property
+    def nats(self) -> float:
+        if self._nats is None:
+            self._nats = self.field.scan_weight(self.endpoints) * self.endpoints.shape[0]
+        return self._nats
 
     def __call__(self, poses) -> np.ndarray:
         return self.field.mean_log_likelihood_endpoints(poses, self.endpoints)
