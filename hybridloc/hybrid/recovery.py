@@ -31,6 +31,17 @@ re-initializations in 500 kidnaps; of its 92 look-alike switches, the 49 that pu
 had the refined hypothesis fitting at least as well as the estimate (0.00 to +0.29 per beam), the 10 that
 moved a correct estimate away all fitted worse (−0.14 to −0.01).
 
+**Turned look-alikes**: a look-alike that faces the other way from the estimate (headings more than 90° apart:
+the corridor walked the other way, a point-symmetric floor plan) gets the tolerance with its sign turned: the
+scan must prefer it by :data:`NETWORK_NATS`. Which way the robot faces is what a small network gets wrong first
+away from its training runs (hotel, seed-1 K = 4 network: accepted modes within 2 m of the truth but turned
+more than 90° are 3.8 % on the validation split, 29.5 % on the test split). Of that network's look-alike switches
+in 500 held-out validation kidnaps, the 33 to a turned look-alike the scan preferred by less than one nat repaired
+none (30 went from one wrong place to another, 3 started from a correct estimate), while the 47 repairs were same-facing
+(11) or turned and preferred by 1.04 nats or more (36); on the test split the 4 switches that moved a correct
+estimate onto a look-alike were all turned, at −0.5 to −0.2 nats, and the 7 repairs the scan could not tell
+(below one nat) all same-facing.
+
 **A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`, ``switch.far_checks``, off
 by default: on the real Intel log it made 1 false re-initialization and 3 more wrong switches in 24 kidnaps
 while recovering 22 against 19; the count is kept either way, a check runs only when it is on): the lost detector's
@@ -56,7 +67,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from hybridloc.geometry import compose, relative, wrap_angle
+from hybridloc.geometry import angle_diff, compose, relative, wrap_angle
 from hybridloc.hybrid.params import InjectionParams, SwitchParams
 from hybridloc.mcl.lost import LostParams, mahalanobis
 
@@ -81,12 +92,16 @@ class _Frame(NamedTuple):
     level: float
 
 
-def network_tolerance(fits) -> float:
-    """How much worse than the estimate a network hypothesis may fit this frame's scan (mean per-beam
-    log-likelihood): :data:`NETWORK_NATS` of the filter's scan likelihood, ``fits.nats`` per unit fit (0 for a
-    scan without beams)."""
+def network_tolerance(fits, pose=None, est_pose=None) -> float:
+    """How much worse than the estimate a network hypothesis at ``pose`` (3,) may fit this frame's scan (mean per-beam
+    log-likelihood): :data:`NETWORK_NATS` of the filter's scan likelihood, ``fits.nats`` per unit fit (0 for a scan
+    without beams). Negative for a hypothesis facing the other way from ``est_pose`` (3,) (headings more than 90°
+    apart): the scan must then prefer it by that much (turned look-alikes, module docstring)."""
     nats = fits.nats
-    return NETWORK_NATS / nats if nats > 0 else 0.0
+    tol = NETWORK_NATS / nats if nats > 0 else 0.0
+    if pose is not None and est_pose is not None and abs(angle_diff(pose[2], est_pose[2])) > math.pi / 2:
+        return -tol
+    return tol
 
 
 @dataclass
@@ -258,7 +273,7 @@ class SwitchCheck:
         if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
             self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why)
             return True
-        if not h.by_network or f[b] < max(cur - network_tolerance(fits), ctx.level):
+        if not h.by_network or f[b] < max(cur - network_tolerance(fits, cloud[b], ctx.est_pose), ctx.level):
             return False
         est_pose, est_cov = ctx.est_pose, ctx.est_cov
         vote = 0
@@ -289,7 +304,7 @@ class SwitchCheck:
         if best_fit > cur + p.margin:
             self.pending = Hypothesis(best, od, 1, why)
         elif (p.network_confirmations > 0 and votes and est_cov is not None
-              and best_fit >= max(cur - network_tolerance(fits), level)
+              and best_fit >= max(cur - network_tolerance(fits, best, est_pose), level)
               and mahalanobis(best, self.hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
             self.pending = Hypothesis(best, od, 0, why, 0, True)
         else:

@@ -222,3 +222,38 @@ def test_a_network_hypothesis_may_fit_worse_than_the_estimate_by_one_nat_at_most
                            est_cov=est_cov, level=level) is None
         assert (check.pending is not None and check.pending.by_network) == kept, (nats, flags)
         assert flags == ([] if kept else ["network_hypothesis_rejected"])
+
+
+def test_a_turned_look_alike_must_fit_better_than_the_estimate():
+    """A network hypothesis facing the other way from the estimate (headings more than 90° apart) gets the one-nat
+    tolerance with the sign turned: the scan must prefer it by NETWORK_NATS / fits.nats per beam (t = 0.02 here),
+    where a same-facing one may fit worse by as much. The hypothesis fits f (0.1 m off the truth, no refinement);
+    the estimate's fit is given: f + t/2 keeps a same-facing hypothesis and rejects a turned one; f - t/2 still
+    rejects the turned one, f - 2t keeps it, and it stays pending on the next frame with one more vote. (f is the
+    fit of the best of the check's own 40 draws, replayed with its seed: the field is not smooth at 0.1 mm.)"""
+    from hybridloc.hybrid.recovery import network_tolerance
+    from hybridloc.mcl.likelihood import ScanFit
+
+    grid, truth, est, fits, cov, est_cov, level = _aliased_setup()
+    hyp = truth + np.array([0.1, 0.0, 0.0])
+    t = 0.02
+    f = ScanFit(fits.field, fits.endpoints, 1.0 / t)
+    net = [(hyp, np.diag([1e-8, 1e-8, 1e-10]), 1.0)]
+    params = SwitchParams(candidates=40, refine_rounds=0)
+    f_hyp = SwitchCheck(params, grid.is_free, np.random.default_rng(0)).best_of_components(net, f)[1]
+    assert f_hyp > level + 2 * t
+    turned = est + np.array([0.0, 0.0, np.pi])
+    assert network_tolerance(f, hyp, est) == pytest.approx(t)
+    assert network_tolerance(f, hyp, turned) == pytest.approx(-t)
+    assert network_tolerance(f) == pytest.approx(t)
+    for est_pose, est_fit, kept in ((est, f_hyp + t / 2, True), (turned, f_hyp + t / 2, False),
+                                    (turned, f_hyp - t / 2, False), (turned, f_hyp - 2 * t, True)):
+        check = SwitchCheck(params, grid.is_free, np.random.default_rng(0))
+        flags: list[str] = []
+        kw = {"votes": net, "est_cov": est_cov, "level": level}
+        assert check.check(f, est_pose, est_fit, truth, net, "3 disagreeing network poses", flags, **kw) is None
+        assert (check.pending is not None and check.pending.by_network) == kept, (est_pose, est_fit - f_hyp, flags)
+        assert flags == ([] if kept else ["network_hypothesis_rejected"])
+        if kept:
+            assert check.check(f, est_pose, est_fit, truth, None, "x", flags, **kw) is None
+            assert check.pending is not None and check.pending.votes == 1 and not flags
