@@ -92,16 +92,14 @@ class _Frame(NamedTuple):
     level: float
 
 
-def network_tolerance(fits, pose=None, est_pose=None) -> float:
+def network_tolerance(fits, pose, est_pose) -> float:
     """How much worse than the estimate a network hypothesis at ``pose`` (3,) may fit this frame's scan (mean per-beam
     log-likelihood): :data:`NETWORK_NATS` of the filter's scan likelihood, ``fits.nats`` per unit fit (0 for a scan
     without beams). Negative for a hypothesis facing the other way from ``est_pose`` (3,) (headings more than 90°
     apart): the scan must then prefer it by that much (turned look-alikes, module docstring)."""
     nats = fits.nats
     tol = NETWORK_NATS / nats if nats > 0 else 0.0
-    if pose is not None and est_pose is not None and abs(angle_diff(pose[2], est_pose[2])) > math.pi / 2:
-        return -tol
-    return tol
+    return -tol if abs(angle_diff(pose[2], est_pose[2])) > math.pi / 2 else tol
 
 
 @dataclass
@@ -233,10 +231,10 @@ class SwitchCheck:
             flags.append("network_hypothesis_rejected")
         far = self.observe_far(comps, ctx.est_pose) and self.params.far_checks
         if self.pending is None and comps and suspect:
-            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, votes)
+            cur = self._propose(fits, cur, odom, comps, why, flags, ctx, votes)
         elif self.pending is None and comps and far:
             why = f"{self.far} network poses > {self.far_m:g} m away"
-            cur = self._propose(fits, est_pose, cur, odom, comps, why, flags, ctx, None, self.far_candidates)
+            cur = self._propose(fits, cur, odom, comps, why, flags, ctx, None, self.far_candidates)
         if self.pending is not None and self._won(self.pending):
             h, self.pending = self.pending, None
             return Switch(h, float(fits(h.pose[None])[0]), cur)
@@ -260,7 +258,7 @@ class SwitchCheck:
     def _confirm(self, fits, cur: float, odom, votes, ctx: _Frame) -> bool:
         """Carry the pending hypothesis by odometry, refine it locally; True if it still holds: a scan
         hypothesis must still beat ``cur`` by the margin; a network hypothesis must still fit within
-        :data:`NETWORK_NATS` of ``cur`` and at the level, and no accepted output (``votes``) may agree with the
+        :func:`network_tolerance` of ``cur`` and at the level, and no accepted output (``votes``) may agree with the
         estimate."""
         p, h = self.params, self.pending
         moved = compose(h.pose, relative(h.odom, odom))
@@ -284,14 +282,14 @@ class SwitchCheck:
         self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
         return True
 
-    def _propose(self, fits, est_pose, cur: float, odom, comps, why, flags, ctx: _Frame, votes,
-                 n: int | None = None) -> float:
+    def _propose(self, fits, cur: float, odom, comps, why, flags, ctx: _Frame, votes, n: int | None = None) -> float:
         """Draw and refine ``n`` candidates (None: ``candidates``) around each component's pose (split over them);
         the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
-        as good within :data:`NETWORK_NATS`, at the level and away from the estimate (look-alike places, with
+        as good within :func:`network_tolerance`, at the level and away from the estimate (look-alike places, with
         ``network_confirmations`` > 0), a network hypothesis. Returns the (possibly refined) estimate fit."""
         p = self.params
         n = p.candidates if n is None else n
+        est_pose, est_cov, level = ctx
         best, best_fit = self.best_of_components(comps, fits, n)
         if best is None:
             return cur
@@ -300,7 +298,6 @@ class SwitchCheck:
                                     np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))
             cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits, n)[1])
         od = np.array(odom, dtype=np.float64)
-        est_pose, est_cov, level = ctx
         if best_fit > cur + p.margin:
             self.pending = Hypothesis(best, od, 1, why)
         elif (p.network_confirmations > 0 and votes and est_cov is not None

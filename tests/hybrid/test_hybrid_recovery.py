@@ -245,7 +245,7 @@ def test_a_turned_look_alike_must_fit_better_than_the_estimate():
     turned = est + np.array([0.0, 0.0, np.pi])
     assert network_tolerance(f, hyp, est) == pytest.approx(t)
     assert network_tolerance(f, hyp, turned) == pytest.approx(-t)
-    assert network_tolerance(f) == pytest.approx(t)
+    assert network_tolerance(f, hyp, hyp) == pytest.approx(t)
     for est_pose, est_fit, kept in ((est, f_hyp + t / 2, True), (turned, f_hyp + t / 2, False),
                                     (turned, f_hyp - t / 2, False), (turned, f_hyp - 2 * t, True)):
         check = SwitchCheck(params, grid.is_free, np.random.default_rng(0))
