@@ -50,6 +50,8 @@ mcl:
   cluster:
     bin_xy_m: 0.5
     bin_theta_rad: 0.17453292519943295
+    refine: true           # report the mean aligned to the map by the scan (hybridloc.mcl.refine; particles untouched)
+    refine_iterations: 10
   scan_odometry:     # the second motion source (hybridloc.mcl.scanodom): the scans' own measure of the motion
     enabled: true
     fraction: 0.05         # share of the particles moved by each candidate increment instead of the wheels'

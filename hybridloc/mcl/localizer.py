@@ -1,5 +1,5 @@
-"""The Monte Carlo localizer: particles, motion update, likelihood-field scan update, resampling,
-KLD sampling, augmented-MCL injection and the heaviest-cluster estimate.
+"""The Monte Carlo localizer: particles, motion update, likelihood-field scan update, resampling, KLD sampling,
+augmented-MCL injection and the heaviest-cluster estimate (refined against the map, :mod:`~hybridloc.mcl.refine`).
 
 Filter step (``update``): propagate -> reweight -> normalize -> maybe resample -> estimate, run when the
 odometry has moved more than ``update_min_d_m`` / ``update_min_a_rad`` since the last filter step (as amcl;
@@ -31,6 +31,7 @@ from hybridloc.mcl.motion import move_particles
 from hybridloc.mcl.move import resample_move
 from hybridloc.mcl.odometry import OdometryTracker
 from hybridloc.mcl.params import MCLParams
+from hybridloc.mcl.refine import refine_estimate
 from hybridloc.mcl.resampling import RESAMPLERS, normalize_weights, resample_set
 from hybridloc.mcl.scanodom import ScanOdometry
 from hybridloc.sensors import LidarSpec, Scan, check_scan
@@ -78,10 +79,9 @@ class MonteCarloLocalizer:
         self.anneal = GlobalAnneal(self.params.anneal_ess_fraction)  # tempering of a global start's first scans
         self.scan_odometry = ScanOdometry(self.params.scan_odometry, self._mount)  # the second motion source
         self._stamp_last, self._force, self._reason = None, False, None  # last scan stamp (s), forced step, why
-        self._flags, self._timings = [], {}  # of the latest call
+        self._flags, self._timings, self._est = [], {}, None  # of the latest call; the last step's Estimate
         self._ess, self._fit, self._injected = 0.0, 0.0, 0
         self._w, self._w_ess, self._w_of = np.empty(0), 0.0, None  # cached weights of a log-weight array
-        self._est: Estimate | None = None
         self._last_endpoints: tuple[LikelihoodField, np.ndarray] | None = None
 
     # ------------------------------------------------------------------ state
@@ -104,9 +104,7 @@ class MonteCarloLocalizer:
         """Current particle count N."""
         return int(self._poses.shape[0])
 
-    @property
-    def initialized(self) -> bool:
-        return self.n > 0
+    initialized = property(lambda self: self.n > 0, doc="True once particles exist.")
 
     def field_for(self, range_max_m: float) -> LikelihoodField:
         """The likelihood field for a sensor range (built once per map and range, then cached)."""
@@ -312,7 +310,8 @@ class MonteCarloLocalizer:
         refresh within the same filter step) re-judges that step instead of counting another one."""
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, self._weights()[0], cp.bin_xy_m, cp.bin_theta_rad)
-        self._fit = self.fit_at(c.pose)
+        pose = refine_estimate(c.pose, self._last_endpoints, self.grid, self.params)
+        self._fit = self.fit_at(pose)
         lf = self._last_endpoints[0] if self._last_endpoints is not None else None  # no scan yet: no fit to judge
         level = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)
         self.lost.observe_fit(self._fit, level, same_step=same_step)
@@ -324,7 +323,7 @@ class MonteCarloLocalizer:
             status = "recovering"
         else:
             status = "tracking"
-        self._est = Estimate(c.pose, c.cov, status, self.n, self._ess, self._fit, self._reason,
+        self._est = Estimate(pose, c.cov, status, self.n, self._ess, self._fit, self._reason,
                              cluster_weight=c.weight)
 
     def fit_at(self, pose) -> float:

@@ -253,13 +253,22 @@ class ClusterParams:
 
     Attributes:
         bin_xy_m, bin_theta_rad: bin size of the cluster histogram (amcl's pf kd-tree uses 0.5 m, 10°).
+        refine: report the cluster's mean refined by scan-to-map alignment (:mod:`hybridloc.mcl.refine`:
+            Gauss–Newton on the map's distance field, within half a bin of the mean, never a worse fit;
+            the particles are not touched).
+        refine_iterations: Gauss–Newton steps of that refinement at most.
     """
 
     bin_xy_m: float = 0.5
     bin_theta_rad: float = math.radians(10.0)
+    refine: bool = True
+    refine_iterations: int = 10
 
     def __post_init__(self):
         _check(self.bin_xy_m > 0 and self.bin_theta_rad > 0, "cluster.bin_*", "must be > 0")
+        _check(isinstance(self.refine, bool), "cluster.refine", f"must be true or false, got {self.refine!r}")
+        _check(isinstance(self.refine_iterations, int) and self.refine_iterations >= 1, "cluster.refine_iterations",
+               f"must be an integer >= 1, got {self.refine_iterations!r}")
 
 
 @dataclass

@@ -19,7 +19,7 @@ from hybridloc.hybrid import (
     NetworkOutput,
     SwitchParams,
 )
-from hybridloc.mcl import LikelihoodFieldParams, MCLParams, MotionParams, ScanOdometryParams, mahalanobis
+from hybridloc.mcl import ClusterParams, LikelihoodFieldParams, MCLParams, MotionParams, ScanOdometryParams, mahalanobis
 
 
 def test_tracking_without_network_and_hostile_inputs(lab_map_path):
@@ -76,7 +76,9 @@ def test_resample_move_after_initialization_and_after_a_jump(lab_map_path):
     errs = {}
     # scan odometry off: its second and third candidates also move shares of the cloud 0.2 m and more, which
     # finds the truth here by themselves (0.007 m after 10 frames without resample-move); this is resample-move's test
-    no_so = MCLParams(n_particles=1000, scan_odometry=ScanOdometryParams(enabled=False))
+    # and the estimate's refinement off: from the cloud 0.13 m off it reports the truth (0.008 m) either way
+    no_so = MCLParams(n_particles=1000, scan_odometry=ScanOdometryParams(enabled=False),
+                      cluster=ClusterParams(refine=False))
     for steps in (0, 40):
         loc = localizer(grid, mcl=no_so, move=MoveParams(steps=steps))
         loc.initialize(gt[0] + np.array([0.3, -0.2, 0.05]), np.diag([0.02**2, 0.02**2, 0.01**2]))
