@@ -5,7 +5,8 @@
 Modules: :mod:`~hybridloc.mcl.kernels` (numba likelihood-field kernel + NumPy reference),
 :mod:`~hybridloc.mcl.likelihood` (per-map log-likelihood grid), :mod:`~hybridloc.mcl.motion`
 (odometry motion model), :mod:`~hybridloc.mcl.resampling`, :mod:`~hybridloc.mcl.kld`,
-:mod:`~hybridloc.mcl.cluster` (heaviest-cluster estimate), :mod:`~hybridloc.mcl.lost` (the one lost
+:mod:`~hybridloc.mcl.cluster` (heaviest-cluster estimate), :mod:`~hybridloc.mcl.refine` (that estimate aligned
+to the map by its scan), :mod:`~hybridloc.mcl.lost` (the one lost
 detector), :mod:`~hybridloc.mcl.odometry`, :mod:`~hybridloc.mcl.augmented`, :mod:`~hybridloc.mcl.move`
 (resample-move), :mod:`~hybridloc.mcl.estimate` and :mod:`~hybridloc.mcl.localizer` (the filter).
 """

@@ -254,7 +254,7 @@ class ClusterParams:
     Attributes:
         bin_xy_m, bin_theta_rad: bin size of the cluster histogram (amcl's pf kd-tree uses 0.5 m, 10°).
         refine: report the cluster's mean refined by scan-to-map alignment (:mod:`hybridloc.mcl.refine`:
-            Gauss–Newton on the map's distance field, within half a bin of the mean, never a worse fit;
+            Gauss–Newton on the map's distance field, within half a bin of the mean, never at a higher cost;
             the particles are not touched).
         refine_iterations: Gauss–Newton steps of that refinement at most.
     """

@@ -6,8 +6,9 @@ sampling noise and its lag: the particles that survive resampling were drawn bef
 the tempered scan update (``likelihood.correlation_length_m``) is deliberately flat. The scan itself says
 more, locally, than the cloud's mean: aligning its beam end points to the map's walls from the mean (a few
 Gauss–Newton steps) gives a sharper pose. Measured on the three real logs with the shipped defaults
-(``hybridloc bench reallogs``; docs/real_data.md, "Estimate refinement"), the median position error falls by
-10–45 % and the relation error at full rate by 5–40 %.
+(``hybridloc bench reallogs``, seeds 0–2; docs/real_data.md, "Estimate refinement"), the median position error
+falls by 9–42 % on every run and the relation error at full rate by 3–21 % (Intel 0.038 -> 0.030 m, FR079
+0.050 -> 0.045 m); on ACES keyframed (27 relations) the relation error rises by 2–7 mm.
 
 The objective is the likelihood field's own geometry: each used beam end point's distance d to the nearest
 occupied cell (the map's exact distance field, read bilinearly between cell centres), robustified by a Cauchy
@@ -17,10 +18,10 @@ its own beyond the switch (``cluster.refine``) and the iteration count.
 
 The refinement only changes the *reported* pose, never the particles, and it is taken only when it stays in
 the cluster (at most half a cluster bin, ``cluster.bin_xy_m / 2`` and ``cluster.bin_theta_rad / 2``, from the
-mean) and the scan fits the refined pose at least as well as the mean (the filter's own per-beam fit,
-:meth:`~hybridloc.mcl.likelihood.LikelihoodField.mean_log_likelihood_endpoints`); else the mean is
-reported. So it can sharpen an estimate but never move it off the cluster the filter chose, and the lost
-detector never sees a worse fit than without it.
+mean) and does not raise the kernel's cost (Gauss–Newton is not a descent method); else the mean is reported.
+So it can sharpen an estimate but never move it off the cluster the filter chose. (The filter's own fit, read
+from the likelihood field at the nearest cell, is not the guard: between poses 1–2 cm apart it differs by its
+cell rounding, and as a guard it refused 36 % of the refinements on ACES.)
 """
 
 from __future__ import annotations
