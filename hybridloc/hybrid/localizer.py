@@ -345,8 +345,8 @@ class HybridLocalizer:
         """True when the estimate lies more than ``move.jump_m`` from the previous one carried by odometry."""
         if self._last_est is None or self._last_est_odom is None or odom is None:
             return False
-        carried = compose(self._last_est.pose, relative(self._last_est_odom, odom))
-        return math.hypot(est.pose[0] - carried[0], est.pose[1] - carried[1]) > self.params.move.jump_m
+        carried = compose(self._last_est.cluster_pose, relative(self._last_est_odom, odom))
+        return math.hypot(est.cluster_pose[0] - carried[0], est.cluster_pose[1] - carried[1]) > self.params.move.jump_m
 
     def _check_lost(self, est: Estimate, net, comps, scan, flags) -> Estimate:
         """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check,
@@ -355,13 +355,13 @@ class HybridLocalizer:
         suspect_fit = scan is not None and self.lost.low_fit
         accepted = net is not None and net.accepted
         if accepted:
-            self.lost.observe_network(min(mahalanobis(m, c, est.pose, est.cov) for m, c, _ in comps))
+            self.lost.observe_network(min(mahalanobis(m, c, est.cluster_pose, est.cov) for m, c, _ in comps))
         suspect = suspect_fit or self.lost.disagreeing
         if scan is not None and scan.valid.any() and self._odom is not None:
             why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
             lf = self.mcl.field_for(self.lidar.range_max_m)
             votes = comps if accepted and may_vote(net.prediction) else None
-            s = self.switch.check(lf.fit_function(scan, self.lidar.mount_pose), est.pose, est.fit, self._odom,
+            s = self.switch.check(lf.fit_function(scan, self.lidar.mount_pose), est.cluster_pose, est.fit, self._odom,
                                   comps if accepted else None, why, flags, votes=votes, est_cov=est.cov,
                                   level=lf.fit_level(self.mcl_params.lost.fit_fraction), suspect=suspect)
             if s is not None:

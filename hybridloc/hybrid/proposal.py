@@ -151,8 +151,8 @@ def injection_fraction(params: InjectionParams, accepted: bool, tracking: bool, 
     already in the cloud."""
     phi = params.fraction if accepted else params.rejected_fraction
     if (phi > 0 and not params.when_agreeing and tracking and last_est is not None
-            and all(mahalanobis(m, c, last_est.pose, last_est.cov) <= disagree_mahalanobis
-                    and math.dist(m[:2], last_est.pose[:2]) <= params.agree_dist_m for m, c, _ in comps)):
+            and all(mahalanobis(m, c, last_est.cluster_pose, last_est.cov) <= disagree_mahalanobis
+                    and math.dist(m[:2], last_est.cluster_pose[:2]) <= params.agree_dist_m for m, c, _ in comps)):
         return 0.0
     return phi
 

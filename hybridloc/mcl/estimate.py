@@ -35,14 +35,15 @@ class Estimate:
     """What the localizer believes after a step.
 
     Attributes:
-        pose: (3,) robot pose (m, m, rad), the mean of the heaviest cluster (zeros if uninitialized).
+        pose: (3,) robot pose (m, m, rad): the mean of the heaviest cluster aligned to the map by the scan
+            (:mod:`hybridloc.mcl.refine`, ``cluster.refine``; zeros if uninitialized).
         cov: (3, 3) covariance of that cluster (m², m·rad, rad²), symmetric PSD; a huge diagonal if
             uninitialized.
         status: 'uninitialized' | 'tracking' | 'lost' (the lost detector's scan fit verdict, see
             :mod:`hybridloc.mcl.lost`) | 'recovering' (augmented MCL injecting with probability above
             ``augmented.recovering_p``, or the heaviest cluster holds < 50 % of the weight).
         n_particles: current particle count; ess: effective sample size 1 / Σ w² (before resampling).
-        fit: mean per-beam log-likelihood of the scan at ``pose`` (NaN-free; -inf never; the
+        fit: mean per-beam log-likelihood of the scan at ``cluster_pose`` (NaN-free; -inf never; the
             off-map floor log(z_rand / range_max) at worst; 0.0 before the first scan).
         reason: why the particles were last (re-)initialized ('init_gaussian', 'init_uniform',
             'inject', 'all_weights_-inf') or None.
@@ -50,6 +51,8 @@ class Estimate:
         timings_ms: time per stage of the latest filter step (motion, scan, resample, estimate).
         stamp: the latest valid scan stamp (s) or None.
         cluster_weight: fraction of the total weight in the heaviest cluster (0..1).
+        cluster_pose: (3,) the heaviest cluster's mean before that alignment (``pose`` if not given): what the
+            lost detector and the hybrid's decisions read, so the alignment changes only the reported pose.
     """
 
     pose: np.ndarray
@@ -63,3 +66,8 @@ class Estimate:
     timings_ms: dict[str, float] = field(default_factory=dict)
     stamp: float | None = None
     cluster_weight: float = 0.0
+    cluster_pose: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.cluster_pose is None:
+            self.cluster_pose = self.pose

@@ -310,8 +310,7 @@ class MonteCarloLocalizer:
         refresh within the same filter step) re-judges that step instead of counting another one."""
         cp = self.params.cluster
         c = heaviest_cluster(self._poses, self._weights()[0], cp.bin_xy_m, cp.bin_theta_rad)
-        pose = refine_estimate(c.pose, self._last_endpoints, self.grid, self.params)
-        self._fit = self.fit_at(pose)
+        self._fit = self.fit_at(c.pose)
         lf = self._last_endpoints[0] if self._last_endpoints is not None else None  # no scan yet: no fit to judge
         level = -math.inf if lf is None else lf.fit_level(self.params.lost.fit_fraction)
         self.lost.observe_fit(self._fit, level, same_step=same_step)
@@ -323,8 +322,8 @@ class MonteCarloLocalizer:
             status = "recovering"
         else:
             status = "tracking"
-        self._est = Estimate(pose, c.cov, status, self.n, self._ess, self._fit, self._reason,
-                             cluster_weight=c.weight)
+        self._est = Estimate(refine_estimate(c.pose, self._last_endpoints, self.grid, self.params), c.cov, status,
+                             self.n, self._ess, self._fit, self._reason, cluster_weight=c.weight, cluster_pose=c.pose)
 
     def fit_at(self, pose) -> float:
         """Mean per-beam log-likelihood (beam_weight not applied) of the last scan at a pose (3,)."""
@@ -348,11 +347,12 @@ class MonteCarloLocalizer:
         if self._est is None:
             self._refresh_estimate()
         e = self._est
-        pose = e.pose
+        pose, mean = e.pose, e.cluster_pose
         if self.odometry.reference is not None and self.odometry.latest is not None:
-            pose = compose(e.pose, self.odometry.pending())
+            d = self.odometry.pending()
+            pose, mean = compose(e.pose, d), compose(mean, d)
         return Estimate(pose.copy(), e.cov.copy(), e.status, self.n, e.ess, e.fit, self._reason, flags, timings,
-                        self._stamp_last, e.cluster_weight)
+                        self._stamp_last, e.cluster_weight, mean.copy())
 
     # ------------------------------------------------------------------ the filter step
     def _flag(self, name: str) -> None:

@@ -19,9 +19,14 @@ its own beyond the switch (``cluster.refine``) and the iteration count.
 The refinement only changes the *reported* pose, never the particles, and it is taken only when it stays in
 the cluster (at most half a cluster bin, ``cluster.bin_xy_m / 2`` and ``cluster.bin_theta_rad / 2``, from the
 mean) and does not raise the kernel's cost (Gauss–Newton is not a descent method); else the mean is reported.
-So it can sharpen an estimate but never move it off the cluster the filter chose. (The filter's own fit, read
-from the likelihood field at the nearest cell, is not the guard: between poses 1–2 cm apart it differs by its
-cell rounding, and as a guard it refused 36 % of the refinements on ACES.)
+So it can sharpen an estimate but never move it off the cluster the filter chose. Nothing decides on it: the
+lost detector's fit (``Estimate.fit``) and the hybrid's checks read the mean before the alignment
+(``Estimate.cluster_pose``), so a filter or hybrid run takes the same decisions and draws with and without it.
+With the hybrid's checks reading the aligned pose instead, the hotel's 50 x 10 kidnaps gave 287 recovered and 23
+wrong switches against 292 and 18: not a gain, so they do not.
+
+The filter's own fit, read from the likelihood field at the nearest cell, is not the guard: between poses 1–2 cm
+apart it differs by its cell rounding, and as a guard it refused 36 % of the refinements on ACES.
 """
 
 from __future__ import annotations

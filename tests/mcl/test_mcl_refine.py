@@ -90,18 +90,25 @@ def test_a_refinement_beyond_half_a_cluster_bin_is_not_taken():
 
 
 def test_refinement_sharpens_the_estimate_and_leaves_the_particles_alone():
-    """Lab loop, 300 frames, same seed with and without: the particle sets end bit-identical (the refinement only
-    moves the reported pose) and the mean position error is lower with it (measured: 0.0085 m against 0.0133 m)."""
+    """Lab loop, 300 frames, same seed with and without: the particle sets end bit-identical, and with it each
+    step's ``cluster_pose`` and ``fit`` are bit for bit the ``pose`` and ``fit`` without it (the refinement only
+    moves the reported pose); the mean position error is lower with it (measured: 0.0085 m against 0.0133 m)."""
     rng = np.random.default_rng(11)
     gt = trajectory()
     odom, ranges = noisy_odometry(gt, rng), scans(GRID, gt, LIDAR, rng)
-    err, parts = {}, {}
+    err, parts, ests = {}, {}, {}
     for refine in (True, False):
         p = MCLParams(n_particles=500, cluster=ClusterParams(refine=refine))
         loc = MonteCarloLocalizer(GRID, p, np.random.default_rng(0), LIDAR)
         loc.init_gaussian(gt[0], np.diag([0.03**2, 0.03**2, 0.02**2]))
-        e = [loc.update(odom[i], Scan.from_spec(ranges[i], LIDAR, stamp=0.1 * i)).pose for i in range(300)]
-        err[refine] = float(np.mean(np.hypot(*(np.array(e)[:, :2] - gt[:300, :2]).T)))
+        ests[refine] = [loc.update(odom[i], Scan.from_spec(ranges[i], LIDAR, stamp=0.1 * i)) for i in range(300)]
+        e = np.array([x.pose for x in ests[refine]])
+        err[refine] = float(np.mean(np.hypot(*(e[:, :2] - gt[:300, :2]).T)))
         parts[refine] = loc.poses.copy()
     np.testing.assert_array_equal(parts[True], parts[False])
+    for on, off in zip(ests[True], ests[False]):
+        np.testing.assert_array_equal(on.cluster_pose, off.pose)
+        np.testing.assert_array_equal(off.cluster_pose, off.pose)
+        assert on.fit == off.fit and on.status == off.status
+    assert sum(not np.array_equal(x.pose, x.cluster_pose) for x in ests[True]) > 250  # refined on most steps
     assert err[True] < 0.8 * err[False], err
