@@ -70,4 +70,4 @@ class Estimate:
 
     def __post_init__(self):
         if self.cluster_pose is None:
-            self.cluster_pose = self.pose
+            self.cluster_pose = np.array(self.pose, dtype=np.float64)  # a copy: the two never alias
