@@ -46,36 +46,42 @@ MAX_STEP_M = 0.05
 _DAMPING = 1e-6  # relative Levenberg–Marquardt damping of the normal matrix (keeps a corridor's system solvable)
 
 
+@nb.njit(cache=True, boundscheck=False, inline="always")
+def _distance(dist, px, py, ox, oy, inv):
+    """Bilinear distance (m) at world point (px, py) between the four surrounding cell centres, and its
+    gradient (per m): ``(on_map, d, dd/dx, dd/dy)``; off the map (or its last row / column) ``on_map`` is False."""
+    h, w = dist.shape
+    fx = (px - ox) * inv - 0.5  # cell centres at integer fx, fy
+    fy = (py - oy) * inv - 0.5
+    ix = int(math.floor(fx))
+    iy = int(math.floor(fy))
+    if ix < 0 or iy < 0 or ix >= w - 1 or iy >= h - 1:
+        return False, 0.0, 0.0, 0.0
+    ax = fx - ix
+    ay = fy - iy
+    d00 = dist[iy, ix]
+    d10 = dist[iy, ix + 1]
+    d01 = dist[iy + 1, ix]
+    d11 = dist[iy + 1, ix + 1]
+    d = (1 - ax) * (1 - ay) * d00 + ax * (1 - ay) * d10 + (1 - ax) * ay * d01 + ax * ay * d11
+    gx = ((1 - ay) * (d10 - d00) + ay * (d11 - d01)) * inv
+    gy = ((1 - ax) * (d01 - d00) + ax * (d11 - d10)) * inv
+    return True, d, gx, gy
+
+
 @nb.njit(cache=True, boundscheck=False)
 def _system(x, y, t, ex, ey, dist, ox, oy, res, sigma, cap):
     """Normal matrix H (3, 3) and gradient b (3,) of Σ ρ(d_k) (Cauchy, scale sigma) at pose (x, y, t), and
     the number of end points used (those on the map, within ``cap`` of a wall)."""
-    h, w = dist.shape
     c, s = math.cos(t), math.sin(t)
     hm = np.zeros((3, 3))
     b = np.zeros(3)
     n = 0
     inv = 1.0 / res
     for k in range(ex.shape[0]):
-        px = x + c * ex[k] - s * ey[k]
-        py = y + s * ex[k] + c * ey[k]
-        fx = (px - ox) * inv - 0.5  # cell centres at integer fx, fy
-        fy = (py - oy) * inv - 0.5
-        ix = int(math.floor(fx))
-        iy = int(math.floor(fy))
-        if ix < 0 or iy < 0 or ix >= w - 1 or iy >= h - 1:
+        on, d, gx, gy = _distance(dist, x + c * ex[k] - s * ey[k], y + s * ex[k] + c * ey[k], ox, oy, inv)
+        if not (on and d < cap):  # d < cap also drops inf (a map with no walls)
             continue
-        ax = fx - ix
-        ay = fy - iy
-        d00 = dist[iy, ix]
-        d10 = dist[iy, ix + 1]
-        d01 = dist[iy + 1, ix]
-        d11 = dist[iy + 1, ix + 1]
-        d = (1 - ax) * (1 - ay) * d00 + ax * (1 - ay) * d10 + (1 - ax) * ay * d01 + ax * ay * d11
-        if not d < cap:  # also drops inf (a map with no walls)
-            continue
-        gx = ((1 - ay) * (d10 - d00) + ay * (d11 - d01)) * inv
-        gy = ((1 - ax) * (d01 - d00) + ax * (d11 - d10)) * inv
         jt = gx * (-s * ex[k] - c * ey[k]) + gy * (c * ex[k] - s * ey[k])
         r = d / sigma
         wk = 1.0 / (1.0 + r * r)
@@ -99,24 +105,13 @@ def _system(x, y, t, ex, ey, dist, ox, oy, res, sigma, cap):
 @nb.njit(cache=True, boundscheck=False)
 def _cost(x, y, t, ex, ey, dist, ox, oy, res, sigma, cap):
     """Σ_k log(1 + (min(d_k, cap) / sigma)²) over every end point (off the map: d = cap), the objective."""
-    h, w = dist.shape
     c, s = math.cos(t), math.sin(t)
     inv = 1.0 / res
     top = math.log(1.0 + (cap / sigma) ** 2)
     total = 0.0
     for k in range(ex.shape[0]):
-        fx = (x + c * ex[k] - s * ey[k] - ox) * inv - 0.5
-        fy = (y + s * ex[k] + c * ey[k] - oy) * inv - 0.5
-        ix = int(math.floor(fx))
-        iy = int(math.floor(fy))
-        if ix < 0 or iy < 0 or ix >= w - 1 or iy >= h - 1:
-            total += top
-            continue
-        ax = fx - ix
-        ay = fy - iy
-        d = ((1 - ax) * (1 - ay) * dist[iy, ix] + ax * (1 - ay) * dist[iy, ix + 1] + (1 - ax) * ay * dist[iy + 1, ix]
-             + ax * ay * dist[iy + 1, ix + 1])
-        total += math.log(1.0 + (d / sigma) ** 2) if d < cap else top
+        on, d, _, _ = _distance(dist, x + c * ex[k] - s * ey[k], y + s * ex[k] + c * ey[k], ox, oy, inv)
+        total += math.log(1.0 + (d / sigma) ** 2) if on and d < cap else top
     return total
 
 
