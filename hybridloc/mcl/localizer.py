@@ -322,7 +322,8 @@ class MonteCarloLocalizer:
             status = "recovering"
         else:
             status = "tracking"
-        self._est = Estimate(refine_estimate(c.pose, self._last_endpoints, self.grid, self.params), c.cov, status,
+        scan = None if self._force else self._last_endpoints  # none since a (re-)initialization: not aligned
+        self._est = Estimate(refine_estimate(c.pose, scan, self.grid, self.params), c.cov, status,
                              self.n, self._ess, self._fit, self._reason, cluster_weight=c.weight, cluster_pose=c.pose)
 
     def fit_at(self, pose) -> float:

@@ -19,7 +19,9 @@ its own beyond the switch (``cluster.refine``) and the iteration count.
 The refinement only changes the *reported* pose, never the particles, and it is taken only when it stays in
 the cluster (at most half a cluster bin, ``cluster.bin_xy_m / 2`` and ``cluster.bin_theta_rad / 2``, from the
 mean) and does not raise the kernel's cost (Gauss–Newton is not a descent method); else the mean is reported.
-So it can sharpen an estimate but never move it off the cluster the filter chose. Nothing decides on it: the
+So it can sharpen an estimate but never move it off the cluster the filter chose. After a (re-)initialization
+nothing is aligned until the next scan update: the last scan was taken before the new particles were placed.
+Nothing decides on it: the
 lost detector's fit (``Estimate.fit``) and the hybrid's checks read the mean before the alignment
 (``Estimate.cluster_pose``), so a filter or hybrid run takes the same decisions and draws with and without it.
 With the hybrid's checks reading the aligned pose instead, the hotel's 50 x 10 kidnaps gave 287 recovered and 23

@@ -112,3 +112,22 @@ def test_refinement_sharpens_the_estimate_and_leaves_the_particles_alone():
         assert on.fit == off.fit and on.status == off.status
     assert sum(not np.array_equal(x.pose, x.cluster_pose) for x in ests[True]) > 250  # refined on most steps
     assert err[True] < 0.8 * err[False], err
+
+
+def test_a_new_start_is_not_aligned_to_a_scan_taken_before_it():
+    """After 20 tracked steps the localizer is re-initialized 0.1 m beside its place: until the next scan update
+    the reported pose is the new cloud's mean (the last scan was taken before the start); the update after it
+    aligns again."""
+    rng = np.random.default_rng(11)
+    gt = trajectory()
+    odom, ranges = noisy_odometry(gt, rng), scans(GRID, gt, LIDAR, rng)
+    loc = MonteCarloLocalizer(GRID, MCLParams(n_particles=300), np.random.default_rng(0), LIDAR)
+    loc.init_gaussian(gt[0], np.diag([0.03**2, 0.03**2, 0.02**2]))
+    for i in range(20):
+        e = loc.update(odom[i], Scan.from_spec(ranges[i], LIDAR, stamp=0.1 * i))
+    assert not np.array_equal(e.pose, e.cluster_pose)  # tracking: aligned
+    loc.init_gaussian(gt[19] + np.array([0.1, 0.0, 0.0]), np.diag([0.01**2, 0.01**2, 0.005**2]))
+    e = loc.estimate()
+    np.testing.assert_array_equal(e.pose, e.cluster_pose)
+    e = loc.update(odom[20], Scan.from_spec(ranges[20], LIDAR, stamp=2.0))
+    assert not np.array_equal(e.pose, e.cluster_pose)
