@@ -9,6 +9,7 @@ from mcl_simhelp import LIDAR, lab_grid, noisy_odometry, scans, trajectory
 from hybridloc.geometry import angle_diff
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl import MCLParams, MonteCarloLocalizer
+from hybridloc.mcl.likelihood import LikelihoodField
 from hybridloc.mcl.params import ClusterParams
 from hybridloc.mcl.refine import refine_estimate, refine_pose, refine_pose_reference
 from hybridloc.sensors import Scan
@@ -46,10 +47,7 @@ def test_kernel_equals_reference_and_recovers_a_real_scan_pose():
     rng = np.random.default_rng(3)
     gt = trajectory()[40]
     r = scans(GRID, gt[None], LIDAR, rng, sigma_m=0.0, dropout=0.0)[0]
-    lf_params = MCLParams().likelihood
-    from hybridloc.mcl.likelihood import LikelihoodField
-
-    lf = LikelihoodField(GRID, lf_params, LIDAR.range_max_m)
+    lf = LikelihoodField(GRID, MCLParams().likelihood, LIDAR.range_max_m)
     e = lf.endpoints(Scan.from_spec(r, LIDAR), LIDAR.mount_pose)
     worst_xy, worst_t = 0.0, 0.0
     for _ in range(20):
@@ -76,8 +74,6 @@ def test_nothing_to_align_to_leaves_the_pose():
 def test_a_refinement_beyond_half_a_cluster_bin_is_not_taken():
     """The wall again, 3 cm short: the alignment moves 3 cm. With cluster bins of 0.5 m it is taken; with bins
     of 4 cm (half: 2 cm) the cluster's mean is reported as it is; with ``refine: false`` too."""
-    from hybridloc.mcl.likelihood import LikelihoodField
-
     g = wall_grid()
     lf = LikelihoodField(g, MCLParams().likelihood, 12.0)
     pts = np.column_stack([np.full(21, 1.0), np.linspace(-1.0, 1.0, 21)])
