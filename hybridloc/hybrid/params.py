@@ -167,6 +167,9 @@ class SwitchParams:
             each run of ``lost.disagree_after`` accepted outputs with every mode farther than
             ``injection.agree_dist_m`` from an estimate that is not suspect buys one scan-hypothesis check. Off by
             default: on Intel it made 1 false re-initialization (docs/hybrid_params.md).
+        half_turns: also draw each check's candidates around every accepted mode turned by half a turn (same
+            position, heading + π), as scan hypotheses only (:mod:`hybridloc.hybrid.recovery`): a network places
+            the robot in a corridor more often than it tells which way the robot faces.
         confirm_samples: poses (the carried hypothesis and jittered copies) evaluated per confirmation.
         confirm_jitter_m / confirm_jitter_rad: their spread (m, rad).
         pos_std_m / yaw_std_rad: spread of the particles around a verified hypothesis (m, rad).
@@ -183,6 +186,7 @@ class SwitchParams:
     confirmations: int = 1
     network_confirmations: int = 3
     far_checks: bool = False
+    half_turns: bool = True
     confirm_samples: int = 64
     confirm_jitter_m: float = 0.05
     confirm_jitter_rad: float = 0.03

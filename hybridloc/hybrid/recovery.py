@@ -42,6 +42,16 @@ none (30 went from one wrong place to another, 3 started from a correct estimate
 estimate onto a look-alike were all turned, at −0.5 to −0.2 nats, and the 7 repairs the scan could not tell
 (below one nat) all same-facing.
 
+**Modes facing the wrong way** (``switch.half_turns``): a network places the robot in a corridor more often than it
+tells which way the robot faces there. Hotel, the K = 4 network on its test split: of the gated frames with an accepted
+mode within 1 m of the truth, 36 % (97 of 266) had every such mode facing the other way (170-180° off), none in
+between; the gated network put a mode within 1 m of the truth after 355 of 500 kidnaps, within 1 m and 10° after
+265. So each check also draws its candidates around every accepted mode turned by half a turn (same position,
+heading + π), and takes the turned hypothesis where the scan prefers it to the modes' own by :data:`NETWORK_NATS`
+(where the scan cannot tell, the network's heading stands). A turned hypothesis is a scan hypothesis like any other,
+or, where the scan cannot tell it from the estimate, a network hypothesis that the outputs vote for (and drop) with
+their modes turned the same way. HALFTURN_FIGURES
+
 **A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`, ``switch.far_checks``, off
 by default: on the real Intel log it made 1 false re-initialization and 3 more wrong switches in 24 kidnaps
 while recovering 22 against 19; the count is kept either way, a check runs only when it is on): the lost detector's
@@ -71,7 +81,7 @@ from hybridloc.geometry import angle_diff, compose, relative, wrap_angle
 from hybridloc.hybrid.params import InjectionParams, SwitchParams
 from hybridloc.mcl.lost import LostParams, mahalanobis
 
-__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "NETWORK_NATS", "may_vote",
+__all__ = ["Hypothesis", "Switch", "SwitchCheck", "MIN_DRAWS", "FAR_SHARE", "NETWORK_NATS", "half_turned", "may_vote",
            "network_tolerance"]
 
 #: Fewest poses a refinement round or the estimate's like-for-like refinement draws.
@@ -115,6 +125,8 @@ class Hypothesis:
             that agreed with it and not with the estimate.
         by_network: True when the scan could not tell it from the estimate (a look-alike place) and the
             network's outputs decide (module docstring).
+        turned: drawn around an accepted mode turned by half a turn (``switch.half_turns``): the network's
+            outputs vote for it with their modes turned the same way.
     """
 
     pose: np.ndarray
@@ -123,6 +135,7 @@ class Hypothesis:
     why: str
     votes: int = 0
     by_network: bool = False
+    turned: bool = False
 
 
 @dataclass
@@ -143,6 +156,11 @@ class Switch:
                     f"outputs agreed with it")
         return (f"reinit: {h.why}; network hypothesis fits the scan better on {h.confirmations} frames "
                 f"({self.fit:.2f} vs {self.estimate_fit:.2f} per beam)")
+
+
+def half_turned(comps) -> list:
+    """The components [(pose (3,), cov (3, 3), weight)] with every pose turned by half a turn (heading + π)."""
+    return [(np.array([m[0], m[1], wrap_angle(m[2] + math.pi)]), c, w) for m, c, w in comps]
 
 
 def may_vote(prediction) -> bool:
@@ -269,28 +287,40 @@ class SwitchCheck:
         b = int(np.argmax(f))
         od = np.array(odom, dtype=np.float64)
         if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
-            self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why)
+            self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why,
+                                      turned=h.turned)
             return True
         if not h.by_network or f[b] < max(cur - network_tolerance(fits, cloud[b], ctx.est_pose), ctx.level):
             return False
         est_pose, est_cov = ctx.est_pose, ctx.est_cov
         vote = 0
         if votes:
+            if h.turned:
+                votes = half_turned(votes)
             if est_cov is not None and self._agrees(est_pose, est_cov, votes):
                 return False  # the network is back on the estimate
             vote = int(self._agrees(cloud[b], self.hypothesis_cov(), votes))
-        self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True)
+        self.pending = Hypothesis(cloud[b], od, h.confirmations, h.why, h.votes + vote, True, h.turned)
         return True
 
     def _propose(self, fits, cur: float, odom, comps, why, flags, ctx: _Frame, votes, n: int | None = None) -> float:
-        """Draw and refine ``n`` candidates (None: ``candidates``) around each component's pose (split over them);
-        the best refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis;
-        as good within :func:`network_tolerance`, at the level and away from the estimate (look-alike places, with
-        ``network_confirmations`` > 0), a network hypothesis. Returns the (possibly refined) estimate fit."""
+        """Draw and refine ``n`` candidates (None: ``candidates``) around each component's pose (split over them),
+        and with ``switch.half_turns`` as many around each component turned by half a turn (taken only where the
+        scan prefers them by :data:`NETWORK_NATS`: the network's heading stands where the scan cannot tell); the
+        refined hypothesis is compared with the estimate: better by the margin, a scan hypothesis; as good within
+        :func:`network_tolerance`, at the level and away from the estimate (look-alike places, with
+        ``network_confirmations`` > 0), a network hypothesis (a turned one is voted for by turned modes).
+        Returns the (possibly refined) estimate fit."""
         p = self.params
         n = p.candidates if n is None else n
         est_pose, est_cov, level = ctx
         best, best_fit = self.best_of_components(comps, fits, n)
+        turned = False
+        if p.half_turns:
+            t_best, t_fit = self.best_of_components(comps, fits, n, turned=True)
+            one_nat = NETWORK_NATS / fits.nats if fits.nats > 0 else 0.0
+            if t_fit > best_fit + one_nat:
+                best, best_fit, turned, why = t_best, t_fit, True, f"{why}; a mode turned by half a turn"
         if best is None:
             return cur
         if best_fit > cur + p.margin and p.refine_rounds > 0:
@@ -299,24 +329,26 @@ class SwitchCheck:
             cur = max(cur, self.best_candidate(np.vstack([est_pose, near]), fits, n)[1])
         od = np.array(odom, dtype=np.float64)
         if best_fit > cur + p.margin:
-            self.pending = Hypothesis(best, od, 1, why)
+            self.pending = Hypothesis(best, od, 1, why, turned=turned)
         elif (p.network_confirmations > 0 and votes and est_cov is not None
               and best_fit >= max(cur - network_tolerance(fits, best, est_pose), level)
               and mahalanobis(best, self.hypothesis_cov(), est_pose, est_cov) > self.disagree_mahalanobis):
-            self.pending = Hypothesis(best, od, 0, why, 0, True)
+            self.pending = Hypothesis(best, od, 0, why, 0, True, turned)
         else:
             flags.append("network_hypothesis_rejected")
         return cur
 
-    def best_of_components(self, comps, fits: Callable, n: int | None = None) -> tuple[np.ndarray | None, float]:
+    def best_of_components(self, comps, fits: Callable, n: int | None = None,
+                           turned: bool = False) -> tuple[np.ndarray | None, float]:
         """Draw ``n`` (None: ``candidates``) poses (split over the components [(pose (3,), cov (3, 3), weight)]) in
-        free space and refine each component's best (:meth:`best_candidate`). Returns (the best refined pose (3,), its
-        scan fit), or (None, -inf) when no draw falls in free space."""
+        free space and refine each component's best (:meth:`best_candidate`); with ``turned``, around each component
+        turned by half a turn (its position, its heading + π: ``switch.half_turns``). Returns (the best refined pose
+        (3,), its scan fit), or (None, -inf) when no draw falls in free space."""
         p = self.params
         n = p.candidates if n is None else n
         share = n if len(comps) == 1 else max(n // len(comps), MIN_DRAWS)
         best, best_fit = None, -np.inf
-        for mean, cov, _ in comps:
+        for mean, cov, _ in half_turned(comps) if turned else comps:
             cand = self.rng.multivariate_normal(mean, cov, size=share)
             cand[:, 2] = wrap_angle(cand[:, 2])
             cand = cand[self.free(cand[:, :2])]

@@ -257,3 +257,58 @@ def test_a_turned_look_alike_must_fit_better_than_the_estimate():
         if kept:
             assert check.check(f, est_pose, est_fit, truth, None, "x", flags, **kw) is None
             assert check.pending is not None and check.pending.votes == 1 and not flags
+
+
+@pytest.mark.parametrize("half_turns", [True, False])
+def test_a_mode_facing_the_wrong_way_is_tried_turned_by_half_a_turn(lab_map_path, half_turns):
+    """The network puts its mode at the truth's position facing the other way (heading + π), the estimate is 1 m
+    off: with ``half_turns`` the check draws around the mode turned back too and switches to the truth (heading
+    within 0.05 rad); without, every candidate faces the wrong way and nothing beats the estimate."""
+    grid = load_map(lab_map_path)
+    gt = path(2)
+    fits = _fits(grid, scans_along(grid, gt)[0])
+    cov = np.diag([0.1**2, 0.1**2, 0.05**2])
+    mode = gt[0] + np.array([0.0, 0.0, np.pi])
+    off = gt[0] + np.array([1.0, 0.5, 0.0])
+    check = SwitchCheck(SwitchParams(candidates=200, half_turns=half_turns), grid.is_free, np.random.default_rng(4))
+    flags: list[str] = []
+    s = check.check(fits, off, float(fits(off[None])[0]), gt[0], [(mode, cov, 1.0)], "scan fit", flags)
+    if half_turns:
+        assert s is not None and s.hypothesis.why == "scan fit; a mode turned by half a turn"
+        assert np.hypot(*(s.hypothesis.pose[:2] - gt[0, :2])) < 0.1
+        assert abs(np.angle(np.exp(1j * (s.hypothesis.pose[2] - gt[0, 2])))) < 0.05
+    else:
+        assert s is None and check.pending is None and flags == ["network_hypothesis_rejected"]
+
+
+def test_a_look_alike_is_left_for_a_mode_facing_the_wrong_way_by_turned_votes():
+    """In the aliased corridor the estimate sits on the look-alike one pitch along and the network's only mode lies
+    at the truth facing the other way (heading + π). Turned back (``half_turns``) it fits as well as the estimate
+    (0.63 per beam; the mode's own candidates at best 0.51, more than one nat worse):
+    a network hypothesis that the outputs vote for with their modes turned the same way, won on the third vote;
+    an output whose turned mode agrees with the estimate drops it. Without ``half_turns`` nothing is opened."""
+    grid, truth, est, fits, cov, est_cov, level = _aliased_setup()
+    f_est = float(fits(est[None])[0])
+    net = [(truth + np.array([0.0, 0.0, np.pi]), cov, 1.0)]
+    why = "3 disagreeing network poses"
+    kw = {"votes": net, "est_cov": est_cov, "level": level}
+    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(5))
+    flags: list[str] = []
+    assert check.check(fits, est, f_est, truth, net, why, flags, **kw) is None
+    h = check.pending
+    assert h is not None and h.by_network and h.turned and h.votes == 0 and not flags
+    assert np.hypot(*(h.pose[:2] - truth[:2])) < 0.15 and abs(np.angle(np.exp(1j * (h.pose[2] - truth[2])))) < 0.1
+    for votes in (1, 2):
+        assert check.check(fits, est, f_est, truth, None, why, flags, **kw) is None and check.pending.votes == votes
+    s = check.check(fits, est, f_est, truth, None, why, flags, **kw)
+    assert s is not None and s.hypothesis.turned and s.hypothesis.votes == 3
+    assert s.hypothesis.why == "3 disagreeing network poses; a mode turned by half a turn"
+    again = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(5))
+    again.check(fits, est, f_est, truth, net, why, flags, **kw)  # opened as above, then a turned vote on the estimate
+    on_est = [(est + np.array([0.0, 0.0, np.pi]), cov, 1.0)]
+    assert again.pending.turned and again.check(fits, est, f_est, truth, None, why, flags, votes=on_est,
+                                                est_cov=est_cov, level=level) is None
+    assert again.pending is None and flags == ["network_hypothesis_rejected"]
+    off = SwitchCheck(SwitchParams(candidates=200, half_turns=False), grid.is_free, np.random.default_rng(5))
+    off.check(fits, est, f_est, truth, net, why, [], **kw)
+    assert off.pending is None
