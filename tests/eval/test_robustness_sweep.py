@@ -1,6 +1,7 @@
 """Robustness sweep of the shipped default MCL config (issue 15): on simulated sequences it tracks from a
 known start with odometry noise from 0.25x to 4x of what the simulator draws by default, and with scans
-0.05 m to 1.0 m of travel apart (a scan kept only after that much odometry), without per-case tuning.
+0.05 m to 1.0 m of travel apart (a scan kept only after that much odometry), and with every odometry step off by the
+same heading (a systematic error, as a miscalibrated wheel base gives), without per-case tuning.
 
 Slow (about two minutes): ``pytest -m slow tests/eval/test_robustness_sweep.py``.
 """
@@ -52,3 +53,32 @@ def test_default_config_tracks_across_noise_and_scan_spacing(runs, scale, travel
                   np.asarray(seq.ranges)[idx], gt[idx[0]], params, progress=False)
         m = trajectory_metrics(None, r["est"], gt[idx])
         assert m["pos_max_m"] < 0.5, (seq.name, scale, travel_m, m)  # measured: see the closing note
+
+
+def _turned_increments(odom: np.ndarray, bias_rad: float) -> np.ndarray:
+    """odom (K, 3) with every increment turned by ``bias_rad`` more at its end: a systematic heading error."""
+    from hybridloc.geometry import compose, relative
+
+    out = [odom[0].copy()]
+    for k in range(1, len(odom)):
+        inc = relative(odom[k - 1], odom[k])
+        out.append(compose(out[-1], np.array([inc[0], inc[1], inc[2] + bias_rad])))
+    return np.array(out)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("travel_m", (0.5, 1.0))
+@pytest.mark.parametrize("bias_deg", (-2.6, 2.6, 8.0))
+def test_default_config_tracks_a_systematic_heading_error(runs, travel_m, bias_deg):
+    """Scans kept every 0.5 / 1 m and every odometry step off by the same heading (2.6° a step: the real log of
+    issue 15 that the old defaults lost; 8°: three times worse), on top of the simulator's default noise."""
+    params = load_config(resource_path("configs", "mcl/default.yaml")).mcl
+    for k, seq in enumerate(runs):
+        gt = np.asarray(seq.gt)
+        odom = simulate_odometry(gt, OdometryParams(), np.random.default_rng([k, 7]))
+        idx = keyframes(odom, travel_m, travel_m / 2)
+        biased = _turned_increments(odom[idx], np.radians(bias_deg))
+        r = track("mcl", load_map(seq.map_path), seq.lidar, np.asarray(seq.times)[idx], biased,
+                  np.asarray(seq.ranges)[idx], gt[idx[0]], params, progress=False)
+        m = trajectory_metrics(None, r["est"], gt[idx])
+        assert m["pos_max_m"] < 0.5, (seq.name, bias_deg, travel_m, m)  # measured: see the closing note
