@@ -46,11 +46,14 @@ estimate onto a look-alike were all turned, at −0.5 to −0.2 nats, and the 7 
 tells which way the robot faces there. Hotel, the K = 4 network on its test split: of the gated frames with an accepted
 mode within 1 m of the truth, 36 % (97 of 266) had every such mode facing the other way (170-180° off), none in
 between; the gated network put a mode within 1 m of the truth after 355 of 500 kidnaps, within 1 m and 10° after
-265. So each check also draws its candidates around every accepted mode turned by half a turn (same position,
+265. With it on, each check also draws its candidates around every accepted mode turned by half a turn (same position,
 heading + π), and takes the turned hypothesis where the scan prefers it to the modes' own by :data:`NETWORK_NATS`
 (where the scan cannot tell, the network's heading stands). A turned hypothesis is a scan hypothesis like any other,
 or, where the scan cannot tell it from the estimate, a network hypothesis that the outputs vote for (and drop) with
-their modes turned the same way. HALFTURN_FIGURES
+their modes turned the same way. Hotel, 50 x 10, same draws, off -> on: on the held-out validation split 371 -> 372
+recovered and 37 -> 21 wrong switches, on the test split 292 -> 287 and 18 -> 21, no false re-initialization in
+any; off by default, because on the test split it made more wrong switches than the no-gate ablation (21 against
+18; docs/network_modes.md).
 
 **A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`, ``switch.far_checks``, off
 by default: on the real Intel log it made 1 false re-initialization and 3 more wrong switches in 24 kidnaps

@@ -186,11 +186,11 @@ def test_cold_start_is_verified_by_the_scan(lab_map_path):
     assert e.reason == "init: uniform over free space (no confirmed network output in 3 scans, 2 accepted but " \
                        "not confirmed by the scan)" and lost.events[0]["pose"] is None
     # init.verify off: the same output initializes as before, at the flipped pose (switch.half_turns off) ...
-    blind = localizer(grid, init=InitParams(verify=False), switch=SwitchParams(half_turns=False))
+    blind = localizer(grid, init=InitParams(verify=False))
     e = blind.update(scans[0], gt[0], NetworkOutput(pred(flipped[0]), True))
     assert e.reason == "init: first accepted network pose (u_p=0.08 m2)" and abs(abs(e.pose[2]) - math.pi) < 0.3
     # ... and with half_turns the same step's switch check turns the flipped start round onto the truth
-    turning = localizer(grid, init=InitParams(verify=False))
+    turning = localizer(grid, init=InitParams(verify=False), switch=SwitchParams(half_turns=True))
     e = turning.update(scans[0], gt[0], NetworkOutput(pred(flipped[0]), True))
     assert [ev["reason"].split(";")[0] for ev in turning.events] == ["init: first accepted network pose (u_p=0.08 m2)",
                                                                      "reinit: scan fit"]

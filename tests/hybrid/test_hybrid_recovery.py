@@ -292,7 +292,7 @@ def test_a_look_alike_is_left_for_a_mode_facing_the_wrong_way_by_turned_votes():
     net = [(truth + np.array([0.0, 0.0, np.pi]), cov, 1.0)]
     why = "3 disagreeing network poses"
     kw = {"votes": net, "est_cov": est_cov, "level": level}
-    check = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(5))
+    check = SwitchCheck(SwitchParams(candidates=200, half_turns=True), grid.is_free, np.random.default_rng(5))
     flags: list[str] = []
     assert check.check(fits, est, f_est, truth, net, why, flags, **kw) is None
     h = check.pending
@@ -303,7 +303,7 @@ def test_a_look_alike_is_left_for_a_mode_facing_the_wrong_way_by_turned_votes():
     s = check.check(fits, est, f_est, truth, None, why, flags, **kw)
     assert s is not None and s.hypothesis.turned and s.hypothesis.votes == 3
     assert s.hypothesis.why == "3 disagreeing network poses; a mode turned by half a turn"
-    again = SwitchCheck(SwitchParams(candidates=200), grid.is_free, np.random.default_rng(5))
+    again = SwitchCheck(SwitchParams(candidates=200, half_turns=True), grid.is_free, np.random.default_rng(5))
     again.check(fits, est, f_est, truth, net, why, flags, **kw)  # opened as above, then a turned vote on the estimate
     on_est = [(est + np.array([0.0, 0.0, np.pi]), cov, 1.0)]
     assert again.pending.turned and again.check(fits, est, f_est, truth, None, why, flags, votes=on_est,
