@@ -238,14 +238,15 @@ def test_the_network_takes_the_robot_off_a_look_alike_the_scan_cannot_tell_apart
     from a one-pose network (which may not decide between look-alikes), no switch happens: the estimate is
     still 4 m off at frame 5 in every seed (with 0, the mixture proposal and the network measurement found the
     truth later in three of the four seeds, at frames 6, 10 and 13, and not within 20 frames in the fourth:
-    measured with the one-pose outputs)."""
+    measured with the one-pose outputs). With ``switch.half_turns`` the same: the corridor looks alike turned by half a
+    turn, so the turned candidates, which the scan does not prefer by a nat, leave the network's heading standing."""
     grid = aliased_corridor()
     gt = np.array([[15.0 + 0.05 * k, 1.5, 0.0] for k in range(8)])
     scans = scans_along(grid, gt)
     far = np.array([30.0, 1.5, 0.0])
-    for nc, mixture in ((3, True), (0, True), (3, False)):
+    for nc, mixture, half_turns in ((3, True, False), (3, True, True), (0, True, False), (3, False, False)):
         for seed in range(4):
-            hp = HybridParams(switch=SwitchParams(network_confirmations=nc))
+            hp = HybridParams(switch=SwitchParams(network_confirmations=nc, half_turns=half_turns))
             loc = HybridLocalizer(grid, None, None, LIDAR, MCLParams(n_particles=1000), hp, np.random.default_rng(seed))
             loc.initialize(gt[0] + np.array([4.0, 0.0, 0.0]), np.diag([0.05**2, 0.05**2, 0.02**2]))
             err = []
