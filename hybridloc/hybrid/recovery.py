@@ -105,13 +105,17 @@ class _Frame(NamedTuple):
     level: float
 
 
+def network_nats_fit(fits) -> float:
+    """:data:`NETWORK_NATS` of the filter's scan likelihood as a difference of mean per-beam fit: ``fits.nats`` nats
+    per unit fit (0 for a scan without beams)."""
+    return NETWORK_NATS / fits.nats if fits.nats > 0 else 0.0
+
+
 def network_tolerance(fits, pose, est_pose) -> float:
     """How much worse than the estimate a network hypothesis at ``pose`` (3,) may fit this frame's scan (mean per-beam
-    log-likelihood): :data:`NETWORK_NATS` of the filter's scan likelihood, ``fits.nats`` per unit fit (0 for a scan
-    without beams). Negative for a hypothesis facing the other way from ``est_pose`` (3,) (headings more than 90°
-    apart): the scan must then prefer it by that much (turned look-alikes, module docstring)."""
-    nats = fits.nats
-    tol = NETWORK_NATS / nats if nats > 0 else 0.0
+    log-likelihood): :func:`network_nats_fit`. Negative for a hypothesis facing the other way from ``est_pose`` (3,)
+    (headings more than 90° apart): the scan must then prefer it by that much (turned look-alikes, module docstring)."""
+    tol = network_nats_fit(fits)
     return -tol if abs(angle_diff(pose[2], est_pose[2])) > math.pi / 2 else tol
 
 
@@ -321,8 +325,7 @@ class SwitchCheck:
         turned = False
         if p.half_turns:
             t_best, t_fit = self.best_of_components(comps, fits, n, turned=True)
-            one_nat = NETWORK_NATS / fits.nats if fits.nats > 0 else 0.0
-            if t_fit > best_fit + one_nat:
+            if t_fit > best_fit + network_nats_fit(fits):
                 best, best_fit, turned, why = t_best, t_fit, True, f"{why}; a mode turned by half a turn"
         if best is None:
             return cur
