@@ -59,10 +59,10 @@ def _turned_increments(odom: np.ndarray, bias_rad: float) -> np.ndarray:
     """odom (K, 3) with every increment turned by ``bias_rad`` more at its end: a systematic heading error."""
     from hybridloc.geometry import compose, relative
 
-    out = [odom[0].copy()]
-    for k in range(1, len(odom)):
-        inc = relative(odom[k - 1], odom[k])
-        out.append(compose(out[-1], np.array([inc[0], inc[1], inc[2] + bias_rad])))
+    inc = relative(odom[:-1], odom[1:]) + np.array([0.0, 0.0, bias_rad])
+    out = [odom[0]]
+    for d in inc:
+        out.append(compose(out[-1], d))
     return np.array(out)
 
 
