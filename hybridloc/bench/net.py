@@ -38,15 +38,15 @@ def bench(config: str, t: int = 32, repeat: int = 5, naive_repeat: int | None = 
     from hybridloc.net.data import PoseNormalizer, image_tensor, resize_images, scan_tensor
     from hybridloc.net.mc_dropout import draw_masks, sample_cached, sample_naive
     from hybridloc.net.predictor import Predictor
-    from hybridloc.net.train import build_model
+    from hybridloc.net.train import build_model, fit_scan_wrap
     from hybridloc.sensors import CameraSpec, LidarSpec
 
     path = Path(config) if config.endswith((".yaml", ".yml")) else resource_path("configs", f"net/{config}.yaml")
     from hybridloc.schema import load_config
 
-    params = load_config(path).require("net")
-    model = build_model(params, seed=0).eval()
     lidar, cam = LidarSpec(), CameraSpec()
+    params = fit_scan_wrap(load_config(path).require("net"), lidar)
+    model = build_model(params, seed=0).eval()
     g = np.random.default_rng(0)
     image = g.integers(0, 256, cam.shape, dtype=np.uint8)
     ranges = g.uniform(0.5, 11.0, lidar.num_beams).astype(np.float32)

@@ -39,7 +39,7 @@ from hybridloc.net.mapscans import map_scan_batch  # noqa: F401  (torch-free; re
 from hybridloc.sensors import CameraSpec, LidarSpec
 
 __all__ = ["PoseNormalizer", "FrameArrays", "resize_images", "image_tensor", "scan_tensor", "pose_targets",
-           "augment_batch", "rotate_batch", "rotation_ok", "map_scan_batch", "load_split"]
+           "augment_batch", "rotate_batch", "covers_360", "rotation_ok", "map_scan_batch", "load_split"]
 
 
 
@@ -124,11 +124,16 @@ def augment_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, tp, g: to
     return images_f, r
 
 
+def covers_360(lidar: LidarSpec) -> bool:
+    """True when the beams cover 360° within half a beam: the first and the last beam are neighbours."""
+    return bool(abs(abs(lidar.num_beams * lidar.angle_increment_rad) - 2 * np.pi)
+                <= 0.5 * abs(lidar.angle_increment_rad))
+
+
 def rotation_ok(lidar: LidarSpec) -> bool:
     """True when a circular shift of the scan is an exact rotation of the robot: the beams cover 360°
-    (within half a beam) and the sensor sits on the robot's rotation axis (within 1 mm)."""
-    full = abs(abs(lidar.num_beams * lidar.angle_increment_rad) - 2 * np.pi) <= 0.5 * abs(lidar.angle_increment_rad)
-    return bool(full and np.hypot(*lidar.mount_pose[:2]) < 1e-3)
+    (:func:`covers_360`) and the sensor sits on the robot's rotation axis (within 1 mm)."""
+    return bool(covers_360(lidar) and np.hypot(*lidar.mount_pose[:2]) < 1e-3)
 
 
 def rotate_batch(images_f: torch.Tensor | None, ranges: torch.Tensor, q: torch.Tensor, share: float,

@@ -23,11 +23,13 @@ s = log σ² is clamped to [log_var_min, log_var_max] (normalized units).
 
 from __future__ import annotations
 
+import math
+
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hybridloc.errors import InputError
+from hybridloc.errors import ConfigError, InputError
 from hybridloc.net.params import ModelParams
 
 __all__ = ["FusionLocNet", "MaskedDropout", "NetOutput", "MixtureOutput"]
@@ -174,31 +176,39 @@ class ImageEncoder(nn.Module):
 
 
 class ScanEncoder(nn.Module):
-    """Circular 1-D CNN over the beams (the scan wraps around 360°), then mean, max and 32-sector pooling
-    → token (N, D).
+    """1-D CNN over the beams (circular padding when the scan wraps around 360°, ``model.scan_wrap``), then
+    mean, max and 32-sector pooling → token (N, D).
 
     Input (N, 2, B): channel 0 = range / range_max with no-return beams set to 0, channel 1 = valid (0/1);
-    average-pooled over ``scan_pool`` beams first when that is > 1.
+    average-pooled over ``scan_pool`` beams first when that is > 1; with ``model.scan_range: log`` channel 0
+    is then read as log(1 + 32 x) / log(1 + 32) (0 stays 0, 1 stays 1).
     """
 
     def __init__(self, mp: ModelParams):
         super().__init__()
+        if mp.scan_wrap == "auto":
+            raise ConfigError("model.scan_wrap 'auto' is resolved from the LiDAR when training starts "
+                              "(hybridloc.net.train); build the network with 'circular' or 'zeros'")
         layers, cin = [], 2
         for c in mp.scan_channels:
-            layers.append(_conv_bn(cin, c, mp.scan_kernel, 2, dims=1, circular=True))
+            layers.append(_conv_bn(cin, c, mp.scan_kernel, 2, dims=1, circular=mp.scan_wrap == "circular"))
             cin = c
         self.cnn = nn.Sequential(*layers)
         self.scan_pool = int(mp.scan_pool)
+        self.log_range = mp.scan_range == "log"
         self.pool = nn.AdaptiveAvgPool1d(self.SECTORS)
         self.fc = nn.Linear(cin * (2 + self.SECTORS), mp.token_dim)
 
     # features averaged over 32 angular sectors keep the phase of the scan (the heading): global
     # pooling alone is rotation invariant and could not give θ in scan-only mode
     SECTORS = 32
+    LOG_GAIN = 32.0  # scan_range 'log': the knee at range_max / 32 (2.5 m for an 80 m laser, 0.4 m for 12 m)
 
     def forward(self, scan):
         if self.scan_pool > 1:
             scan = F.avg_pool1d(scan, self.scan_pool, self.scan_pool)
+        if self.log_range:
+            scan = torch.cat([torch.log1p(scan[:, :1] * self.LOG_GAIN) / math.log1p(self.LOG_GAIN), scan[:, 1:]], 1)
         f = self.cnn(scan)
         return F.relu(self.fc(torch.cat([f.mean(-1), f.amax(-1), self.pool(f).flatten(1)], dim=1)))
 

@@ -18,6 +18,8 @@ __all__ = ["ModelParams", "TrainParams", "NetParams", "load_net_params", "params
 
 MODES = ("fusion", "scan", "image")
 MAX_MODES = 16  # mixture modes of the pose head (model.modes)
+SCAN_WRAPS = ("circular", "zeros", "auto")
+SCAN_RANGES = ("linear", "log")
 
 
 @dataclass
@@ -42,6 +44,13 @@ class ModelParams:
         modes: K, the number of mixture modes of the pose head (docs/network_modes.md). K = 1 is the
             seed paper's single-pose network, parameter for parameter; K > 1 adds a mixture-weight
             branch and K (x, y, s_p) / (cos θ, sin θ, s_q) outputs per branch, in fixed output slots.
+        scan_wrap: padding of the scan convolutions at the first and last beam: 'circular' (the scan
+            wraps around, right for a 360° LiDAR), 'zeros' (a scan with a field of view below 360°,
+            whose first and last beams are not neighbours) or 'auto' (resolved when training starts
+            from the LiDAR's field of view and written resolved into the run's config.yaml).
+        scan_range: the range channel the scan CNN reads: 'linear' (range / range_max, the paper's)
+            or 'log' (log(1 + 32 r/range_max) / log(1 + 32): metres near the robot weigh more than far
+            ones, so a long-range laser's 1–10 m returns are not squeezed into a few % of the input).
     """
 
     mode: str = "fusion"
@@ -59,6 +68,8 @@ class ModelParams:
     log_var_min: float = -10.0
     log_var_max: float = 6.0
     modes: int = 1
+    scan_wrap: str = "circular"
+    scan_range: str = "linear"
 
     def __post_init__(self):
         if self.mode not in MODES:
@@ -74,6 +85,10 @@ class ModelParams:
             raise ConfigError(f"model.scan_pool must be an integer >= 1, got {self.scan_pool!r}")
         if isinstance(self.modes, bool) or not isinstance(self.modes, int) or not 1 <= self.modes <= MAX_MODES:
             raise ConfigError(f"model.modes must be an integer in [1, {MAX_MODES}], got {self.modes!r}")
+        if self.scan_wrap not in SCAN_WRAPS:
+            raise ConfigError(f"model.scan_wrap: expected one of {SCAN_WRAPS}, got {self.scan_wrap!r}")
+        if self.scan_range not in SCAN_RANGES:
+            raise ConfigError(f"model.scan_range: expected one of {SCAN_RANGES}, got {self.scan_range!r}")
         if self.scan_kernel % 2 != 1:
             raise ConfigError(f"model.scan_kernel must be odd, got {self.scan_kernel}")
         if not self.log_var_min < self.log_var_max:
@@ -193,7 +208,7 @@ ARCH_VERSION = 2  # bump when the network code changes shape for the same ModelP
 
 # fields added after ARCH_VERSION 2 with the default that keeps the old network: left out of the hash
 # at that default, so earlier checkpoints still load
-_LATER_FIELDS = {"scan_pool": 1, "modes": 1}
+_LATER_FIELDS = {"scan_pool": 1, "modes": 1, "scan_wrap": "circular", "scan_range": "linear"}
 
 
 def params_hash(model: ModelParams) -> str:

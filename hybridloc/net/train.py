@@ -42,6 +42,7 @@ from hybridloc.net.data import (
     FrameArrays,
     PoseNormalizer,
     augment_batch,
+    covers_360,
     load_split,
     pose_targets,
     rotate_batch,
@@ -56,7 +57,7 @@ from hybridloc.net.model import FusionLocNet
 from hybridloc.net.params import NetParams, params_hash
 from hybridloc.net.validation import VALIDATION_FIELDS, batch_tensors, evaluate_loss
 
-__all__ = ["train", "train_arrays", "build_model", "evaluate_loss", "init_mode_means"]
+__all__ = ["train", "train_arrays", "build_model", "fit_scan_wrap", "evaluate_loss", "init_mode_means"]
 
 log = logging.getLogger(__name__)
 _LOG_FIELDS = ["epoch", "train_loss", *VALIDATION_FIELDS, "lr", "use_variance", "seconds"]
@@ -141,7 +142,7 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     ``init`` (a run folder) fine-tunes: the weights and the pose normalizer start from its ``best.pt``
     (same model configuration and LiDAR beam count, else CheckpointError), the optimizer starts anew.
     """
-    params = _fit_scan_pool(params, train_arr.lidar.num_beams)
+    params = fit_scan_wrap(_fit_scan_pool(params, train_arr.lidar.num_beams), train_arr.lidar)
     tp, mp = params.train, params.model
     world, rank = _dist()
     torch.set_num_threads(max(1, tp.num_threads))
@@ -295,6 +296,18 @@ def _fit_scan_pool(params: NetParams, num_beams: int) -> NetParams:
     log.warning("model.scan_pool %d -> %d: a %d-beam laser keeps >= %d inputs", mp.scan_pool, pool, num_beams,
                 MIN_POOLED_BEAMS)
     return dataclasses.replace(params, model=dataclasses.replace(mp, scan_pool=pool))
+
+
+def fit_scan_wrap(params: NetParams, lidar) -> NetParams:
+    """``model.scan_wrap: auto`` resolved from the LiDAR: 'circular' for a 360° scan, 'zeros' otherwise
+    (a 180° laser's first and last beams look opposite ways; wrapping would make them neighbours)."""
+    mp = params.model
+    if mp.scan_wrap != "auto":
+        return params
+    wrap = "circular" if covers_360(lidar) else "zeros"
+    log.info("model.scan_wrap auto -> %s (%d beams x %.3f deg)", wrap, lidar.num_beams,
+             math.degrees(lidar.angle_increment_rad))
+    return dataclasses.replace(params, model=dataclasses.replace(mp, scan_wrap=wrap))
 
 
 def _init_from(model, run_dir, params: NetParams, lidar) -> PoseNormalizer:

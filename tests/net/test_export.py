@@ -77,3 +77,28 @@ def test_onnx_keeps_every_mode_of_a_mixture(tmp_path, tiny_params, room_arrays):
             np.testing.assert_allclose(m_onnx[k].numpy(), m_ref[k].numpy(), rtol=1e-3, atol=1e-6)
     meta = {x.key: x.value for x in __import__("onnx").load(str(out)).metadata_props}
     assert meta["modes"] == "3"
+
+
+def test_onnx_keeps_the_log_range_and_zero_padding(tmp_path, tiny_params, room_arrays):
+    """A scan network with ``scan_range: log`` on a 180° laser (``scan_wrap: auto`` -> zeros): onnxruntime
+    equals torch for the same masks."""
+    import dataclasses
+
+    from hybridloc.net.train import train_arrays
+
+    params = tiny_params("scan", epochs=1)
+    params = dataclasses.replace(params, model=dataclasses.replace(params.model, scan_range="log", scan_wrap="auto"))
+    arr = room_arrays(16, images=False)
+    half = dataclasses.replace(arr.lidar, num_beams=arr.lidar.num_beams // 2)
+    arr = dataclasses.replace(arr, ranges=np.ascontiguousarray(arr.ranges[:, :half.num_beams]), lidar=half)
+    run = tmp_path / "run"
+    train_arrays(arr, arr, params, run, seed=0, progress=False, gate_mc_samples=2)
+    out = export_onnx(run, tmp_path / "log.onnx")
+    pred = Predictor.load(run, mc_samples=4)
+    assert pred.params.model.scan_wrap == "zeros" and pred.params.model.scan_range == "log"
+    sess = onnxruntime.InferenceSession(str(out), providers=["CPUExecutionProvider"])
+    ins = example_inputs(pred, n=1, t=6, generator=torch.Generator().manual_seed(3))
+    ref = sample_cached(pred.model, None, ins[0], ins[1])
+    got = sess.run(["p", "s_p", "q", "s_q"], {i.name: v.numpy() for i, v in zip(sess.get_inputs(), ins)})
+    for g, r in zip(got, ref):
+        np.testing.assert_allclose(g, r.numpy(), rtol=1e-4, atol=1e-5)
