@@ -19,7 +19,9 @@ def register(sub) -> None:
                    help="with --map: rendered training pool and held-out validation scans (default 20000 2000)")
     p.add_argument("--init", metavar="RUN", default=None,
                    help="fine-tune: start from RUN/best.pt (weights and pose normalizer; same model config)")
-    p.add_argument("--config", default="configs/net/small.yaml", help="network YAML (configs/net/*.yaml)")
+    p.add_argument("--config", default=None,
+                   help="network YAML (configs/net/*.yaml; default configs/net/small.yaml, with --map "
+                        "configs/net/map_k4.yaml)")
     p.add_argument("--out", required=True, help="run folder to write (config.yaml, best.pt, last.pt, gate.json)")
     p.add_argument("--epochs", type=int, default=None, help="override train.epochs")
     p.add_argument("--seed", type=int, default=0, help="seed of weights, batches, augmentation and dropout")
@@ -51,6 +53,10 @@ def cmd_train(args) -> int:
     from hybridloc.net.train import train
     from hybridloc.schema import load_config
 
+    if args.config is None:  # the shipped config, found wherever the command runs
+        from hybridloc.resources import resource_path
+
+        args.config = str(resource_path("configs", "net/map_k4.yaml" if args.map else "net/small.yaml"))
     cfg = read_yaml(args.config)
     net = cfg.setdefault("net", {}) if isinstance(cfg.get("net", {}), dict) else cfg["net"]
     for item in args.set:

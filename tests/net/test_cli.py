@@ -68,6 +68,27 @@ def test_train_set_override_and_bad_override(room_dataset, tmp_path, tiny_config
     assert "unknown field" in capsys.readouterr().err
 
 
+def test_train_from_a_map_defaults_to_the_map_config(tmp_path):
+    """``train --map`` without --config takes configs/net/map_k4.yaml (K = 4, log range, 'auto' wrap resolved
+    from the laser: a 180° laser gets zero padding); shrunk here by --set to train in seconds."""
+    import yaml
+
+    from hybridloc.resources import resource_path
+
+    lidar = tmp_path / "laser.yaml"
+    lidar.write_text(yaml.safe_dump({"lidar": {"num_beams": 180, "angle_min_rad": -1.5707963, "range_max_m": 30.0,
+                                               "angle_increment_rad": 0.017453293, "range_min_m": 0.1}}))
+    run = tmp_path / "run"
+    assert main(["train", "--map", str(resource_path("maps", "lab_small.yaml")), "--lidar", str(lidar),
+                 "--out", str(run), "--quiet", "--epochs", "1", "--map-samples", "64", "8",
+                 "--set", "model.scan_channels=[4, 8]", "--set", "model.token_dim=16",
+                 "--set", "model.head_hidden=[16]", "--set", "train.map_share=0"]) == 0
+    saved = yaml.safe_load((run / "config.yaml").read_text())
+    assert saved["name"] == "map_k4" and saved["model"]["modes"] == 4 and saved["model"]["mode"] == "scan"
+    assert saved["model"]["scan_range"] == "log" and saved["model"]["scan_wrap"] == "zeros"
+    assert saved["model"]["scan_pool"] == 1  # 4 lowered: a 180-beam laser keeps >= 128 inputs
+
+
 def test_evaluate_missing_run_is_one_line_error(tmp_path, capsys, room_dataset):
     data = room_dataset(4)
     rc = main(["evaluate", "--run", str(tmp_path / "none"), "--data", str(data), "--out", str(tmp_path / "r")])
