@@ -21,7 +21,7 @@ def register(sub) -> None:
                    help="fine-tune: start from RUN/best.pt (weights and pose normalizer; same model config)")
     p.add_argument("--config", default=None,
                    help="network YAML (configs/net/*.yaml; default configs/net/small.yaml, with --map "
-                        "configs/net/map_k4.yaml)")
+                        "configs/net/map_k4.yaml, with --init the run's own config.yaml)")
     p.add_argument("--out", required=True, help="run folder to write (config.yaml, best.pt, last.pt, gate.json)")
     p.add_argument("--epochs", type=int, default=None, help="override train.epochs")
     p.add_argument("--seed", type=int, default=0, help="seed of weights, batches, augmentation and dropout")
@@ -53,11 +53,17 @@ def cmd_train(args) -> int:
     from hybridloc.net.train import train
     from hybridloc.schema import load_config
 
-    if args.config is None:  # the shipped config, found wherever the command runs
-        from hybridloc.resources import resource_path
+    from_run = args.config is None and args.init is not None and not args.map
+    if from_run:  # fine-tuning without --config: the configuration the run was trained with
+        from pathlib import Path
 
-        args.config = str(resource_path("configs", "net/map_k4.yaml" if args.map else "net/small.yaml"))
-    cfg = read_yaml(args.config)
+        cfg = {"net": read_yaml(Path(args.init) / "config.yaml")}
+    else:
+        if args.config is None:  # the shipped config, found wherever the command runs
+            from hybridloc.resources import resource_path
+
+            args.config = str(resource_path("configs", "net/map_k4.yaml" if args.map else "net/small.yaml"))
+        cfg = read_yaml(args.config)
     net = cfg.setdefault("net", {}) if isinstance(cfg.get("net", {}), dict) else cfg["net"]
     for item in args.set:
         key, sep, val = item.partition("=")
@@ -65,7 +71,7 @@ def cmd_train(args) -> int:
         if not sep or not dot or section not in ("model", "train"):
             raise ConfigError(f"--set {item!r}: expected model.FIELD=VALUE or train.FIELD=VALUE")
         net.setdefault(section, {})[field] = yaml.safe_load(val)
-    params = load_config(cfg if args.set else args.config).require("net")
+    params = load_config(cfg if args.set or from_run else args.config).require("net")
     tr = {}
     if args.epochs is not None:
         tr["epochs"] = args.epochs

@@ -89,6 +89,24 @@ def test_train_from_a_map_defaults_to_the_map_config(tmp_path):
     assert saved["model"]["scan_pool"] == 1  # 4 lowered: a 180-beam laser keeps >= 128 inputs
 
 
+def test_fine_tuning_without_config_takes_the_runs_own(room_dataset, tmp_path, tiny_config):
+    """``train --data D --init RUN`` without --config trains RUN's configuration (the shipped small.yaml would not
+    load RUN's weights); --set still applies on top."""
+    import yaml
+
+    data = room_dataset(8)
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(data), "--config", str(tiny_config("scan", epochs=1)), "--out", str(run),
+                 "--quiet", "--modes", "2"]) == 0
+    tuned = tmp_path / "tuned"
+    assert main(["train", "--data", str(data), "--init", str(run), "--out", str(tuned), "--quiet",
+                 "--set", "train.lr=0.001"]) == 0
+    a, b = (yaml.safe_load((r / "config.yaml").read_text()) for r in (run, tuned))
+    assert a["model"] == b["model"] and b["model"]["modes"] == 2 and b["train"]["lr"] == 0.001
+    assert main(["train", "--data", str(data), "--init", str(run), "--out", str(tmp_path / "t2"), "--quiet",
+                 "--config", "configs/net/small.yaml"]) == 1  # another architecture: a clear error
+
+
 def test_evaluate_missing_run_is_one_line_error(tmp_path, capsys, room_dataset):
     data = room_dataset(4)
     rc = main(["evaluate", "--run", str(tmp_path / "none"), "--data", str(data), "--out", str(tmp_path / "r")])
