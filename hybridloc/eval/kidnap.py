@@ -202,6 +202,7 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
         nfalse = sum(r["false_reinits"] for r in runs)
         nlate = sum(r.get("late_reinits", 0) for r in runs)
         nwrong = sum(r.get("wrong_reinits", 0) for r in runs)
+        njump = sum(r.get("silent_jumps", 0) for r in runs)
         track = [r["tracking_error_m"]["mean"] for r in runs if r["tracking_error_m"]["count"]]
         cold = [r.get("cold_start_s", float("nan")) for r in runs]
         step_med = [r["step_ms"]["median"] for r in runs]
@@ -215,6 +216,7 @@ def summarize(results: list[dict], cfg: KidnapConfig) -> dict:
             "false_reinits": nfalse,
             "late_reinits": nlate,
             "wrong_reinits": nwrong,
+            "silent_jumps": njump,
             "steady_steps": steady,
             "false_reinits_per_1000_steps": 1000.0 * nfalse / max(steady, 1),
             "tracking_error_mean_m": float(np.mean(track)) if track else float("nan"),
@@ -265,15 +267,15 @@ def summary_markdown(summary: dict, cfg: KidnapConfig, title: str = "Kidnapping 
              f"{cfg.trials} trials x {cfg.kidnaps_per_trial} kidnaps, budget {cfg.budget_s:g} s, recovered = "
              f"error < 0.5 m and 10 deg held {cfg.hold_s:g} s; seed {cfg.seed}.", "",
              "| method | recovered | rate | TTR median (s) | TTR p90 (s) | error after (m) | false reinit / 1k steps "
-             "| wrong switches | tracking error (m) | tracking / mcl, same trials | cold start median (s) "
-             "| step median (ms) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| wrong switches | silent jumps | tracking error (m) | tracking / mcl, same trials "
+             "| cold start median (s) | step median (ms) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, s in summary.items():
         lines.append(
             f"| {name} | {s['recovered']}/{s['kidnaps']} | {_f(100 * s['recovery_rate'], '{:.1f} %')} | "
             f"{_f(s['time_to_recover_median_s'])} | {_f(s['time_to_recover_p90_s'])} | "
             f"{_f(s['error_after_recovery_m'], '{:.3f}')} | {_f(s['false_reinits_per_1000_steps'], '{:.3f}')} | "
-            f"{s.get('wrong_reinits', 0)} | "
+            f"{s.get('wrong_reinits', 0)} | {s.get('silent_jumps', 0)} | "
             f"{_f(s['tracking_error_mean_m'], '{:.3f}')} | {_ratio(s)} | {_f(s['cold_start_median_s'])} "
             f"({s['cold_start_found']} found) | {_f(s['step_ms_median'], '{:.1f}')} |")
     offered = [(n, s) for n, s in summary.items() if "network_offered" in s]

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from hybridloc.eval.methods import StepOut
-from hybridloc.eval.replay import false_reinits, run_stream, score_run, wrong_reinits
+from hybridloc.eval.replay import false_reinits, run_stream, score_run, silent_jumps, wrong_reinits
 from hybridloc.eval.streams import splice
 from hybridloc.formats import SequenceWriter, read_sequence
 from hybridloc.sensors import LidarSpec
@@ -21,6 +21,23 @@ def test_false_reinits_outside_the_kidnap_windows():
     good[55:70] = False  # the estimate was wrong before the re-init at 70: a late repair, not a false one
     assert false_reinits([0, 70, 90], [10], t, budget_s=2, good=good) == 1
     assert false_reinits([0, 70, 90], [10], t, budget_s=2) == 2
+
+
+def test_silent_jumps_leave_a_correct_track_without_a_reinit():
+    """Counted: a correct estimate (within 0.5 m, 10 deg) that is > 1 m off or > 45 deg turned one step later,
+    outside the kidnap windows, at a step that is no re-initialization."""
+    n = 20
+    pos, yaw = np.full(n, 0.1), np.full(n, 2.0)
+    steady = np.ones(n, bool)
+    pos[5:8] = 30.0          # jump at 5 (counted once: 6 and 7 follow a wrong estimate)
+    yaw[12] = 178.0          # a half turn in place at 12 (counted)
+    pos[15] = 0.8            # 0.8 m: not a jump
+    pos[17:19] = 5.0         # a jump at 17 that is a re-initialization (a false reinit, counted there)
+    good = (pos < 0.5) & (yaw < 10.0)
+    assert silent_jumps(pos, yaw, good, [0, 17], steady) == 2
+    steady[12] = False       # inside a kidnap window: the teleport itself, not a jump
+    assert silent_jumps(pos, yaw, good, [0, 17], steady) == 1
+    assert silent_jumps(pos, yaw, good, [0], steady) == 2
 
 
 def test_wrong_reinits_are_switches_that_leave_the_estimate_wrong():
