@@ -113,13 +113,19 @@ def wrong_reinits(reinit_steps, kidnap_steps, t, good, hold_s: float = 2.0) -> i
 JUMP_M, JUMP_DEG = 1.0, 45.0
 
 
-def silent_jumps(pos, yaw_deg, good, reinit_steps, steady) -> int:
+def silent_jumps(pos, yaw_deg, good, reinit_steps, steady, initialized=None) -> int:
     """Steps outside the kidnap windows (``steady``) where a correct estimate (``good`` at the step before)
     became more than :data:`JUMP_M` off or :data:`JUMP_DEG` turned with no re-initialization: the filter
     left a correct track on its own (a particle cluster elsewhere, e.g. from injected proposals, outweighed
-    it). A false re-initialization is counted by :func:`false_reinits`, not here."""
+    it). A false re-initialization is counted by :func:`false_reinits`, not here. ``initialized`` (per-step
+    bool): both steps must have an estimate (what an uninitialized localizer reports is no track)."""
     far = (np.asarray(pos) > JUMP_M) | (np.asarray(yaw_deg) > JUMP_DEG)
-    k = np.nonzero(np.asarray(steady)[1:] & np.asarray(good)[:-1] & far[1:])[0] + 1
+    ok = np.asarray(good, dtype=bool).copy()
+    live = np.asarray(steady, dtype=bool).copy()
+    if initialized is not None:
+        ok &= np.asarray(initialized, dtype=bool)
+        live &= np.asarray(initialized, dtype=bool)
+    k = np.nonzero(live[1:] & ok[:-1] & far[1:])[0] + 1
     r = set(int(i) for i in reinit_steps)
     return int(sum(int(i) not in r for i in k))
 
@@ -166,7 +172,7 @@ def score_run(run: RunResult, stream, budget_s: float = 10.0, hold_s: float = 2.
         "false_reinits": nfalse,
         "late_reinits": nlate,
         "wrong_reinits": wrong_reinits(run.reinit_steps, stream.kidnap_steps, t, good, hold_s),
-        "silent_jumps": silent_jumps(pos, yaw, good, run.reinit_steps, steady),
+        "silent_jumps": silent_jumps(pos, yaw, good, run.reinit_steps, steady, init),
         "steady_steps": n_steady,
         "false_reinits_per_1000_steps": 1000.0 * nfalse / max(n_steady, 1),
         "network_accept_rate": float(run.accepted.mean()) if run.accepted is not None else None,

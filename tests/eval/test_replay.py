@@ -38,6 +38,12 @@ def test_silent_jumps_leave_a_correct_track_without_a_reinit():
     steady[12] = False       # inside a kidnap window: the teleport itself, not a jump
     assert silent_jumps(pos, yaw, good, [0, 17], steady) == 1
     assert silent_jumps(pos, yaw, good, [0], steady) == 2
+    init = np.ones(n, bool)
+    init[:6] = False          # before its first estimate a localizer has no track to leave
+    assert silent_jumps(pos, yaw, good, [0, 17], steady, init) == 0
+    init[:6] = True
+    init[4] = False           # the step before the jump had no estimate
+    assert silent_jumps(pos, yaw, good, [0, 17], steady, init) == 0
 
 
 def test_wrong_reinits_are_switches_that_leave_the_estimate_wrong():
