@@ -31,7 +31,7 @@ class ModelParams:
         image_encoder: 'small' (a few strided conv layers) or 'resnet34' (BasicBlocks [3, 4, 6, 3]).
         image_width_px, image_height_px: the size images are resized to in the data pipeline (px).
         image_channels: channel widths of the small image CNN (ignored by resnet34).
-        scan_channels: channel widths of the circular 1-D scan CNN (each layer halves the beam count).
+        scan_channels: channel widths of the 1-D scan CNN (each layer halves the beam count).
         scan_kernel: kernel size of the scan convolutions (odd).
         scan_pool: the scan is average-pooled over groups of this many beams before the CNN (both
             channels: mean normalized range with no-returns as 0, share of valid beams); 1 = off. A
