@@ -61,7 +61,18 @@ def test_log_range_channel_by_hand():
 
 
 def test_defaults_keep_old_hashes_and_options_change_them():
-    assert params_hash(BASE) == params_hash(dataclasses.replace(BASE, scan_wrap="circular", scan_range="linear"))
+    """The shipped run's config.yaml predates both fields: it reads them at their defaults and its checkpoint's
+    hash still matches; either option changes the hash."""
+    from hybridloc.net.checkpoint import load_checkpoint, read_run_config
+    from hybridloc.resources import resource_path
+
+    run = resource_path("models", "restaurant_small")
+    assert "scan_wrap" not in (run / "config.yaml").read_text()
+    mp = read_run_config(run).model
+    assert (mp.scan_wrap, mp.scan_range) == ("circular", "linear")
+    assert params_hash(mp) == load_checkpoint(run / "best.pt")["model_hash"]
+    for kw in ({"scan_wrap": "zeros"}, {"scan_range": "log"}):
+        assert params_hash(dataclasses.replace(mp, **kw)) != params_hash(mp)
     hashes = {params_hash(dataclasses.replace(BASE, scan_wrap=w, scan_range=r))
               for w in ("circular", "zeros") for r in ("linear", "log")}
     assert len(hashes) == 4
