@@ -120,12 +120,9 @@ def silent_jumps(pos, yaw_deg, good, reinit_steps, steady, initialized=None) -> 
     it). A false re-initialization is counted by :func:`false_reinits`, not here. ``initialized`` (per-step
     bool): both steps must have an estimate (what an uninitialized localizer reports is no track)."""
     far = (np.asarray(pos) > JUMP_M) | (np.asarray(yaw_deg) > JUMP_DEG)
-    ok = np.asarray(good, dtype=bool).copy()
-    live = np.asarray(steady, dtype=bool).copy()
-    if initialized is not None:
-        ok &= np.asarray(initialized, dtype=bool)
-        live &= np.asarray(initialized, dtype=bool)
-    k = np.nonzero(live[1:] & ok[:-1] & far[1:])[0] + 1
+    init = np.ones(len(far), bool) if initialized is None else np.asarray(initialized, dtype=bool)
+    ok = np.asarray(good, dtype=bool) & init
+    k = np.nonzero(np.asarray(steady, dtype=bool)[1:] & init[1:] & ok[:-1] & far[1:])[0] + 1
     r = set(int(i) for i in reinit_steps)
     return int(sum(int(i) not in r for i in k))
 
