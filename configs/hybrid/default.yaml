@@ -20,6 +20,7 @@ hybrid:
   switch: {margin: 0.3, candidates: 1000, refine_rounds: 2, confirmations: 1,
            network_confirmations: 3,   # look-alike places: the network decides where the scan cannot
            far_checks: false,          # check far, broad network outputs too (docs/hybrid_params.md: off, Intel)
-           half_turns: false}          # also try each mode turned by 180 deg (docs/hybrid_params.md: off, hotel)
+           half_turns: false,          # also try each mode turned by 180 deg (docs/hybrid_params.md: off, hotel)
+           hold_jumps: true}           # a jump the filter made without the switch check can be taken back
   move: {steps: 8, jump_m: 0.5, iterations: 2}
   status: {recovering_steps: 16, converged_std_m: 0.3}

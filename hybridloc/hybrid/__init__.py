@@ -5,7 +5,8 @@
 Modules, one policy each (DESIGN.md 4.3): :mod:`~hybridloc.hybrid.params` (the parameter sections),
 :mod:`~hybridloc.hybrid.measurement` (network covariance and heavy-tailed likelihood),
 :mod:`~hybridloc.hybrid.proposal` (mixture proposal, KDE prior, injection policy),
-:mod:`~hybridloc.hybrid.recovery` (the switch check), :mod:`~hybridloc.hybrid.status`, and
+:mod:`~hybridloc.hybrid.recovery` (the switch check), :mod:`~hybridloc.hybrid.held` (a jump of the estimate
+taken back), :mod:`~hybridloc.hybrid.status`, :mod:`~hybridloc.hybrid.report` (the step's estimate), and
 :mod:`~hybridloc.hybrid.localizer` (``step()``, their composition). The lost detector is the MCL's
 (:mod:`hybridloc.mcl.lost`).
 """

@@ -13,7 +13,8 @@ One ``step(img, scan, odom)`` per sensor frame composes small parts:
 4. **Lost detection and recovery**: the MCL's lost detector (:mod:`hybridloc.mcl.lost`: scan fit and
    disagreeing network poses) marks the estimate suspect; the **switch check**
    (:mod:`~hybridloc.hybrid.recovery`) re-initializes only at a network hypothesis that explains the scan
-   better than the estimate.
+   better than the estimate; the **held track** (:mod:`~hybridloc.hybrid.held`) takes back a jump the filter made
+   without it where the track it left fits the scan better by the same margin.
 5. **Status** (:mod:`~hybridloc.hybrid.status`).
 
 ``update(scan, odom, network)`` is the same step with a precomputed network output (what experiments
@@ -25,7 +26,6 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 from functools import partial
 
 import numpy as np
@@ -33,31 +33,17 @@ import numpy as np
 from hybridloc.errors import ConfigError, InputError
 from hybridloc.geometry import compose, relative
 from hybridloc.grid import OccupancyGrid, load_map
+from hybridloc.hybrid.held import HeldTrack
 from hybridloc.hybrid.measurement import NetworkOutput, heavy_tailed_loglik, is_finite_prediction, prediction_covariance
 from hybridloc.hybrid.params import HybridParams
 from hybridloc.hybrid.proposal import MixtureProposal, injection_fraction
 from hybridloc.hybrid.recovery import SwitchCheck, may_vote
+from hybridloc.hybrid.report import HybridEstimate, report, uninitialized_estimate
 from hybridloc.hybrid.status import StatusMachine
 from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer, mahalanobis
 from hybridloc.sensors import LidarSpec, Scan, as_odometry, as_scan
 
 __all__ = ["HybridLocalizer", "HybridEstimate"]
-
-
-@dataclass
-class HybridEstimate(Estimate):
-    """An :class:`~hybridloc.mcl.Estimate` plus what the network said this step.
-
-    Attributes:
-        network_pose: (3,) the network's pose* this step, or None if the network did not run.
-        network_accepted: whether the gate accepted it.
-        u_p, u_q: the network's uncertainties (m², (cos, sin)-variance), NaN if it did not run.
-    """
-
-    network_pose: np.ndarray | None = None
-    network_accepted: bool = False
-    u_p: float = float("nan")
-    u_q: float = float("nan")
 
 
 class HybridLocalizer:
@@ -92,6 +78,7 @@ class HybridLocalizer:
         self.proposal = MixtureProposal(self.params.injection, grid, self.log_uniform, rng)
         self.switch = SwitchCheck(self.params.switch, grid.is_free, rng, self.mcl_params.lost.disagree_mahalanobis,
                                   self.params.injection.agree_dist_m, self.mcl_params.lost.disagree_after)
+        self.held = HeldTrack(self.switch, self.params.injection.agree_dist_m)
         self.status_machine = StatusMachine(self.params.status)
         self.reason: str | None = None
         self.n_steps = 0
@@ -155,6 +142,7 @@ class HybridLocalizer:
         self.reason = reason
         self._moves_left = moves
         self.switch.reset()
+        self.held.reset()
         self.events.append({"step": self.n_steps, "reason": reason, "pose": pose})
 
     def step(self, img, scan, odom, stamp: float | None = None) -> HybridEstimate:
@@ -193,7 +181,10 @@ class HybridLocalizer:
         if not self.status_machine.initialized and not self._cold_start(scan, net, flags):
             if odom is not None:
                 self.mcl.predict(odom)  # keeps the odometry reference current
-            return self._uninitialized_estimate(net, flags, timings, stamp)
+            reason = ("no network: call initialize()" if self.predictor is None and not self._fed_network
+                      else "waiting for an accepted network pose" if "network_start_rejected" not in flags
+                      else self.reason)
+            return uninitialized_estimate(self.grid.bounds, reason, net, flags, timings, stamp)
         comps = None if net is None else self._components(net)
         t1 = time.perf_counter()
         est = self._filter(scan, odom, net, comps, timings)
@@ -204,7 +195,7 @@ class HybridLocalizer:
         timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
         timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
         timings.update({f"filter.{k}": v for k, v in (est.timings_ms or {}).items()})
-        return self._report(est, net, flags, timings, stamp)
+        return report(est, self.status, self.reason, net, flags, timings, stamp)
 
     def _inputs(self, scan, odom, flags) -> tuple[Scan | None, np.ndarray | None]:
         """The frame's scan (None: flag ``no_scan``) and odometry (None: flag ``no_odom`` / ``bad_odom``)."""
@@ -341,16 +332,20 @@ class HybridLocalizer:
             timings["move_ms"] = (time.perf_counter() - t2) * 1e3
         return est
 
+    def _carried(self, odom) -> np.ndarray | None:
+        """(3,) the previous step's estimate (cluster mean) carried by odometry to ``odom``, or None."""
+        if self._last_est is None or self._last_est_odom is None or odom is None:
+            return None
+        return compose(self._last_est.cluster_pose, relative(self._last_est_odom, odom))
+
     def _jumped(self, est: Estimate, odom) -> bool:
         """True when the estimate lies more than ``move.jump_m`` from the previous one carried by odometry."""
-        if self._last_est is None or self._last_est_odom is None or odom is None:
-            return False
-        carried = compose(self._last_est.cluster_pose, relative(self._last_est_odom, odom))
-        return math.hypot(est.cluster_pose[0] - carried[0], est.cluster_pose[1] - carried[1]) > self.params.move.jump_m
+        carried = self._carried(odom)
+        return carried is not None and math.dist(est.cluster_pose[:2], carried[:2]) > self.params.move.jump_m
 
     def _check_lost(self, est: Estimate, net, comps, scan, flags) -> Estimate:
-        """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check,
-        update the status."""
+        """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check and the
+        held track, update the status."""
         self.status_machine.count_step()
         suspect_fit = scan is not None and self.lost.low_fit
         accepted = net is not None and net.accepted
@@ -361,40 +356,23 @@ class HybridLocalizer:
             why = "scan fit" if suspect_fit else f"{self.lost.disagreements} disagreeing network poses"
             lf = self.mcl.field_for(self.lidar.range_max_m)
             votes = comps if accepted and may_vote(net.prediction) else None
-            s = self.switch.check(lf.fit_function(scan, self.lidar.mount_pose), est.cluster_pose, est.fit, self._odom,
-                                  comps if accepted else None, why, flags, votes=votes, est_cov=est.cov,
-                                  level=lf.fit_level(self.mcl_params.lost.fit_fraction), suspect=suspect)
+            level = lf.fit_level(self.mcl_params.lost.fit_fraction)
+            fits = lf.fit_function(scan, self.lidar.mount_pose)
+            s = self.switch.check(fits, est.cluster_pose, est.fit, self._odom, comps if accepted else None, why, flags,
+                                  votes=votes, est_cov=est.cov, level=level, suspect=suspect)
+            if s is None and self.params.switch.hold_jumps:
+                s = self._held_track(est, fits, level)
             if s is not None:
-                self.initialize(s.hypothesis.pose, self.switch.hypothesis_cov(), reason=s.reason())
+                self.initialize(s.pose, self.switch.hypothesis_cov(), reason=s.reason())
                 return self.mcl.estimate()
         self.status_machine.update(suspect, est.cov)
         return est
 
-    # ------------------------------------------------------------------ output
-    def _report(self, est: Estimate, net, flags, timings, stamp) -> HybridEstimate:
-        pred = None if net is None else net.prediction
-        return HybridEstimate(
-            **{**est.__dict__, "status": self.status, "reason": self.reason,
-               "flags": tuple(sorted(set(est.flags) | set(flags))), "timings_ms": timings, "stamp": stamp},
-            network_pose=None if pred is None else np.asarray(pred.pose, dtype=np.float64),
-            network_accepted=bool(net is not None and net.accepted),
-            u_p=float("nan") if pred is None else float(pred.u_p),
-            u_q=float("nan") if pred is None else float(pred.u_q),
-        )
-
-    def _uninitialized_estimate(self, net, flags, timings, stamp) -> HybridEstimate:
-        x0, y0, x1, y1 = self.grid.bounds
-        pred = None if net is None else net.prediction
-        pose = np.array([(x0 + x1) / 2, (y0 + y1) / 2, 0.0]) if pred is None else np.asarray(pred.pose, float)
-        cov = np.diag([((x1 - x0) / 2) ** 2, ((y1 - y0) / 2) ** 2, math.pi**2])
-        timings["total_ms"] = sum(timings.values())
-        return HybridEstimate(
-            pose=pose, cov=cov, status="uninitialized", n_particles=0, ess=0.0, fit=0.0,
-            reason=("no network: call initialize()" if self.predictor is None and not self._fed_network
-                    else "waiting for an accepted network pose" if "network_start_rejected" not in flags
-                    else self.reason), flags=tuple(sorted(set(flags))), timings_ms=timings, stamp=stamp,
-            network_pose=None if pred is None else np.asarray(pred.pose, float),
-            network_accepted=bool(net is not None and net.accepted),
-            u_p=float("nan") if pred is None else float(pred.u_p),
-            u_q=float("nan") if pred is None else float(pred.u_q),
-        )
+    def _held_track(self, est: Estimate, fits, level: float):
+        """Hold the previous track when the estimate jumped away from a converged one, and take the jump back where
+        that track beats the estimate on the scan (:mod:`~hybridloc.hybrid.held`): a TakeBack or None."""
+        last = self._last_est
+        spread = math.inf if last is None else math.sqrt(max(last.cov[0, 0] + last.cov[1, 1], 0.0))
+        if spread <= self.params.status.converged_std_m:  # a track to hold: the cloud was converged
+            self.held.observe(est.cluster_pose, self._carried(self._odom), self._odom)
+        return self.held.check(fits, est.cluster_pose, est.fit, self._odom, level)

@@ -172,6 +172,9 @@ class SwitchParams:
             often than it tells which way the robot faces. Off by default: in the hotel it bought no recovery and
             made 3 more wrong switches on the test split (21 against the no-gate ablation's 18;
             docs/hybrid_params.md), though 16 fewer on the held-out validation split.
+        hold_jumps: hold the track the estimate left when the filter moved it farther than
+            ``injection.agree_dist_m`` (or turned it by more than 45°) without a re-initialization, and go back to
+            it on a frame where it beats the estimate by ``margin`` (:mod:`hybridloc.hybrid.held`).
         confirm_samples: poses (the carried hypothesis and jittered copies) evaluated per confirmation.
         confirm_jitter_m / confirm_jitter_rad: their spread (m, rad).
         pos_std_m / yaw_std_rad: spread of the particles around a verified hypothesis (m, rad).
@@ -189,6 +192,7 @@ class SwitchParams:
     network_confirmations: int = 3
     far_checks: bool = False
     half_turns: bool = False
+    hold_jumps: bool = True
     confirm_samples: int = 64
     confirm_jitter_m: float = 0.05
     confirm_jitter_rad: float = 0.03

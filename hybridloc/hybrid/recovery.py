@@ -154,6 +154,11 @@ class Switch:
     fit: float
     estimate_fit: float
 
+    @property
+    def pose(self) -> np.ndarray:
+        """(3,) where the particles go: the hypothesis's refined pose."""
+        return self.hypothesis.pose
+
     def reason(self) -> str:
         """The re-initialization's reason text."""
         h = self.hypothesis
