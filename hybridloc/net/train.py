@@ -60,7 +60,7 @@ from hybridloc.net.validation import VALIDATION_FIELDS, batch_tensors, evaluate_
 __all__ = ["train", "train_arrays", "build_model", "fit_scan_wrap", "evaluate_loss", "init_mode_means"]
 
 log = logging.getLogger(__name__)
-_LOG_FIELDS = ["epoch", "train_loss", *VALIDATION_FIELDS, "lr", "use_variance", "seconds"]
+_LOG_FIELDS = ["epoch", "train_loss", *VALIDATION_FIELDS, "map_val_aurc_m", "lr", "use_variance", "seconds"]
 
 
 def build_model(params: NetParams, seed: int) -> FusionLocNet:
@@ -140,7 +140,12 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     None it is loaded from ``train_arr.map_path``. ``randomization`` (a
     :class:`~hybridloc.net.mapscans.SensorRandomization`) renders those samples with a randomized sensor.
     ``init`` (a run folder) fine-tunes: the weights and the pose normalizer start from its ``best.pt``
-    (same model configuration and LiDAR beam count, else CheckpointError), the optimizer starts anew.
+    (same model configuration and LiDAR beam count, else CheckpointError), the optimizer starts anew. A map-only
+    init (its ``maponly.json``, :func:`hybridloc.net.maptrain.map_validation`) renders each batch's map samples with
+    its sensor randomization, is itself the first candidate for ``best.pt`` (epoch -1), and an epoch replaces it only
+    if it beats it on ``val_arr`` without a higher AURC than the init's on the init's held-out rendered validation
+    scans (``map_val_aurc_m`` in RUN/train_log.csv): the labelled frames cover the part of the building the robot
+    drove, the rendered ones all of it, and a fine-tuning may not trade the rest of the building for that part.
     """
     params = fit_scan_wrap(_fit_scan_pool(params, train_arr.lidar.num_beams), train_arr.lidar)
     tp, mp = params.train, params.model
@@ -157,8 +162,12 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     norm = PoseNormalizer.fit(train_arr.poses)
     model = build_model(params, seed)
     init_mode_means(model, train_arr.poses, norm)  # K > 1 only (no draw from any generator)
+    guard = None  # a map-only init: its held-out rendered scans, which the fine-tuning may not make worse
     if init is not None and not resume:
         norm = _init_from(model, init, params, train_arr.lidar)
+        guard = _map_guard(init, model, norm)
+        if guard is not None and randomization is None:
+            randomization = guard[1]  # the rendered samples of each batch keep the sensor model the init learnt
     lr = tp.lr * (tp.finetune_lr_scale if init is not None else 1.0)
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=tp.weight_decay)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=tp.epochs, eta_min=lr * 0.05)
@@ -200,6 +209,13 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     grid = _map_grid(tp, mp, train_arr, grid)
     n_map = int(round(tp.map_share * tp.batch_size)) if grid is not None else 0
     t_start = time.monotonic()
+    if guard is not None and rank == 0:
+        v0 = evaluate_loss(model, val_arr, norm)
+        best = v0["val_aurc_m"] if tp.select_by == "val_aurc" else v0["val_loss"]
+        save_checkpoint(out / "best.pt", dict(base, state_dict=model.state_dict(), epoch=-1, val_loss=v0["val_loss"],
+                                              best_val_loss=best, best_epoch=-1))
+        log.info("fine-tuning a map-only run: an epoch replaces it only if it beats it on the labelled validation "
+                 "(%.3f) and keeps its rendered validation AURC (%.3f m)", best, guard[2])
     n = len(train_arr)
     epoch = start_epoch - 1
     for epoch in range(start_epoch, tp.epochs):
@@ -241,12 +257,13 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
         lr = opt.param_groups[0]["lr"]
         sched.step()
         v = evaluate_loss(model, val_arr, norm)
-        row = {"epoch": epoch, "train_loss": tot / nb, **v, "lr": lr, "use_variance": int(use_var),
-               "seconds": round(time.monotonic() - t0, 2)}
+        map_aurc = evaluate_loss(model, guard[0], norm)["val_aurc_m"] if guard is not None else None
+        row = {"epoch": epoch, "train_loss": tot / nb, **v, "map_val_aurc_m": map_aurc, "lr": lr,
+               "use_variance": int(use_var), "seconds": round(time.monotonic() - t0, 2)}
         history.append(row)
         counts = use_var or tp.warmup_epochs >= tp.epochs
         crit = v["val_aurc_m"] if tp.select_by == "val_aurc" else v["val_loss"]
-        improved = counts and crit < best
+        improved = counts and crit < best and (guard is None or map_aurc <= guard[2])
         if improved:
             best, best_epoch = crit, epoch
         if rank == 0:
@@ -262,8 +279,9 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
             if progress:
                 print(f"epoch {epoch + 1}/{tp.epochs}: train_loss {row['train_loss']:.4f} val_loss "
                       f"{v['val_loss']:.4f} val_pos {v['val_pos_err_m']:.3f} m val_ori "
-                      f"{v['val_ori_err_deg']:.2f} deg val_aurc {v['val_aurc_m']:.3f} m{_mixture_note(v, mp.modes)} "
-                      f"({row['seconds']:.0f} s)", flush=True)
+                      f"{v['val_ori_err_deg']:.2f} deg val_aurc {v['val_aurc_m']:.3f} m{_mixture_note(v, mp.modes)}"
+                      f"{'' if guard is None else f' map_val_aurc {map_aurc:.3f} m'} ({row['seconds']:.0f} s)",
+                      flush=True)
         if tp.time_budget_min > 0 and time.monotonic() - t_start > tp.time_budget_min * 60:
             log.warning("time budget of %.1f min reached after epoch %d", tp.time_budget_min, epoch)
             break
@@ -321,6 +339,17 @@ def _init_from(model, run_dir, params: NetParams, lidar) -> PoseNormalizer:
     model.load_state_dict(ck["state_dict"])
     log.info("fine-tuning from %s (epoch %s)", run_dir, ck.get("epoch"))
     return PoseNormalizer.from_dict(ck["normalizer"])
+
+
+def _map_guard(init, model, norm) -> tuple | None:
+    """(the rendered validation frames, the sensor randomization, the init's AURC on them (m)) of a map-only init run
+    (:func:`hybridloc.net.maptrain.map_validation`), or None for any other run."""
+    from hybridloc.net.maptrain import map_validation
+
+    mv = map_validation(init)
+    if mv is None:
+        return None
+    return mv[0], mv[1], evaluate_loss(model, mv[0], norm)["val_aurc_m"]
 
 
 def _mixture_note(v: dict, k: int) -> str:

@@ -167,3 +167,47 @@ def test_fine_tuning_starts_from_the_run_and_checks_it(trained, tmp_path):
     fo = map_frames(grid, 128, other, np.random.default_rng(7), SensorRandomization())
     with pytest.raises(CheckpointError, match="trained on 90 beams"):
         train_arrays(fo, None, p, tmp_path / "bad", seed=0, progress=False, init=root / "run", fit_gate=False)
+
+
+def test_a_fine_tuning_may_not_trade_the_rest_of_the_building_for_the_part_driven(trained, tmp_path):
+    """Fine-tuned from the map-only run on frames of the right room alone (a robot that drove only there): the init
+    is the first candidate for best.pt, and an epoch replaces it only if it beats it on that room's validation
+    frames and keeps the run's rendered validation AURC over the whole floor. Here the plain rule (lowest
+    validation AURC) would have kept an epoch the rendered validation refuses, so best.pt is the one the guarded
+    rule names from the logged columns (or the init's weights, unchanged)."""
+    import dataclasses
+
+    from hybridloc.net.checkpoint import load_checkpoint
+    from hybridloc.net.data import PoseNormalizer
+    from hybridloc.net.mapscans import SensorRandomization
+    from hybridloc.net.maptrain import map_frames, map_validation
+    from hybridloc.net.train import build_model, train_arrays
+    from hybridloc.net.validation import evaluate_loss
+
+    root, grid, _ = trained
+
+    def right_room(n, seed):
+        fr = map_frames(grid, 4 * n, LIDAR, np.random.default_rng(seed), SensorRandomization())
+        keep = np.nonzero(fr.poses[:, 0] > 4.7)[0][:n]
+        return dataclasses.replace(fr, ranges=fr.ranges[keep], poses=fr.poses[keep], seq=fr.seq[keep])
+
+    fr, va = right_room(512, 11), right_room(128, 12)
+    p = tiny(6)
+    p = dataclasses.replace(p, train=dataclasses.replace(p.train, lr=3e-3, warmup_epochs=0, map_share=0.25))
+    res = train_arrays(fr, va, p, tmp_path / "ft", seed=0, progress=False, init=root / "run", fit_gate=False)
+    init = load_checkpoint(root / "run" / "best.pt")
+    model = build_model(p, 0)
+    model.load_state_dict(init["state_dict"])
+    norm = PoseNormalizer.from_dict(init["normalizer"])
+    guard = evaluate_loss(model, map_validation(root / "run")[0], norm)["val_aurc_m"]
+    crit0 = evaluate_loss(model, va, norm)["val_loss"]  # select_by val_loss in tiny()
+    hist = res["history"]
+    ok = [r for r in hist if r["val_loss"] < crit0 and r["map_val_aurc_m"] <= guard]
+    best = min(ok, key=lambda r: r["val_loss"])["epoch"] if ok else -1
+    plain = min(hist, key=lambda r: r["val_loss"])
+    assert plain["val_loss"] < crit0 and plain["map_val_aurc_m"] > guard, (crit0, guard, hist)
+    assert res["best_epoch"] == best
+    kept = load_checkpoint(tmp_path / "ft" / "best.pt")
+    assert kept["epoch"] == best
+    if best == -1:
+        assert all(torch.equal(kept["state_dict"][k], v) for k, v in init["state_dict"].items())
