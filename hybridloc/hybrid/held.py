@@ -118,7 +118,8 @@ class HeldTrack:
         """One frame: carry the held track to ``odom`` (3,), refine it locally on the scan (``fits``, a
         :class:`~hybridloc.mcl.likelihood.ScanFit`) and compare it with the estimate (``est_pose`` (3,), its fit
         ``est_fit``). Returns a :class:`TakeBack` when it beats the estimate (refined like for like) by
-        ``switch.margin``, else None; drops it when it fits below ``level`` (the lost detector's)."""
+        ``switch.margin``, else None; drops it when it fits below ``level`` (the lost detector's) or no pose of the
+        local search lies in free space."""
         if self.pose is None or odom is None:
             return None
         sw, p = self.switch, self.switch.params
@@ -126,12 +127,16 @@ class HeldTrack:
         moved = compose(self.pose, relative(self.odom, odom))
         cloud = moved + _LATTICE * np.array([p.confirm_jitter_m, p.confirm_jitter_m, p.confirm_jitter_rad])
         cloud[:, 2] = wrap_angle(cloud[:, 2])
+        cloud = cloud[sw.free(cloud[:, :2])]  # a track carried into a wall is no track
+        if not len(cloud):
+            self.reset()
+            return None
         f = fits(cloud)
         b = int(np.argmax(f))
-        self.pose, self.odom = cloud[b], np.array(odom, dtype=np.float64)
         if f[b] < level:
             self.reset()
             return None
+        self.pose, self.odom = cloud[b], np.array(odom, dtype=np.float64)
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
         if f[b] <= cur + p.margin:
             return None

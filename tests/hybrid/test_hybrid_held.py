@@ -119,3 +119,19 @@ def test_the_localizer_takes_a_silent_jump_back(lab_map_path):
         assert len(events) == 1 and min(err) > 3.0, (seed, err, events)
     err, events = _teleported(grid, True, np.array([0.6, 0.0, 0.0]))
     assert len(events) == 1 and max(err[3:]) < 0.05, (err, events)
+
+
+def test_a_held_track_carried_into_a_wall_is_dropped(lab_map_path):
+    """Odometry carries the held track into the lab's outer wall (every pose of its local search off free space):
+    it is dropped, whatever the scan says."""
+    grid = load_map(lab_map_path)
+    gt = path(2)
+    lf = _field(grid)
+    held = _held(grid)
+    held.observe(gt[0] + [3.0, 0.0, 0.0], gt[0], gt[0])
+    x0, y0, _, _ = grid.bounds
+    wall = np.array([x0 + 0.02, y0 + 0.02, 0.0])
+    assert not grid.is_free(wall[None, :2])[0]
+    fits = lf.fit_function(scans_along(grid, gt)[1], LIDAR.mount_pose)
+    assert held.check(fits, gt[1], float(fits(gt[1][None])[0]), wall, -np.inf) is None  # odometry: gt[0] -> wall
+    assert held.pose is None
