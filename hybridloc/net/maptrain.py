@@ -19,16 +19,14 @@ import json
 import logging
 from pathlib import Path
 
-import numpy as np
-
 from hybridloc.errors import ConfigError, InputError
 from hybridloc.io_utils import atomic_write_text
-from hybridloc.net.data import FrameArrays
-from hybridloc.net.mapscans import SensorRandomization, render_map_scans
+from hybridloc.net.mapsamples import map_draws, map_frames, map_validation
+from hybridloc.net.mapscans import SensorRandomization
 from hybridloc.net.params import NetParams
 from hybridloc.sensors import LidarSpec
 
-__all__ = ["load_lidar_spec", "map_frames", "map_validation", "train_from_map"]
+__all__ = ["load_lidar_spec", "map_frames", "map_validation", "train_from_map"]  # the two re-exported
 
 log = logging.getLogger(__name__)
 
@@ -52,43 +50,6 @@ def load_lidar_spec(spec) -> LidarSpec:
     if isinstance(doc.get("lidar"), dict):
         doc = doc["lidar"]
     return load_params(LidarSpec, doc, f"{p} (LiDAR)")
-
-
-def map_frames(grid, n: int, lidar: LidarSpec, rng: np.random.Generator, rnd: SensorRandomization,
-               map_path=None, name: str = "map") -> FrameArrays:
-    """``n`` rendered samples as the network's in-memory frames (no images)."""
-    poses, ranges = render_map_scans(grid, n, lidar, rng, rnd)
-    return FrameArrays(images=None, ranges=ranges, poses=poses, seq=np.zeros(n, dtype=np.int64), names=[name],
-                       lidar=lidar, camera=None, map_path=map_path)
-
-
-def _draws(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
-    """The generators of a map-only run's training pool and of its held-out validation scans."""
-    ss = np.random.SeedSequence([int(seed), 0x6D6170])  # 'map'
-    r_train, r_val = (np.random.default_rng(s) for s in ss.spawn(2))
-    return r_train, r_val
-
-
-def map_validation(run_dir) -> tuple[FrameArrays, SensorRandomization] | None:
-    """A map-only run's held-out validation scans, rendered again from its ``maponly.json`` (the same map, LiDAR,
-    randomization, count and draw as in its training), and its sensor randomization; None when the run was not
-    trained from a map (no ``maponly.json``) or its map file is gone (a warning)."""
-    from hybridloc.grid import load_map
-
-    p = Path(run_dir) / "maponly.json"
-    if not p.is_file():
-        return None
-    try:
-        doc = json.loads(p.read_text())
-        mp, lidar = Path(doc["map"]), LidarSpec.from_dict(doc["lidar"])
-        rnd = SensorRandomization.from_dict(doc.get("randomization"))
-        n_val, seed = int(doc["n_val"]), int(doc["seed"])
-    except (KeyError, TypeError, ValueError) as e:
-        raise ConfigError(f"{p}: not a map-only run record ({e})") from e
-    if not mp.is_file():
-        log.warning("%s names the map %s, which is not there: no map validation", p, mp)
-        return None
-    return map_frames(load_map(mp), n_val, lidar, _draws(seed)[1], rnd, map_path=str(mp), name="map_val"), rnd
 
 
 def train_from_map(map_yaml, params: NetParams, out, lidar: LidarSpec | None = None,
@@ -116,7 +77,7 @@ def train_from_map(map_yaml, params: NetParams, out, lidar: LidarSpec | None = N
     lidar = LidarSpec() if lidar is None else lidar
     rnd = SensorRandomization() if randomization is None else randomization
     grid = load_map(map_yaml)
-    r_train, r_val = _draws(seed)
+    r_train, r_val = map_draws(seed)
     tr = map_frames(grid, n_train, lidar, r_train, rnd, map_path=str(map_yaml), name="map_train")
     va = map_frames(grid, n_val, lidar, r_val, rnd, map_path=str(map_yaml), name="map_val")
     out = Path(out)

@@ -141,7 +141,7 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
     :class:`~hybridloc.net.mapscans.SensorRandomization`) renders those samples with a randomized sensor.
     ``init`` (a run folder) fine-tunes: the weights and the pose normalizer start from its ``best.pt``
     (same model configuration and LiDAR beam count, else CheckpointError), the optimizer starts anew. A map-only
-    init (its ``maponly.json``, :func:`hybridloc.net.maptrain.map_validation`) renders each batch's map samples with
+    init (its ``maponly.json``, :func:`hybridloc.net.mapsamples.map_validation`) renders each batch's map samples with
     its sensor randomization, is itself the first candidate for ``best.pt`` (epoch -1), and an epoch replaces it only
     if it beats it on ``val_arr`` without a higher AURC than the init's on the init's held-out rendered validation
     scans (``map_val_aurc_m`` in RUN/train_log.csv): the labelled frames cover the part of the building the robot
@@ -343,8 +343,8 @@ def _init_from(model, run_dir, params: NetParams, lidar) -> PoseNormalizer:
 
 def _map_guard(init, model, norm) -> tuple | None:
     """(the rendered validation frames, the sensor randomization, the init's AURC on them (m)) of a map-only init run
-    (:func:`hybridloc.net.maptrain.map_validation`), or None for any other run."""
-    from hybridloc.net.maptrain import map_validation
+    (:func:`hybridloc.net.mapsamples.map_validation`), or None for any other run."""
+    from hybridloc.net.mapsamples import map_validation
 
     mv = map_validation(init)
     if mv is None:
