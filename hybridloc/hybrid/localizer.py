@@ -39,7 +39,7 @@ from hybridloc.hybrid.params import HybridParams
 from hybridloc.hybrid.proposal import MixtureProposal, injection_fraction
 from hybridloc.hybrid.recovery import SwitchCheck, may_vote
 from hybridloc.hybrid.report import HybridEstimate, report, uninitialized_estimate
-from hybridloc.hybrid.status import StatusMachine
+from hybridloc.hybrid.status import StatusMachine, position_spread
 from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer, mahalanobis
 from hybridloc.sensors import LidarSpec, Scan, as_odometry, as_scan
 
@@ -372,7 +372,6 @@ class HybridLocalizer:
         """Hold the previous track when the estimate jumped away from a converged one, and take the jump back where
         that track beats the estimate on the scan (:mod:`~hybridloc.hybrid.held`): a TakeBack or None."""
         last = self._last_est
-        spread = math.inf if last is None else math.sqrt(max(last.cov[0, 0] + last.cov[1, 1], 0.0))
-        if spread <= self.params.status.converged_std_m:  # a track to hold: the cloud was converged
+        if last is not None and position_spread(last.cov) <= self.params.status.converged_std_m:  # converged: a track
             self.held.observe(est.cluster_pose, self._carried(self._odom), self._odom)
         return self.held.check(fits, est.cluster_pose, est.fit, self._odom, level)

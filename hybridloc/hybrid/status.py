@@ -15,9 +15,14 @@ import numpy as np
 
 from hybridloc.hybrid.params import StatusParams
 
-__all__ = ["STATUSES", "StatusMachine"]
+__all__ = ["STATUSES", "StatusMachine", "position_spread"]
 
 STATUSES = ("uninitialized", "tracking", "lost", "recovering")
+
+
+def position_spread(cov: np.ndarray) -> float:
+    """The position spread (m) of an estimate's covariance (3, 3): sqrt(var x + var y)."""
+    return math.sqrt(max(float(cov[0, 0] + cov[1, 1]), 0.0))
 
 
 class StatusMachine:
@@ -44,9 +49,8 @@ class StatusMachine:
     def update(self, suspect: bool, cov: np.ndarray) -> str:
         """The status after a step whose estimate (covariance (3, 3)) is ``suspect`` or not."""
         if self.status == "recovering":
-            spread = math.sqrt(max(cov[0, 0] + cov[1, 1], 0.0))
             if not suspect and (self.steps_since_init >= self.params.recovering_steps
-                                or spread < self.params.converged_std_m):
+                                or position_spread(cov) < self.params.converged_std_m):
                 self.status = "tracking"
         elif self.status != "uninitialized":
             self.status = "lost" if suspect else "tracking"
