@@ -123,9 +123,8 @@ def cmd_train(args) -> int:
         crit = "never validated" if r["criterion"] is None else f"{r['criterion']:.4f}"
         print(f"seed {r['seed']}: val {params.train.select_by} {crit} (best epoch {r['best_epoch'] + 1} of "
               f"{r['epochs_run']}, {r['minutes']:.1f} min){'  <- kept' if r['seed'] == res['seed'] else ''}")
-    best = (f"best epoch {res['best_epoch'] + 1}" if res["best_epoch"] >= 0 else
-            f"no epoch beat --init {args.init} on the labelled validation without losing on its rendered one: "
-            f"its weights kept" if args.init else "no epoch validated")
+    best = (f"no epoch beat --init {args.init} on the labelled validation without losing on its rendered one: "
+            f"its weights kept" if res.get("init_kept") else f"best epoch {res['best_epoch'] + 1}")
     print(f"trained {res['epochs_run']} epochs in {res['seconds'] / 60:.1f} min; {best} "
           f"(val {params.train.select_by} {res['best_val_loss']:.4f}); run in {args.out}")
     return 0

@@ -296,6 +296,7 @@ def train_arrays(train_arr: FrameArrays, val_arr: FrameArrays | None, params: Ne
 
         dist.barrier()
     return {"epochs_run": epoch + 1, "best_epoch": best_epoch, "best_val_loss": best,
+            "init_kept": guard is not None and best_epoch == -1,
             "seconds": time.monotonic() - t_start, "history": history}
 
 

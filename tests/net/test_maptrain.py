@@ -206,7 +206,7 @@ def test_a_fine_tuning_may_not_trade_the_rest_of_the_building_for_the_part_drive
     best = min(ok, key=lambda r: r["val_loss"])["epoch"] if ok else -1
     plain = min(hist, key=lambda r: r["val_loss"])
     assert plain["val_loss"] < crit0 and plain["map_val_aurc_m"] > guard, (crit0, guard, hist)
-    assert res["best_epoch"] == best
+    assert res["best_epoch"] == best and res["init_kept"] == (best == -1)
     kept = load_checkpoint(tmp_path / "ft" / "best.pt")
     assert kept["epoch"] == best
     if best == -1:
