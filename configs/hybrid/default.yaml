@@ -24,3 +24,5 @@ hybrid:
            hold_jumps: true}           # a jump the filter made without the switch check can be taken back
   move: {steps: 8, jump_m: 0.5, iterations: 2}
   status: {recovering_steps: 16, converged_std_m: 0.3}
+  search: {enabled: true, step_m: 0.2, headings: 72, places: 5,   # the whole map searched for the scan's place
+           every: 10, window: 50, evidence: 1.0}                  # when its fit drops (docs/hybrid_params.md)

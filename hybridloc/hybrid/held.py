@@ -40,7 +40,7 @@ import numpy as np
 from hybridloc.geometry import angle_diff, compose, relative, wrap_angle
 from hybridloc.hybrid.recovery import MIN_DRAWS
 
-__all__ = ["HeldTrack", "TakeBack", "JUMP_RAD", "is_far_jump"]
+__all__ = ["HeldTrack", "TakeBack", "JUMP_RAD", "carry_and_refine", "is_far_jump"]
 
 #: The held track's local search each frame: the carried pose (row 0) and its 26 neighbours one
 #: ``switch.confirm_jitter_*`` step away in x, y and heading. A lattice, not random draws: carrying a held track
@@ -67,6 +67,21 @@ class TakeBack(NamedTuple):
         ago = f"{self.steps} frame{'' if self.steps == 1 else 's'} ago"
         return (f"reinit: back to the track the estimate left {ago} in a jump; it fits the scan better "
                 f"({self.fit:.2f} vs {self.estimate_fit:.2f} per beam)")
+
+
+def carry_and_refine(pose, odom_from, odom_to, fits, free, jitter) -> tuple[np.ndarray, float] | None:
+    """``pose`` (3,) carried by odometry from ``odom_from`` to ``odom_to`` (3,) and refined on the scan (``fits``):
+    the best-fitting of it and its 26 :data:`_LATTICE` neighbours ``jitter`` (3,) away that lie in free space
+    (``free(xy) -> bool``). Returns (pose (3,), its fit), or None when none of them is free (carried into a wall)."""
+    moved = compose(pose, relative(odom_from, odom_to))
+    cloud = moved + _LATTICE * np.asarray(jitter, dtype=np.float64)
+    cloud[:, 2] = wrap_angle(cloud[:, 2])
+    cloud = cloud[free(cloud[:, :2])]
+    if not len(cloud):
+        return None
+    f = fits(cloud)
+    b = int(np.argmax(f))
+    return cloud[b], float(f[b])
 
 
 def is_far_jump(pose, carried, far_m: float) -> bool:
@@ -124,28 +139,21 @@ class HeldTrack:
             return None
         sw, p = self.switch, self.switch.params
         self.steps += 1
-        moved = compose(self.pose, relative(self.odom, odom))
-        cloud = moved + _LATTICE * np.array([p.confirm_jitter_m, p.confirm_jitter_m, p.confirm_jitter_rad])
-        cloud[:, 2] = wrap_angle(cloud[:, 2])
-        cloud = cloud[sw.free(cloud[:, :2])]  # a track carried into a wall is no track
-        if not len(cloud):
+        best = carry_and_refine(self.pose, self.odom, odom, fits, sw.free,
+                                [p.confirm_jitter_m, p.confirm_jitter_m, p.confirm_jitter_rad])
+        if best is None or best[1] < level:  # a track carried into a wall is no track
             self.reset()
             return None
-        f = fits(cloud)
-        b = int(np.argmax(f))
-        if f[b] < level:
-            self.reset()
-            return None
-        self.pose, self.odom = cloud[b], np.array(odom, dtype=np.float64)
+        (self.pose, fb), self.odom = best, np.array(odom, dtype=np.float64)
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
-        if f[b] <= cur + p.margin:
+        if fb <= cur + p.margin:
             return None
         est = np.asarray(est_pose, dtype=np.float64)  # like for like: refined as the switch check refines it
         near = sw.jitter_free(np.tile(est, (max(p.candidates // 4, MIN_DRAWS), 1)),
                               np.array([p.estimate_jitter_m, p.estimate_jitter_m, p.estimate_jitter_rad]))
         cur = max(cur, sw.best_candidate(np.vstack([est, near]), fits)[1])
-        if f[b] <= cur + p.margin:
+        if fb <= cur + p.margin:
             return None
-        take = TakeBack(self.pose, float(f[b]), cur, self.steps)
+        take = TakeBack(self.pose, fb, cur, self.steps)
         self.reset()
         return take

@@ -39,6 +39,7 @@ from hybridloc.hybrid.params import HybridParams
 from hybridloc.hybrid.proposal import MixtureProposal, injection_fraction
 from hybridloc.hybrid.recovery import SwitchCheck, may_vote
 from hybridloc.hybrid.report import HybridEstimate, report, uninitialized_estimate
+from hybridloc.hybrid.search import PlaceSearch
 from hybridloc.hybrid.status import StatusMachine, position_spread
 from hybridloc.mcl import Estimate, MCLParams, MonteCarloLocalizer, mahalanobis
 from hybridloc.sensors import LidarSpec, Scan, as_odometry, as_scan
@@ -79,6 +80,7 @@ class HybridLocalizer:
         self.switch = SwitchCheck(self.params.switch, grid.is_free, rng, self.mcl_params.lost.disagree_mahalanobis,
                                   self.params.injection.agree_dist_m, self.mcl_params.lost.disagree_after)
         self.held = HeldTrack(self.switch, self.params.injection.agree_dist_m)
+        self.search = PlaceSearch(grid, self.params.search)
         self.status_machine = StatusMachine(self.params.status)
         self.reason: str | None = None
         self.n_steps = 0
@@ -143,6 +145,7 @@ class HybridLocalizer:
         self._moves_left = moves
         self.switch.reset()
         self.held.reset()
+        self.search.reset()
         self.events.append({"step": self.n_steps, "reason": reason, "pose": pose})
 
     def step(self, img, scan, odom, stamp: float | None = None) -> HybridEstimate:
@@ -360,6 +363,15 @@ class HybridLocalizer:
             fits = lf.fit_function(scan, self.lidar.mount_pose)
             s = self.switch.check(fits, est.cluster_pose, est.fit, self._odom, comps if accepted else None, why, flags,
                                   votes=votes, est_cov=est.cov, level=level, suspect=suspect)
+            dropped = self.search.dropped(est.fit, self.params.switch.margin)  # records every fit
+            sw = self.params.switch
+            if s is None:  # the watched places of earlier searches
+                s = self.search.follow(fits, est.cluster_pose, est.fit, self._odom, level, self.grid.is_free,
+                                       [sw.confirm_jitter_m, sw.confirm_jitter_m, sw.confirm_jitter_rad])
+            if s is None and self.search.due((dropped or suspect_fit) and self.switch.pending is None):
+                sp = self.search.components(fits, est.fit, sw.margin, self.switch.hypothesis_cov(), self._odom)
+                why = "scan fit" if suspect_fit else "scan fit dropped"
+                self.switch.propose_scan(fits, est.cluster_pose, est.fit, self._odom, sp, why, flags)
             if s is None and self.params.switch.hold_jumps:
                 s = self._held_track(est, fits, level)
             if s is not None:

@@ -19,9 +19,10 @@ import math
 from dataclasses import dataclass, field
 
 from hybridloc.errors import ConfigError
+from hybridloc.mcl.globalsearch import SearchParams
 
 __all__ = ["GateParams", "InitParams", "NetworkUpdateParams", "InjectionParams", "SwitchParams", "MoveParams",
-           "StatusParams", "HybridParams"]
+           "StatusParams", "SearchParams", "HybridParams"]
 
 
 def _need(cond: bool, where: str, msg: str) -> None:
@@ -259,6 +260,8 @@ class HybridParams:
     Attributes:
         network_every: run the network every k-th step (1 = every frame).
         gate, init, network, injection, switch, move, status: the policies' parameters.
+        search: the global scan search that proposes places while the scan fit is low
+            (:class:`~hybridloc.mcl.globalsearch.SearchParams`, :mod:`hybridloc.hybrid.search`).
     """
 
     network_every: int = 1
@@ -269,6 +272,7 @@ class HybridParams:
     switch: SwitchParams = field(default_factory=SwitchParams)
     move: MoveParams = field(default_factory=MoveParams)
     status: StatusParams = field(default_factory=StatusParams)
+    search: SearchParams = field(default_factory=SearchParams)
 
     def __post_init__(self):
         _need(self.network_every >= 1, "network_every", "must be >= 1")

@@ -42,18 +42,14 @@ none (30 went from one wrong place to another, 3 started from a correct estimate
 estimate onto a look-alike were all turned, at −0.5 to −0.2 nats, and the 7 repairs the scan could not tell
 (below one nat) all same-facing.
 
-**Modes facing the wrong way** (``switch.half_turns``): a network places the robot in a corridor more often than it
-tells which way the robot faces there. Hotel, the K = 4 network on its test split: of the gated frames with an accepted
-mode within 1 m of the truth, 36 % (97 of 266) had every such mode facing the other way (170-180° off), none in
-between; the gated network put a mode within 1 m of the truth after 355 of 500 kidnaps, within 1 m and 10° after
-265. With it on, each check also draws its candidates around every accepted mode turned by half a turn (same position,
-heading + π), and takes the turned hypothesis where the scan prefers it to the modes' own by :data:`NETWORK_NATS`
-(where the scan cannot tell, the network's heading stands). A turned hypothesis is a scan hypothesis like any other,
-or, where the scan cannot tell it from the estimate, a network hypothesis that the outputs vote for (and drop) with
-their modes turned the same way. Hotel, 50 x 10, same draws, off -> on: on the held-out validation split 371 -> 372
-recovered and 37 -> 21 wrong switches, on the test split 292 -> 287 and 18 -> 21, no false re-initialization in
-any; off by default, because on the test split it made more wrong switches than the no-gate ablation (21 against
-18; docs/network_modes.md).
+**Modes facing the wrong way** (``switch.half_turns``, off by default; the figures are in docs/network_modes.md): a
+network places the robot in a corridor more often than it tells which way the robot faces there. With it on, each
+check also draws its candidates around every accepted mode turned by half a turn (same position, heading + π), and
+takes the turned hypothesis where the scan prefers it to the modes' own by :data:`NETWORK_NATS`: a scan hypothesis
+like any other, or, where the scan cannot tell it from the estimate, a network hypothesis voted for (and dropped) by
+modes turned the same way. In the hotel's test split it made more wrong switches than the no-gate ablation.
+
+**Places from the scan alone**: :meth:`SwitchCheck.propose_scan` (:mod:`hybridloc.hybrid.search`).
 
 **A broad network output far from the estimate** (:meth:`SwitchCheck.observe_far`, ``switch.far_checks``, off
 by default: on the real Intel log it made 1 false re-initialization and 3 more wrong switches in 24 kidnaps
@@ -66,9 +62,8 @@ test: each run of ``lost.disagree_after`` accepted outputs in a row with every a
 3rd, 6th, 9th, ... far output) buys one check of the output's hypotheses, as for a suspect estimate but
 only as scan hypotheses (they must beat the estimate's fit by the margin) and with a quarter of the
 candidates (:data:`FAR_SHARE`): a far output does not make the estimate suspect and does not open a
-look-alike vote. A poor network is far from a correct track on most frames (hotel, K = 4: 64 % of the
-frames); checking every one of them, with every candidate, raised the lost check's p95 from 0.3 to 18.6 ms
-in a hotel trial.
+look-alike vote. (A poor network is far from a correct track on most frames: checking each, with every candidate,
+raised the lost check's p95 from 0.3 to 18.6 ms in a hotel trial.)
 """
 
 from __future__ import annotations
@@ -134,6 +129,7 @@ class Hypothesis:
             network's outputs decide (module docstring).
         turned: drawn around an accepted mode turned by half a turn (``switch.half_turns``): the network's
             outputs vote for it with their modes turned the same way.
+        source: where its poses came from: 'network', or 'scan search' (:mod:`hybridloc.hybrid.search`).
     """
 
     pose: np.ndarray
@@ -143,6 +139,7 @@ class Hypothesis:
     votes: int = 0
     by_network: bool = False
     turned: bool = False
+    source: str = "network"
 
 
 @dataclass
@@ -166,7 +163,7 @@ class Switch:
             return (f"reinit: {h.why}; look-alike place: the network hypothesis fits the scan as well "
                     f"({self.fit:.2f} vs {self.estimate_fit:.2f} per beam) and {h.votes} more accepted network "
                     f"outputs agreed with it")
-        return (f"reinit: {h.why}; network hypothesis fits the scan better on {h.confirmations} frames "
+        return (f"reinit: {h.why}; {h.source} hypothesis fits the scan better on {h.confirmations} frames "
                 f"({self.fit:.2f} vs {self.estimate_fit:.2f} per beam)")
 
 
@@ -270,6 +267,15 @@ class SwitchCheck:
             return Switch(h, float(fits(h.pose[None])[0]), cur)
         return None
 
+    def propose_scan(self, fits, est_pose, est_fit: float, odom, comps, why: str, flags: list) -> None:
+        """Propose a scan hypothesis (never a look-alike vote) from components [(pose, cov, weight)] that did not
+        come from the network (:mod:`hybridloc.hybrid.search`), as :meth:`check` does for a suspect estimate."""
+        if self.pending is None and comps:
+            self._propose(fits, float(est_fit) if np.isfinite(est_fit) else -np.inf, odom, comps, why, flags,
+                          _Frame(np.asarray(est_pose, dtype=np.float64), None, -np.inf), None)
+            if self.pending is not None:
+                self.pending.source = "scan search"
+
     def _won(self, h: Hypothesis) -> bool:
         p = self.params
         if h.by_network:
@@ -300,7 +306,7 @@ class SwitchCheck:
         od = np.array(odom, dtype=np.float64)
         if f[b] > cur + p.margin:  # a network hypothesis the scan now prefers: a scan hypothesis from here
             self.pending = Hypothesis(cloud[b], od, 1 if h.by_network else h.confirmations + 1, h.why,
-                                      turned=h.turned)
+                                      turned=h.turned, source=h.source)
             return True
         if not h.by_network or f[b] < max(cur - network_tolerance(fits, cloud[b], ctx.est_pose), ctx.level):
             return False

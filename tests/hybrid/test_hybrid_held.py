@@ -10,6 +10,7 @@ from hybridloc.grid import load_map
 from hybridloc.hybrid import SwitchCheck, SwitchParams
 from hybridloc.hybrid.held import HeldTrack, is_far_jump
 from hybridloc.mcl import LikelihoodField
+from hybridloc.mcl.globalsearch import SearchParams
 
 TIGHT = np.diag([0.03**2, 0.03**2, 0.01**2])
 
@@ -88,10 +89,11 @@ def test_the_held_track_is_dropped_when_the_estimate_comes_back(lab_map_path):
 
 def _teleported(grid, hold, away, seed=0, frames=12):
     """Track the lab path from a known start for 5 frames, then move the whole cloud by ``away`` without a
-    re-initialization (what a filter jump does); the errors (m) of frames 5..frames-1 and the localizer's events."""
+    re-initialization (what a filter jump does); the errors (m) of frames 5..frames-1 and the localizer's events.
+    The global scan search is off: it would find the track again by itself (tests/hybrid/test_hybrid_search.py)."""
     gt = path(frames)
     scans = scans_along(grid, gt)
-    loc = localizer(grid, seed=seed, switch=SwitchParams(hold_jumps=hold))
+    loc = localizer(grid, seed=seed, switch=SwitchParams(hold_jumps=hold), search=SearchParams(enabled=False))
     loc.initialize(gt[0], TIGHT)
     err = []
     for k in range(1, frames):

@@ -1,0 +1,164 @@
+"""Places from the scan alone: the global scan search as a source of the switch check's hypotheses.
+
+When the scan says the estimate may be wrong, the hybrid searches the whole map for the places where this
+frame's scan fits best (:class:`~hybridloc.mcl.globalsearch.GlobalSearch`): on the first such frame, then every
+``search.every`` frames while it lasts, never while a hypothesis is pending. The scan says so when its fit at the
+estimate is below the lost detector's level, or when it *dropped*: more than ``switch.margin`` below the median fit
+of the last ``search.window`` frames. The lost level alone is too low for real scans: after a kidnap on the Intel
+log the estimate, 1.5-2.6 m off, fitted 0.13-0.43 per beam where the track had fitted 0.64, against a level of
+-1.62. At the ground-truth poses of the three real logs' test parts the fit drops that way on 1.0-2.9 % of the
+frames (window 50). A place enters the
+switch check as a *scan* hypothesis only (:meth:`~hybridloc.hybrid.recovery.SwitchCheck.propose_scan`): refined
+like the estimate, it must beat the estimate's fit by ``switch.margin`` when proposed and again on each of the
+``switch.confirmations`` frames that follow, carried by odometry. It never opens a look-alike vote: where the
+scan fits two places equally (a hotel's rooms), the margin keeps the estimate and only the network decides.
+
+**Watched places.** A place the search found that fits better than the estimate, but not by the margin, is
+watched: carried by odometry and refined on the scan each frame (:func:`~hybridloc.hybrid.held.carry_and_refine`,
+no draws), with the estimate refined the same way, and the per-beam fit differences summed. Once the sum reaches
+``search.evidence`` while the place still fits better, the particles go there. It is dropped when the sum falls to
+``-search.evidence``, when it fits below the lost level, after ``search.window`` frames, or at any
+re-initialization. The margin asks one frame to decide; where the scans of a building fit its map loosely (FR079,
+fits of 0.2-0.5 per beam at the truth), a wrong estimate and the truth can differ by less than the margin on every
+frame (after one FR079 kidnap the truth fitted 0.31 against the estimate's 0.07 per beam, and 0.34 against 0.27
+later) and only their sum over the frames tells them apart.
+
+The network and the search fail in different places. A network trained from the map alone offers the truth
+after a kidnap on some kidnaps only (real logs: 14 to 15 of 24); the scan names the place on most frames where
+the building is not repeated, and nowhere where it is.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from hybridloc.hybrid.held import carry_and_refine
+from hybridloc.mcl.globalsearch import GlobalSearch, SearchParams
+
+__all__ = ["PlaceSearch", "PlaceWin", "Watched"]
+
+
+@dataclass
+class Watched:
+    """A searched place under watch: ``pose`` (3,) at odometry ``odom`` (3,), the summed per-beam fit difference
+    to the estimate (``evidence``) over ``frames`` frames."""
+
+    pose: np.ndarray
+    odom: np.ndarray
+    evidence: float = 0.0
+    frames: int = 0
+
+
+class PlaceWin(NamedTuple):
+    """A watched place that won: the particles go to ``pose`` (3,). ``fit`` / ``estimate_fit``: this frame's fits
+    (mean per-beam log-likelihood); ``evidence``: the summed difference over ``frames`` frames."""
+
+    pose: np.ndarray
+    fit: float
+    estimate_fit: float
+    evidence: float
+    frames: int
+
+    def reason(self) -> str:
+        """The re-initialization's reason text."""
+        return (f"reinit: a place the scan search found fitted the scan better on the {self.frames} frames "
+                f"since (by {self.evidence:.2f} per beam in all; now {self.fit:.2f} vs {self.estimate_fit:.2f})")
+
+
+class PlaceSearch:
+    """When to search and what to propose.
+
+    Args:
+        grid: the map; params: :class:`~hybridloc.mcl.globalsearch.SearchParams`.
+    """
+
+    def __init__(self, grid, params: SearchParams):
+        self.grid, self.params = grid, params
+        self._search: GlobalSearch | None = None
+        self._suspect_frames = 0
+        self.watched = []
+        self._fits: deque = deque(maxlen=params.window)
+        #: the places under watch (module docstring).
+        self.watched: list[Watched] = []
+        #: searches run since construction (for reports and tests).
+        self.searches = 0
+
+    def reset(self) -> None:
+        """Forget the suspect run (after a (re-)initialization). The fits are kept: a re-initialization onto a wrong
+        place must still compare with the fits of the track before it (FR079, a kidnap's wrong switch fitted
+        0.0-0.3 per beam for 80 frames against 0.46 before the kidnap, and a history started afresh at the
+        re-initialization never saw a drop)."""
+        self._suspect_frames = 0
+
+    def dropped(self, fit: float, margin: float) -> bool:
+        """Record this frame's estimate fit; True when it lies more than ``margin`` below the median of the previous
+        ``window`` fits (False until ``window`` // 2 fits are recorded, and for a non-finite fit)."""
+        past = np.asarray(self._fits) if len(self._fits) >= max(self.params.window // 2, 1) else None
+        if np.isfinite(fit):
+            self._fits.append(float(fit))
+        return past is not None and bool(np.isfinite(fit)) and fit < float(np.median(past)) - margin
+
+    def due(self, suspect: bool) -> bool:
+        """Count this frame; True on the first suspect frame of a run and every ``every`` frames after it."""
+        if not (self.params.enabled and suspect):
+            self._suspect_frames = 0
+            return False
+        self._suspect_frames += 1
+        return (self._suspect_frames - 1) % self.params.every == 0
+
+    def places(self, fits) -> tuple[np.ndarray, np.ndarray]:
+        """The search's places (M, 3) and fits (M,) for this frame's scan (``fits``: a
+        :class:`~hybridloc.mcl.likelihood.ScanFit`, whose field and end points the search uses)."""
+        if self._search is None or self._search.field is not fits.field:
+            self._search = GlobalSearch(self.grid, fits.field, self.params)
+        self.searches += 1
+        return self._search.places(fits.endpoints)
+
+    def components(self, fits, est_fit: float, margin: float, cov: np.ndarray, odom=None) -> list:
+        """Search: [(pose (3,), cov (3, 3), weight)] of the places that beat ``est_fit`` by ``margin`` (the switch
+        check's components; ``cov`` the spread its candidates are drawn with), best first. The places that fit
+        better than ``est_fit`` but within the margin are watched from odometry ``odom`` (3,) (None: not watched);
+        a place within ``nms_m`` and ``nms_rad`` of one watched already is that one."""
+        poses, f = self.places(fits)
+        cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
+        p = self.params
+        for q in poses[(f > cur) & (f <= cur + margin)] if odom is not None else ():
+            if not any(_near(q, w.pose, p.nms_m, p.nms_rad) for w in self.watched):
+                self.watched.append(Watched(np.array(q), np.array(odom, dtype=np.float64)))
+        return [(q, cov, 1.0) for q, v in zip(poses, f) if v > cur + margin]
+
+    def follow(self, fits, est_pose, est_fit: float, odom, level: float, free, jitter) -> PlaceWin | None:
+        """One frame of the watched places (module docstring): each carried to ``odom`` (3,) and refined on ``fits``
+        (``free(xy) -> bool``, lattice step ``jitter`` (3,)), against the estimate (``est_pose`` (3,), fit
+        ``est_fit``) refined the same way. Returns the :class:`PlaceWin` of the place with the most evidence among
+        those that won, else None."""
+        if not self.watched or odom is None:
+            return None
+        p = self.params
+        est = carry_and_refine(est_pose, odom, odom, fits, free, jitter)
+        cur = max(float(est_fit) if np.isfinite(est_fit) else -np.inf, -np.inf if est is None else est[1])
+        keep, win = [], None
+        for w in self.watched:
+            best = carry_and_refine(w.pose, w.odom, odom, fits, free, jitter)
+            if best is None or best[1] < level or _near(best[0], est_pose, p.nms_m, p.nms_rad):
+                continue  # into a wall, below the lost level, or the estimate is there now
+            w.pose, w.odom = best[0], np.array(odom, dtype=np.float64)
+            w.evidence += best[1] - cur
+            w.frames += 1
+            if w.evidence >= p.evidence and best[1] > cur:
+                if win is None or w.evidence > win.evidence:
+                    win = PlaceWin(w.pose, best[1], cur, w.evidence, w.frames)
+            elif w.evidence > -p.evidence and w.frames < p.window:
+                keep.append(w)
+        self.watched = keep
+        return win
+
+
+def _near(a, b, dist_m: float, ang_rad: float) -> bool:
+    """Whether poses a and b (3,) lie within ``dist_m`` and ``ang_rad`` of each other (the search's same place)."""
+    return math.hypot(a[0] - b[0], a[1] - b[1]) < dist_m and abs(math.remainder(a[2] - b[2], 2 * math.pi)) < ang_rad
