@@ -7,21 +7,28 @@ estimate is below the lost detector's level, or when it *dropped*: more than ``s
 of the last ``search.window`` frames. The lost level alone is too low for real scans: after a kidnap on the Intel
 log the estimate, 1.5-2.6 m off, fitted 0.13-0.43 per beam where the track had fitted 0.64, against a level of
 -1.62. At the ground-truth poses of the three real logs' test parts the fit drops that way on 1.0-2.9 % of the
-frames (window 50). A place enters the
-switch check as a *scan* hypothesis only (:meth:`~hybridloc.hybrid.recovery.SwitchCheck.propose_scan`): refined
-like the estimate, it must beat the estimate's fit by ``switch.margin`` when proposed and again on each of the
-``switch.confirmations`` frames that follow, carried by odometry. It never opens a look-alike vote: where the
-scan fits two places equally (a hotel's rooms), the margin keeps the estimate and only the network decides.
+frames (window 50).
 
-**Watched places.** A place the search found that fits better than the estimate, but not by the margin, is
-watched: carried by odometry and refined on the scan each frame (:func:`~hybridloc.hybrid.held.carry_and_refine`,
-no draws), with the estimate refined the same way, and the per-beam fit differences summed. Once the sum reaches
-``search.evidence`` while the place still fits better, the particles go there. It is dropped when the sum falls to
-``-search.evidence``, when it fits below the lost level, after ``search.window`` frames, or at any
-re-initialization. The margin asks one frame to decide; where the scans of a building fit its map loosely (FR079,
-fits of 0.2-0.5 per beam at the truth), a wrong estimate and the truth can differ by less than the margin on every
-frame (after one FR079 kidnap the truth fitted 0.31 against the estimate's 0.07 per beam, and 0.34 against 0.27
-later) and only their sum over the frames tells them apart.
+**Named places.** The scan *names* the best place when it beats the estimate's fit by ``switch.margin`` and every
+other place the search found by the margin too: by the switch check's own standard, the scan cannot choose between
+places closer than that. A named place enters the switch check as a *scan* hypothesis
+(:meth:`~hybridloc.hybrid.recovery.SwitchCheck.propose_scan`): refined like the estimate, it must beat the
+estimate's fit by the margin when proposed and again on each of the ``switch.confirmations`` frames that follow,
+carried by odometry. It never opens a look-alike vote. In the hotel the best two places lay within 0.1 per beam of
+each other on every one of 60 test scans (the truth first on 47 %), and proposing the best of them anyway raised
+the hybrid's wrong switches from 19 to 45 in 500 kidnaps.
+
+**Watched places.** Every other place the search found that fits better than the estimate is watched: carried by
+odometry and refined on the scan each frame (:func:`~hybridloc.hybrid.held.carry_and_refine`, no draws), with the
+estimate refined the same way, and the per-beam fit differences summed (its *evidence*). The particles go to the
+place with the most evidence once it has ``search.evidence``, fits better than the estimate on that frame, and
+leads every other watched place by ``search.evidence`` as well: look-alikes gather evidence together, and then only
+the network decides. A place is dropped when its evidence falls to ``-search.evidence``, when it fits below the
+lost level, after ``search.window`` frames, when the estimate reaches it, or at any re-initialization. The margin
+asks one frame to decide; where the scans of a building fit its map loosely (FR079, fits of 0.2-0.5 per beam at
+the truth), a wrong estimate and the truth can differ by less than the margin on every frame (after one FR079
+kidnap the truth fitted 0.31 against the estimate's 0.07 per beam, and 0.34 against 0.27 later), and only their
+sum over the frames tells them apart.
 
 The network and the search fail in different places. A network trained from the map alone offers the truth
 after a kidnap on some kidnaps only (real logs: 14 to 15 of 24); the scan names the place on most frames where
@@ -120,29 +127,33 @@ class PlaceSearch:
         return self._search.places(fits.endpoints)
 
     def components(self, fits, est_fit: float, margin: float, cov: np.ndarray, odom=None) -> list:
-        """Search: [(pose (3,), cov (3, 3), weight)] of the places that beat ``est_fit`` by ``margin`` (the switch
-        check's components; ``cov`` the spread its candidates are drawn with), best first. The places that fit
-        better than ``est_fit`` but within the margin are watched from odometry ``odom`` (3,) (None: not watched);
-        a place within ``nms_m`` and ``nms_rad`` of one watched already is that one."""
+        """Search: the place the scan names, as the switch check's components [(pose (3,), cov (3, 3), weight)]
+        (``cov`` the spread its candidates are drawn with), or []. The scan names the best place when it beats
+        ``est_fit`` by ``margin`` and every other place found by the margin too: by the switch check's own standard
+        the scan cannot choose between places closer than that (look-alikes). The other places that fit better than
+        ``est_fit`` are watched from odometry ``odom`` (3,) (None: not watched); a place within ``nms_m`` and
+        ``nms_rad`` of one watched already is that one."""
         poses, f = self.places(fits)
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
         p = self.params
-        for q in poses[(f > cur) & (f <= cur + margin)] if odom is not None else ():
+        named = len(f) > 0 and f[0] > cur + margin and (len(f) == 1 or f[0] > f[1] + margin)
+        for q in poses[int(named):][f[int(named):] > cur] if odom is not None else ():
             if not any(_near(q, w.pose, p.nms_m, p.nms_rad) for w in self.watched):
                 self.watched.append(Watched(np.array(q), np.array(odom, dtype=np.float64)))
-        return [(q, cov, 1.0) for q, v in zip(poses, f) if v > cur + margin]
+        return [(poses[0], cov, 1.0)] if named else []
 
     def follow(self, fits, est_pose, est_fit: float, odom, level: float, free, jitter) -> PlaceWin | None:
         """One frame of the watched places (module docstring): each carried to ``odom`` (3,) and refined on ``fits``
         (``free(xy) -> bool``, lattice step ``jitter`` (3,)), against the estimate (``est_pose`` (3,), fit
-        ``est_fit``) refined the same way. Returns the :class:`PlaceWin` of the place with the most evidence among
-        those that won, else None."""
+        ``est_fit``) refined the same way. Returns a :class:`PlaceWin` when the place with the most evidence has
+        ``evidence``, fits better than the estimate on this frame, and leads every other watched place by
+        ``evidence`` too (look-alikes gather evidence together, and then only the network decides); else None."""
         if not self.watched or odom is None:
             return None
         p = self.params
         est = carry_and_refine(est_pose, odom, odom, fits, free, jitter)
         cur = max(float(est_fit) if np.isfinite(est_fit) else -np.inf, -np.inf if est is None else est[1])
-        keep, win = [], None
+        alive = []
         for w in self.watched:
             best = carry_and_refine(w.pose, w.odom, odom, fits, free, jitter)
             if best is None or best[1] < level or _near(best[0], est_pose, p.nms_m, p.nms_rad):
@@ -150,13 +161,20 @@ class PlaceSearch:
             w.pose, w.odom = best[0], np.array(odom, dtype=np.float64)
             w.evidence += best[1] - cur
             w.frames += 1
-            if w.evidence >= p.evidence and best[1] > cur:
-                if win is None or w.evidence > win.evidence:
-                    win = PlaceWin(w.pose, best[1], cur, w.evidence, w.frames)
-            elif w.evidence > -p.evidence and w.frames < p.window:
-                keep.append(w)
-        self.watched = keep
-        return win
+            alive.append((w, best[1]))
+        alive.sort(key=lambda a: -a[0].evidence)
+        distinct: list = []  # two places refined into one are one: the one with more evidence stays
+        for a in alive:
+            if not any(_near(a[0].pose, b[0].pose, p.nms_m, p.nms_rad) for b in distinct):
+                distinct.append(a)
+        alive = distinct
+        self.watched = [w for w, _ in alive if w.evidence > -p.evidence and w.frames < p.window]
+        if not alive:
+            return None
+        (w, fw), rival = alive[0], alive[1][0].evidence if len(alive) > 1 else -np.inf
+        if w.evidence >= p.evidence and fw > cur and w.evidence >= rival + p.evidence:
+            return PlaceWin(w.pose, fw, cur, w.evidence, w.frames)
+        return None
 
 
 def _near(a, b, dist_m: float, ang_rad: float) -> bool:

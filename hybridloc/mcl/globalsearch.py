@@ -9,14 +9,14 @@ Gauss–Newton refinement (:func:`~hybridloc.mcl.refine.refine_pose`) and scored
 
 Why the hybrid needs it: on the real logs the network offers the truth after a kidnap only some of the time
 (Intel 14 / 24, FR079 15 / 24), and the filter's uniform injection rarely lands within reach of the truth in a
-building. One scan says much more: searched this way over the whole map, 40 held-out test scans of each log
-(seed 0; docs/real_data.md) put the best refined place within 1 m and 10° of the truth on 100 % (Intel), 97.5 %
-(ACES) and 90 % (FR079) of the scans, within the best three on 100 / 100 / 97.5 %. The search proposes; the
-hybrid's switch check still decides (:mod:`hybridloc.hybrid.search`): a place must beat the estimate's fit by
-``switch.margin`` and keep winning as the robot moves.
+building. One scan says much more: searched this way over the whole map (``hybridloc bench search``, 60 test
+scans of each log, seed 1; docs/map_training.md), the best refined place lies within 1 m and 10° of the truth on
+96.7 % (Intel), 100 % (ACES) and 81.7 % (FR079) of the scans, one of the five places on 96.7 / 100 / 90 %; in the
+simulated hotel, whose rooms repeat, on 46.7 % (81.7 %). The search proposes; the hybrid decides
+(:mod:`hybridloc.hybrid.search`): a place must beat the estimate's fit, and keep beating it as the robot moves.
 
-Cost: P positions × ``headings`` × ``beams`` look-ups (Intel: 10,133 positions × 72 × 48 beams, about 0.1 s on this
-machine's two cores). Above ``max_positions`` the lattice is coarsened so that no map costs more than that.
+Cost: P positions × ``headings`` × ``beams`` look-ups (Intel: 10,133 positions × 72 × 48 beams, 0.07 s a search on
+this machine's two cores; ACES 16,479 positions 0.13 s, the office 23,573 positions 0.11 s). Above ``max_positions`` the lattice is coarsened so that no map costs more than that.
 Memory: one float32 score per lattice pose (Intel 2.9 MB).
 """
 
@@ -54,8 +54,8 @@ class SearchParams:
         window: the fit at the estimate has dropped when it lies ``switch.margin`` below the median of this many
             previous frames' fits.
         evidence: a watched place (:mod:`hybridloc.hybrid.search`) wins once its per-beam fit, less the estimate's,
-            summed over the frames since it was found, reaches this (and it still fits better); it is dropped at
-            minus this. 1.0: above the 0.6 the switch check's margin rule asks of a hypothesis in all (0.3 on each
+            summed over the frames since it was found, reaches this, it still fits better, and it leads every other
+            watched place by this too; it is dropped at minus this. 1.0: above the 0.6 the switch check's margin rule asks of a hypothesis in all (0.3 on each
             of its 2 frames), since the watched places are the best of many the search scored.
         beams: the lattice is scored with this many of the scan's used beams, spread evenly (all of them align
             and score the places).

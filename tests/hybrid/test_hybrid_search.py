@@ -24,17 +24,18 @@ def _run(grid, gt, scans, seed, start, **sections):
 
 def test_a_confident_wrong_start_is_found_again_by_the_scan_search(lab_map_path):
     """Started tightly 3.9 m and 57 degrees off in the lab, no network: with the search, one search on the first
-    (suspect) frame and a switch on the second put the estimate within 5 cm of the truth by frame 4 and it stays
-    (3 seeds; measured 0.02 m then <= 0.01 m). Without it the same starts are still more than 1.5 m off after
-    39 frames (measured 1.52-4.26 m)."""
+    (suspect) frame finds the truth, but another place fits within the margin of it, so the scan does not name it:
+    both are watched, and the truth wins on the 4th frame after, leading by more than the evidence; the estimate is
+    within 5 cm of the truth from then on (3 seeds; measured 0.11-0.12 m on the switch frame, then <= 0.01 m).
+    Without the search the same starts are still more than 1.5 m off after 39 frames (measured 1.52-4.26 m)."""
     grid = load_map(lab_map_path)
     gt = path(40)
     scans = scans_along(grid, gt)
     start = gt[0] + [3.0, 2.5, 1.0]
     for seed in range(3):
         loc, errs = _run(grid, gt, scans, seed, start)
-        assert loc.search.searches == 1 and errs[3:].max() < 0.05
-        assert "scan search hypothesis fits the scan better" in loc.events[-1]["reason"]
+        assert loc.search.searches == 1 and errs[5:].max() < 0.05 and len(loc.events) == 2
+        assert "a place the scan search found fitted the scan better on the 4 frames" in loc.events[-1]["reason"]
         off, errs_off = _run(grid, gt, scans, seed, start, search=SearchParams(enabled=False))
         assert off.search.searches == 0 and errs_off.min() > 1.5 and len(off.events) == 1
 
@@ -120,3 +121,28 @@ def test_a_watched_place_wins_on_summed_evidence_and_loses_on_summed_evidence(la
     s, out = _follow_frames(grid, -0.3)
     assert all(w is None for w, _ in out)
     assert s.watched == []
+
+
+def test_the_scan_names_a_place_only_when_it_beats_every_other_by_the_margin():
+    """Aliased corridor, the estimate far off: the search's best places are look-alikes 4 m apart fitting within
+    0.1 per beam of each other, so none is named (no scan hypothesis) and they are all watched; as the robot
+    moves they gather evidence together and none leads the others by the evidence: no switch on the scan alone."""
+    grid = aliased_corridor()
+    truth = np.array([14.3, 1.5, 0.0])
+    lf = LikelihoodField(grid, range_max_m=LIDAR.range_max_m)
+    s = PlaceSearch(grid, SearchParams())
+    wrong = np.array([30.0, 0.7, 2.5])
+    gt = np.array([truth + [0.08 * k, 0.0, 0.0] for k in range(12)])
+    scans = scans_along(grid, gt)
+    fits = lf.fit_function(scans[0], LIDAR.mount_pose)
+    poses, f = s.places(fits)
+    assert len(f) >= 3 and f[0] - f[2] < 0.1  # three look-alikes at least, within 0.1 per beam
+    f_wrong = float(fits(wrong[None])[0])
+    assert f_wrong < f[2] - 1.0
+    assert s.components(fits, f_wrong, 0.3, np.eye(3), gt[0]) == [] and len(s.watched) >= 3
+    for k in range(1, 12):
+        fits = lf.fit_function(scans[k], LIDAR.mount_pose)
+        wrong_k = wrong + [0.08 * k, 0.0, 0.0]
+        assert s.follow(fits, wrong_k, float(fits(wrong_k[None])[0]), gt[k], -np.inf, grid.is_free,
+                        [0.05, 0.05, 0.03]) is None
+    assert max(w.evidence for w in s.watched) > SearchParams().evidence  # they beat the estimate, but together
