@@ -20,7 +20,7 @@ def lab_sequences(root, grid, n: int = 2, frames: int = 160, map_path=None) -> l
     rng = np.random.default_rng(3)
     seqs = []
     for s in range(n):
-        pose = np.array([1.5 + 3 * s, 0.5, 0.4])
+        pose = np.array([1.5 + 3 * s, 1.5, 0.4])  # in free space, 0.5 m or more from a wall
         gt = []
         for _ in range(frames):
             step = np.array([0.05, 0.0, 0.03 * np.sin(len(gt) / 15.0)])
@@ -31,6 +31,8 @@ def lab_sequences(root, grid, n: int = 2, frames: int = 160, map_path=None) -> l
             pose = nxt
             gt.append(pose.copy())
         gt = np.array(gt)
+        # a robot that stands in free space and moves (s0 used to start inside a wall and only turn on the spot)
+        assert grid.is_free(gt[:, :2]).all() and np.hypot(*(gt[-1, :2] - gt[0, :2])) > 1.0
         ranges = grid.raycast_poses(gt, LAB_LIDAR.angles, LAB_LIDAR.range_max_m) + rng.normal(0, 0.01, (frames, 90))
         with SequenceWriter(root / f"s{s}", LAB_LIDAR, None, map_path) as w:
             for k in range(frames):
