@@ -2,7 +2,8 @@
 
 Targets: ``globalloc`` (global localization on a tiled building map), ``grid``, ``mcl`` (with the C++
 reference kernel ``lf_ref.cpp`` vendored beside it), ``mcl_accuracy``, ``reallogs`` (the real logs,
-hybridloc beside nav2's AMCL), ``sim``, ``net``, ``hybrid``, ``soak``; :mod:`~hybridloc.bench.room` is the
+hybridloc beside nav2's AMCL), ``search`` (the global scan search on one sequence), ``sim``, ``net``, ``hybrid``,
+``soak``; :mod:`~hybridloc.bench.room` is the
 reliability room the soak drives through (also used by the reliability tests),
 :mod:`~hybridloc.bench.nav2_amcl` the adapter of nav2's AMCL bindings (optional extra ``nav2``) and
 :mod:`~hybridloc.bench.reallogs_run` the runs of ``reallogs``.

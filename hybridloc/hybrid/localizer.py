@@ -14,7 +14,9 @@ One ``step(img, scan, odom)`` per sensor frame composes small parts:
    disagreeing network poses) marks the estimate suspect; the **switch check**
    (:mod:`~hybridloc.hybrid.recovery`) re-initializes only at a network hypothesis that explains the scan
    better than the estimate; the **held track** (:mod:`~hybridloc.hybrid.held`) takes back a jump the filter made
-   without it where the track it left fits the scan better by the same margin.
+   without it where the track it left fits the scan better by the same margin; where the scan fit is low or
+   dropped, the **global scan search** (:mod:`~hybridloc.hybrid.search`) proposes the places the scan itself
+   names, and watches the others until their summed fit decides.
 5. **Status** (:mod:`~hybridloc.hybrid.status`).
 
 ``update(scan, odom, network)`` is the same step with a precomputed network output (what experiments
@@ -347,8 +349,8 @@ class HybridLocalizer:
         return carried is not None and math.dist(est.cluster_pose[:2], carried[:2]) > self.params.move.jump_m
 
     def _check_lost(self, est: Estimate, net, comps, scan, flags) -> Estimate:
-        """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check and the
-        held track, update the status."""
+        """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check, the
+        searched places and the held track, update the status."""
         self.status_machine.count_step()
         suspect_fit = scan is not None and self.lost.low_fit
         accepted = net is not None and net.accepted
@@ -363,15 +365,7 @@ class HybridLocalizer:
             fits = lf.fit_function(scan, self.lidar.mount_pose)
             s = self.switch.check(fits, est.cluster_pose, est.fit, self._odom, comps if accepted else None, why, flags,
                                   votes=votes, est_cov=est.cov, level=level, suspect=suspect)
-            dropped = self.search.dropped(est.fit, self.params.switch.margin)  # records every fit
-            sw = self.params.switch
-            if s is None:  # the watched places of earlier searches
-                s = self.search.follow(fits, est.cluster_pose, est.fit, self._odom, level, self.grid.is_free,
-                                       [sw.confirm_jitter_m, sw.confirm_jitter_m, sw.confirm_jitter_rad])
-            if s is None and self.search.due((dropped or suspect_fit) and self.switch.pending is None):
-                sp = self.search.components(fits, est.fit, sw.margin, self.switch.hypothesis_cov(), self._odom)
-                why = "scan fit" if suspect_fit else "scan fit dropped"
-                self.switch.propose_scan(fits, est.cluster_pose, est.fit, self._odom, sp, why, flags)
+            s = self._searched_places(est, fits, level, suspect_fit, flags, s)
             if s is None and self.params.switch.hold_jumps:
                 s = self._held_track(est, fits, level)
             if s is not None:
@@ -379,6 +373,22 @@ class HybridLocalizer:
                 return self.mcl.estimate()
         self.status_machine.update(suspect, est.cov)
         return est
+
+    def _searched_places(self, est: Estimate, fits, level: float, low_fit: bool, flags, switch):
+        """The places of the global scan search (:mod:`~hybridloc.hybrid.search`): record the fit, follow the watched
+        places (a PlaceWin, unless the switch check already returned ``switch``), and search where the fit is low or
+        dropped and no hypothesis is pending (a named place becomes the switch check's scan hypothesis)."""
+        dropped = self.search.dropped(est.fit, self.params.switch.margin)  # records every fit
+        sw = self.params.switch
+        if switch is not None:
+            return switch
+        win = self.search.follow(fits, est.cluster_pose, est.fit, self._odom, level, self.grid.is_free,
+                                 [sw.confirm_jitter_m, sw.confirm_jitter_m, sw.confirm_jitter_rad])
+        if win is None and self.search.due((dropped or low_fit) and self.switch.pending is None):
+            named = self.search.components(fits, est.fit, sw.margin, self.switch.hypothesis_cov(), self._odom)
+            why = "scan fit" if low_fit else "scan fit dropped"
+            self.switch.propose_scan(fits, est.cluster_pose, est.fit, self._odom, named, why, flags)
+        return win
 
     def _held_track(self, est: Estimate, fits, level: float):
         """Hold the previous track when the estimate jumped away from a converged one, and take the jump back where
