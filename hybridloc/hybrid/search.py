@@ -24,7 +24,9 @@ estimate refined the same way, and the per-beam fit differences summed (its *evi
 place with the most evidence once it has ``search.evidence``, fits better than the estimate on that frame, and
 leads every other watched place by ``search.evidence`` as well: look-alikes gather evidence together, and then only
 the network decides. A place is dropped when its evidence falls to ``-search.evidence``, when it fits below the
-lost level, after ``search.window`` frames, when the estimate reaches it, or at any re-initialization. The margin
+lost level, after ``search.window`` frames, or when the estimate reaches it. A re-initialization does not drop it:
+its evidence goes on counting against the new estimate, so a place watched before a wrong switch can still win after
+it (and one watched before a correct switch falls behind the corrected estimate). The margin
 asks one frame to decide; where the scans of a building fit its map loosely (FR079, fits of 0.2-0.5 per beam at
 the truth), a wrong estimate and the truth can differ by less than the margin on every frame (after one FR079
 kidnap the truth fitted 0.31 against the estimate's 0.07 per beam, and 0.34 against 0.27 later), and only their
@@ -88,7 +90,6 @@ class PlaceSearch:
         self.grid, self.params = grid, params
         self._search: GlobalSearch | None = None
         self._suspect_frames = 0
-        self.watched = []
         self._fits: deque = deque(maxlen=params.window)
         #: the places under watch (module docstring).
         self.watched: list[Watched] = []
@@ -96,10 +97,10 @@ class PlaceSearch:
         self.searches = 0
 
     def reset(self) -> None:
-        """Forget the suspect run (after a (re-)initialization). The fits are kept: a re-initialization onto a wrong
-        place must still compare with the fits of the track before it (FR079, a kidnap's wrong switch fitted
-        0.0-0.3 per beam for 80 frames against 0.46 before the kidnap, and a history started afresh at the
-        re-initialization never saw a drop)."""
+        """Forget the suspect run (after a (re-)initialization). The fits and the watched places are kept (module
+        docstring): a re-initialization onto a wrong place must still compare with the fits of the track before it
+        (FR079, a kidnap's wrong switch fitted 0.0-0.3 per beam for 80 frames against 0.46 before the kidnap, and a
+        history started afresh at the re-initialization never saw a drop)."""
         self._suspect_frames = 0
 
     def dropped(self, fit: float, margin: float) -> bool:

@@ -16,8 +16,9 @@ simulated hotel, whose rooms repeat, on 46.7 % (81.7 %). The search proposes; th
 (:mod:`hybridloc.hybrid.search`): a place must beat the estimate's fit, and keep beating it as the robot moves.
 
 Cost: P positions × ``headings`` × ``beams`` look-ups (Intel: 10,133 positions × 72 × 48 beams, 0.07 s a search on
-this machine's two cores; ACES 16,479 positions 0.13 s, the office 23,573 positions 0.11 s). Above ``max_positions`` the lattice is coarsened so that no map costs more than that.
-Memory: one float32 score per lattice pose (Intel 2.9 MB).
+this machine's two cores; ACES 16,479 positions 0.13 s, the office 23,573 positions 0.11 s). Above
+``max_positions`` the lattice is coarsened so that no map costs more than that. Memory: one float32 score per
+lattice pose (Intel 2.9 MB).
 """
 
 from __future__ import annotations
@@ -55,8 +56,9 @@ class SearchParams:
             previous frames' fits.
         evidence: a watched place (:mod:`hybridloc.hybrid.search`) wins once its per-beam fit, less the estimate's,
             summed over the frames since it was found, reaches this, it still fits better, and it leads every other
-            watched place by this too; it is dropped at minus this. 1.0: above the 0.6 the switch check's margin rule asks of a hypothesis in all (0.3 on each
-            of its 2 frames), since the watched places are the best of many the search scored.
+            watched place by this too; it is dropped at minus this. 1.0: above the 0.6 the switch check's margin
+            rule asks of a hypothesis in all (0.3 on each of its 2 frames), since the watched places are the best
+            of many the search scored.
         beams: the lattice is scored with this many of the scan's used beams, spread evenly (all of them align
             and score the places).
         refine_iterations: Gauss–Newton steps of each place's alignment.

@@ -146,3 +146,16 @@ def test_the_scan_names_a_place_only_when_it_beats_every_other_by_the_margin():
         assert s.follow(fits, wrong_k, float(fits(wrong_k[None])[0]), gt[k], -np.inf, grid.is_free,
                         [0.05, 0.05, 0.03]) is None
     assert max(w.evidence for w in s.watched) > SearchParams().evidence  # they beat the estimate, but together
+
+
+def test_a_re_initialization_keeps_the_watched_places_and_their_evidence(lab_map_path):
+    """reset() (every (re-)initialization) forgets the suspect run only: the watched place and its summed evidence
+    (3 frames at +0.3 a frame, about 0.9) carry on against the new estimate, and the search is due again at once."""
+    grid = load_map(lab_map_path)
+    s, out = _follow_frames(grid, 0.3, frames=3)
+    assert all(w is None for w, _ in out) and len(s.watched) == 1
+    ev = s.watched[0].evidence
+    assert 0.9 <= ev < 1.0
+    assert s.due(True) and not s.due(True)
+    s.reset()
+    assert len(s.watched) == 1 and s.watched[0].evidence == ev and s.due(True)
