@@ -10,7 +10,8 @@ from hybridloc.cli.main import build_parser
 
 
 def test_every_benchmark_is_a_discovered_target():
-    assert set(targets()) == {"globalloc", "grid", "hybrid", "mcl", "mcl_accuracy", "net", "reallogs", "sim", "soak"}
+    assert set(targets()) == {"globalloc", "grid", "hybrid", "mcl", "mcl_accuracy", "net", "reallogs", "search", "sim",
+                              "soak"}
     args = build_parser().parse_args(["bench", "mcl", "--quick", "--particles", "1000", "--beams", "60"])
     assert args.func is mcl.run and args.quick and args.particles == [1000] and args.beams == [60]
 
