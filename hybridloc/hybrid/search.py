@@ -39,7 +39,6 @@ the building is not repeated, and nowhere where it is.
 
 from __future__ import annotations
 
-import math
 from collections import deque
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -47,7 +46,7 @@ from typing import NamedTuple
 import numpy as np
 
 from hybridloc.hybrid.held import carry_and_refine
-from hybridloc.mcl.globalsearch import GlobalSearch, SearchParams
+from hybridloc.mcl.globalsearch import GlobalSearch, SearchParams, same_place
 
 __all__ = ["PlaceSearch", "PlaceWin", "Watched"]
 
@@ -105,7 +104,10 @@ class PlaceSearch:
 
     def dropped(self, fit: float, margin: float) -> bool:
         """Record this frame's estimate fit; True when it lies more than ``margin`` below the median of the previous
-        ``window`` fits (False until ``window`` // 2 fits are recorded, and for a non-finite fit)."""
+        ``window`` fits (False until ``window`` // 2 fits are recorded, and for a non-finite fit). With the search
+        off nothing is recorded: with ``follow`` (nothing watched) and ``due`` (False), the step does no search work."""
+        if not self.params.enabled:
+            return False
         past = np.asarray(self._fits) if len(self._fits) >= max(self.params.window // 2, 1) else None
         if np.isfinite(fit):
             self._fits.append(float(fit))
@@ -139,7 +141,7 @@ class PlaceSearch:
         p = self.params
         named = len(f) > 0 and f[0] > cur + margin and (len(f) == 1 or f[0] > f[1] + margin)
         for q in poses[int(named):][f[int(named):] > cur] if odom is not None else ():
-            if not any(_near(q, w.pose, p.nms_m, p.nms_rad) for w in self.watched):
+            if not any(same_place(q, w.pose, p.nms_m, p.nms_rad) for w in self.watched):
                 self.watched.append(Watched(np.array(q), np.array(odom, dtype=np.float64)))
         return [(poses[0], cov, 1.0)] if named else []
 
@@ -157,7 +159,7 @@ class PlaceSearch:
         alive = []
         for w in self.watched:
             best = carry_and_refine(w.pose, w.odom, odom, fits, free, jitter)
-            if best is None or best[1] < level or _near(best[0], est_pose, p.nms_m, p.nms_rad):
+            if best is None or best[1] < level or same_place(best[0], est_pose, p.nms_m, p.nms_rad):
                 continue  # into a wall, below the lost level, or the estimate is there now
             w.pose, w.odom = best[0], np.array(odom, dtype=np.float64)
             w.evidence += best[1] - cur
@@ -166,7 +168,7 @@ class PlaceSearch:
         alive.sort(key=lambda a: -a[0].evidence)
         distinct: list = []  # two places refined into one are one: the one with more evidence stays
         for a in alive:
-            if not any(_near(a[0].pose, b[0].pose, p.nms_m, p.nms_rad) for b in distinct):
+            if not any(same_place(a[0].pose, b[0].pose, p.nms_m, p.nms_rad) for b in distinct):
                 distinct.append(a)
         alive = distinct
         self.watched = [w for w, _ in alive if w.evidence > -p.evidence and w.frames < p.window]
@@ -177,7 +179,3 @@ class PlaceSearch:
             return PlaceWin(w.pose, fw, cur, w.evidence, w.frames)
         return None
 
-
-def _near(a, b, dist_m: float, ang_rad: float) -> bool:
-    """Whether poses a and b (3,) lie within ``dist_m`` and ``ang_rad`` of each other (the search's same place)."""
-    return math.hypot(a[0] - b[0], a[1] - b[1]) < dist_m and abs(math.remainder(a[2] - b[2], 2 * math.pi)) < ang_rad

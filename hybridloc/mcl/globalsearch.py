@@ -30,12 +30,12 @@ import numba as nb
 import numpy as np
 
 from hybridloc.errors import ConfigError
-from hybridloc.geometry import wrap_angle
+from hybridloc.geometry import angle_diff, wrap_angle
 from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl.likelihood import LikelihoodField, beam_subset
 from hybridloc.mcl.refine import refine_pose
 
-__all__ = ["GlobalSearch", "SearchParams", "lattice_scores", "lattice_scores_reference"]
+__all__ = ["GlobalSearch", "SearchParams", "lattice_scores", "lattice_scores_reference", "same_place"]
 
 
 @dataclass
@@ -91,8 +91,15 @@ class SearchParams:
             raise ConfigError(f"hybrid.search.evidence: must be finite and > 0, got {self.evidence}")
         if not (math.isfinite(self.clearance_m) and self.clearance_m >= 0):
             raise ConfigError(f"hybrid.search.clearance_m: must be finite and >= 0, got {self.clearance_m}")
-        if self.refine_iterations < 0:
-            raise ConfigError(f"hybrid.search.refine_iterations: must be >= 0, got {self.refine_iterations}")
+        v = self.refine_iterations
+        if not (isinstance(v, int) and not isinstance(v, bool) and v >= 0):
+            raise ConfigError(f"hybrid.search.refine_iterations: must be an integer >= 0, got {v!r}")
+
+
+def same_place(a, b, dist_m: float, ang_rad: float) -> bool:
+    """Whether poses a and b (3,) lie within ``dist_m`` (m) and ``ang_rad`` (rad) of each other: one place to the
+    search (``nms_m``, ``nms_rad``)."""
+    return math.hypot(a[0] - b[0], a[1] - b[1]) < dist_m and abs(angle_diff(a[2], b[2])) < ang_rad
 
 
 @nb.njit(cache=True, parallel=True, boundscheck=False)
@@ -173,7 +180,7 @@ class GlobalSearch:
         inv = 1.0 / self.grid.resolution
         dx = np.floor(0.5 + (c * e[:, 0] - s * e[:, 1]) * inv).astype(np.int64)
         dy = np.floor(0.5 + (s * e[:, 0] + c * e[:, 1]) * inv).astype(np.int64)
-        padded = f._padded
+        padded = f.padded
         flat = padded.ravel()
         kern = lattice_scores_reference if reference else lattice_scores
         raw = kern(self._cx, self._cy, dx, dy, flat, padded.shape[1], padded.shape[0]).astype(np.float64)
@@ -195,25 +202,26 @@ class GlobalSearch:
         top = np.argpartition(-flat, m - 1)[:m]
         top = top[np.argsort(-flat[top], kind="stable")]
         t, pos = np.divmod(top, sc.shape[1])
-        kept = self._distinct(np.column_stack([self.positions[pos], self.headings[t]]))
+        cand = np.column_stack([self.positions[pos], self.headings[t]])
+        kept = cand[self._distinct(cand)]
         g, lp = self.grid, self.field.params
         dist = g.distance_field()
         ref = np.array([refine_pose(q, e, dist, g.origin, g.resolution, lp.sigma_hit_m, lp.max_distance_m,
                                     p.refine_iterations) for q in kept])
         fits = self.field.mean_log_likelihood_endpoints(ref, e)
         order = np.argsort(-fits, kind="stable")
-        keep = self._distinct(ref[order], index=True)  # two places refined into one basin are one place
-        return ref[order][keep], fits[order][keep]
+        ref, fits = ref[order], fits[order]
+        keep = self._distinct(ref)  # two places refined into one basin are one place
+        return ref[keep], fits[keep]
 
-    def _distinct(self, poses: np.ndarray, index: bool = False):
-        """Greedy non-maximum suppression of poses (N, 3), best first: the first ``places`` that lie at least
-        ``nms_m`` or ``nms_rad`` from every one kept before (the poses, or their indices with ``index``)."""
+    def _distinct(self, poses: np.ndarray) -> np.ndarray:
+        """Greedy non-maximum suppression of poses (N, 3), best first: the indices of the first ``places`` that are
+        not :func:`same_place` as any one kept before."""
         p = self.params
         kept: list[int] = []
         for i, q in enumerate(poses):
-            if all(math.hypot(q[0] - poses[k, 0], q[1] - poses[k, 1]) >= p.nms_m
-                   or abs(wrap_angle(q[2] - poses[k, 2])) >= p.nms_rad for k in kept):
+            if not any(same_place(q, poses[k], p.nms_m, p.nms_rad) for k in kept):
                 kept.append(i)
                 if len(kept) == p.places:
                     break
-        return np.array(kept, dtype=np.int64) if index else poses[kept]
+        return np.array(kept, dtype=np.int64)

@@ -132,6 +132,12 @@ class LikelihoodField:
         return 0.5 * self.code_step
 
     @property
+    def padded(self) -> np.ndarray:
+        """(H + 1, W + 1) the per-cell values (float32 log-likelihoods, or codes) with the off-map pad in row 0 and
+        column 0 (:func:`~hybridloc.mcl.kernels.pad_field`): map cell (iy, ix) at [iy + 1, ix + 1]. Read-only use."""
+        return self._padded
+
+    @property
     def nbytes(self) -> int:
         """Bytes of the per-cell storage (the grid's cached distance field not included)."""
         return int(self._padded.nbytes)

@@ -51,6 +51,7 @@ from hybridloc.net.data import (
 )
 from hybridloc.net.gate import fit_gate_file
 from hybridloc.net.losses import pose_loss
+from hybridloc.net.mapsamples import map_validation
 from hybridloc.net.mapscans import map_scan_batch, render_map_scans
 from hybridloc.net.mixture import kmeans_centres
 from hybridloc.net.model import FusionLocNet
@@ -345,8 +346,6 @@ def _init_from(model, run_dir, params: NetParams, lidar) -> PoseNormalizer:
 def _map_guard(init, model, norm) -> tuple | None:
     """(the rendered validation frames, the sensor randomization, the init's AURC on them (m)) of a map-only init run
     (:func:`hybridloc.net.mapsamples.map_validation`), or None for any other run."""
-    from hybridloc.net.mapsamples import map_validation
-
     mv = map_validation(init)
     if mv is None:
         return None
