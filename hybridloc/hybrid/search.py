@@ -6,7 +6,7 @@ frame's scan fits best (:class:`~hybridloc.mcl.globalsearch.GlobalSearch`): on t
 estimate is below the lost detector's level, or when it *dropped*: more than ``switch.margin`` below the median fit
 of the last ``search.window`` frames. The lost level alone is too low for real scans: after a kidnap on the Intel
 log the estimate, 1.5-2.6 m off, fitted 0.13-0.43 per beam where the track had fitted 0.64, against a level of
--1.62. At the ground-truth poses of the three real logs' test parts the fit drops that way on 1.0-2.9 % of the
+-1.62. At the ground-truth poses of the three real logs' test parts the fit drops that way on 2.6-2.9 % of the
 frames (window 50).
 
 **Named places.** The scan *names* the best place when it beats the estimate's fit by ``switch.margin`` and every
