@@ -16,7 +16,7 @@ One ``step(img, scan, odom)`` per sensor frame composes small parts:
    better than the estimate; the **held track** (:mod:`~hybridloc.hybrid.held`) takes back a jump the filter made
    without it where the track it left fits the scan better by the same margin; where the scan fit is low or
    dropped, the **global scan search** (:mod:`~hybridloc.hybrid.search`) proposes the places the scan itself
-   names, and watches the others until their summed fit decides.
+   names, and watches the others until the scan and the network, summed over the frames, decide.
 5. **Status** (:mod:`~hybridloc.hybrid.status`).
 
 ``update(scan, odom, network)`` is the same step with a precomputed network output (what experiments
@@ -36,7 +36,7 @@ from hybridloc.errors import ConfigError, InputError
 from hybridloc.geometry import compose, relative
 from hybridloc.grid import OccupancyGrid, load_map
 from hybridloc.hybrid.held import HeldTrack
-from hybridloc.hybrid.measurement import NetworkOutput, heavy_tailed_loglik, is_finite_prediction, prediction_covariance
+from hybridloc.hybrid.measurement import NetworkOutput, is_finite_prediction, network_loglik, prediction_covariance
 from hybridloc.hybrid.params import HybridParams
 from hybridloc.hybrid.proposal import MixtureProposal, injection_fraction
 from hybridloc.hybrid.recovery import SwitchCheck, may_vote
@@ -145,9 +145,8 @@ class HybridLocalizer:
         self.status_machine.reinitialized()
         self.reason = reason
         self._moves_left = moves
-        self.switch.reset()
-        self.held.reset()
-        self.search.reset()
+        for part in (self.switch, self.held, self.search):
+            part.reset()
         self.events.append({"step": self.n_steps, "reason": reason, "pose": pose})
 
     def step(self, img, scan, odom, stamp: float | None = None) -> HybridEstimate:
@@ -311,10 +310,7 @@ class HybridLocalizer:
                                      self.lost.params.disagree_mahalanobis)
             if phi > 0:
                 proposal = partial(self.proposal.apply, self.mcl, comps, phi)
-            if net.accepted and self.params.network.enabled:
-                measurement = partial(heavy_tailed_loglik, mean=comps[0][0], cov=comps[0][1],
-                                      eps=self.params.network.outlier_eps, log_uniform=self.log_uniform,
-                                      comps=comps if len(comps) > 1 else None)
+            measurement = self._network_measurement(net, comps)
         if scan is None:
             if odom is not None:
                 self.mcl.predict(odom)
@@ -323,6 +319,11 @@ class HybridLocalizer:
         est = self.mcl.update(o, scan, proposal=proposal, measurement=measurement) if o is not None \
             else self.mcl.estimate()
         return self._move(est, odom, timings)
+
+    def _network_measurement(self, net, comps):
+        """The network measurement of an accepted output (poses (N, 3) -> log-likelihoods), or None."""
+        n = self.params.network
+        return network_loglik(comps, n.outlier_eps, self.log_uniform) if net and net.accepted and n.enabled else None
 
     def _move(self, est: Estimate, odom, timings) -> Estimate:
         """Resample-move while steps are left; a jump of the estimate restarts the count."""
@@ -365,7 +366,7 @@ class HybridLocalizer:
             fits = lf.fit_function(scan, self.lidar.mount_pose)
             s = self.switch.check(fits, est.cluster_pose, est.fit, self._odom, comps if accepted else None, why, flags,
                                   votes=votes, est_cov=est.cov, level=level, suspect=suspect)
-            s = self._searched_places(est, fits, level, suspect_fit, flags, s)
+            s = self._searched_places(est, fits, level, suspect_fit, flags, s, self._network_measurement(net, comps))
             if s is None and self.params.switch.hold_jumps:
                 s = self._held_track(est, fits, level)
             if s is not None:
@@ -374,16 +375,16 @@ class HybridLocalizer:
         self.status_machine.update(suspect, est.cov)
         return est
 
-    def _searched_places(self, est: Estimate, fits, level: float, low_fit: bool, flags, switch):
-        """The places of the global scan search (:mod:`~hybridloc.hybrid.search`): record the fit, follow the watched
-        places (a PlaceWin, unless the switch check already returned ``switch``), and search where the fit is low or
-        dropped and no hypothesis is pending (a named place becomes the switch check's scan hypothesis)."""
+    def _searched_places(self, est: Estimate, fits, level: float, low_fit: bool, flags, switch, netll):
+        """The global scan search (:mod:`~hybridloc.hybrid.search`): record the fit, follow the watched places on the
+        scan and the network measurement ``netll`` (a PlaceWin, unless the switch check returned ``switch``), search
+        where the fit is low or dropped and no hypothesis is pending (a named place: a scan hypothesis)."""
         dropped = self.search.dropped(est.fit, self.params.switch.margin)  # records every fit
         sw = self.params.switch
         if switch is not None:
             return switch
         win = self.search.follow(fits, est.cluster_pose, est.fit, self._odom, level, self.grid.is_free,
-                                 [sw.confirm_jitter_m, sw.confirm_jitter_m, sw.confirm_jitter_rad])
+                                 [sw.confirm_jitter_m, sw.confirm_jitter_m, sw.confirm_jitter_rad], netll)
         if win is None and self.search.due((dropped or low_fit) and self.switch.pending is None):
             named = self.search.components(fits, est.fit, sw.margin, self.switch.hypothesis_cov(), self._odom)
             why = "scan fit" if low_fit else "scan fit dropped"

@@ -10,14 +10,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import partial
 
 import numba as nb
 import numpy as np
 
 from hybridloc.geometry import angle_diff
 
-__all__ = ["NetworkOutput", "prediction_covariance", "gauss_logpdf", "heavy_tailed_loglik", "is_finite_prediction",
-           "mixture_logpdf", "mixture_logpdf_reference", "logaddexp"]
+__all__ = ["NetworkOutput", "prediction_covariance", "gauss_logpdf", "heavy_tailed_loglik", "network_loglik",
+           "is_finite_prediction", "mixture_logpdf", "mixture_logpdf_reference", "logaddexp"]
 
 #: Smallest standard deviation (m, rad) of a prediction covariance: keeps it invertible.
 MIN_STD = 1e-3
@@ -182,3 +183,10 @@ def heavy_tailed_loglik(poses: np.ndarray, mean, cov: np.ndarray, eps: float, lo
     keep, floor = (0.0, -math.inf) if eps <= 0 else (math.log1p(-eps), math.log(eps) + log_uniform)
     return _mixture_kernel(np.ascontiguousarray(poses, dtype=np.float64).reshape(-1, 3), means, prec, logc, keep,
                            floor)
+
+
+def network_loglik(comps, eps: float, log_uniform: float):
+    """The network measurement of one frame's accepted components [(pose (3,), cov (3, 3), weight)]: a function
+    poses (N, 3) -> (N,) log-likelihoods (:func:`heavy_tailed_loglik`, their mixture when there are several)."""
+    return partial(heavy_tailed_loglik, mean=comps[0][0], cov=comps[0][1], eps=eps, log_uniform=log_uniform,
+                   comps=comps if len(comps) > 1 else None)

@@ -20,11 +20,16 @@ the hybrid's wrong switches from 19 to 45 in 500 kidnaps.
 
 **Watched places.** Every other place the search found that fits better than the estimate is watched: carried by
 odometry and refined on the scan each frame (:func:`~hybridloc.hybrid.held.carry_and_refine`, no draws), with the
-estimate refined the same way, and the per-beam fit differences summed (its *evidence*). The particles go to the
-place with the most evidence once it has ``search.evidence``, fits better than the estimate on that frame, and
-leads every other watched place by ``search.evidence`` as well: look-alikes gather evidence together, and then only
-the network decides. A place is dropped when its evidence falls to ``-search.evidence``, when it fits below the
-lost level, after ``search.window`` frames, or when the estimate reaches it. A re-initialization does not drop it:
+estimate refined the same way, and its *evidence* against the estimate summed over the frames: the per-beam fit
+difference, plus, on frames with an accepted network output, the network measurement's log-likelihood ratio between
+the place and the estimate in the same currency (nats divided by ``fits.nats``, the nats of a fit difference of 1).
+These are the two factors every particle is weighed by: a watched place is a particle the filter lost, and its
+evidence is the log posterior ratio the filter would have given it. The particles go to the place with the most
+evidence once it has ``search.evidence``, fits better than the estimate on that frame, and leads every other watched
+place by ``search.evidence`` as well: look-alikes the scan cannot tell apart gather scan evidence together, and the
+network's share decides between them (the heavy-tailed measurement bounds one frame's share). A place is dropped
+when its evidence falls to ``-search.evidence``, when it fits below the lost level, after ``search.window`` frames,
+or when the estimate reaches it. A re-initialization does not drop it:
 its evidence goes on counting against the new estimate, so a place watched before a wrong switch can still win after
 it (and one watched before a correct switch falls behind the corrected estimate). The margin
 asks one frame to decide; where the scans of a building fit its map loosely (FR079, fits of 0.2-0.5 per beam at
@@ -53,29 +58,33 @@ __all__ = ["PlaceSearch", "PlaceWin", "Watched"]
 
 @dataclass
 class Watched:
-    """A searched place under watch: ``pose`` (3,) at odometry ``odom`` (3,), the summed per-beam fit difference
-    to the estimate (``evidence``) over ``frames`` frames."""
+    """A searched place under watch: ``pose`` (3,) at odometry ``odom`` (3,), its evidence against the estimate
+    (per-beam fit units) over ``frames`` frames: the summed fit differences plus the network's part ``network``."""
 
     pose: np.ndarray
     odom: np.ndarray
     evidence: float = 0.0
     frames: int = 0
+    network: float = 0.0
 
 
 class PlaceWin(NamedTuple):
     """A watched place that won: the particles go to ``pose`` (3,). ``fit`` / ``estimate_fit``: this frame's fits
-    (mean per-beam log-likelihood); ``evidence``: the summed difference over ``frames`` frames."""
+    (mean per-beam log-likelihood); ``evidence``: the summed difference over ``frames`` frames, ``network`` of it
+    from the network measurement."""
 
     pose: np.ndarray
     fit: float
     estimate_fit: float
     evidence: float
     frames: int
+    network: float = 0.0
 
     def reason(self) -> str:
         """The re-initialization's reason text."""
-        return (f"reinit: a place the scan search found fitted the scan better on the {self.frames} frames "
-                f"since (by {self.evidence:.2f} per beam in all; now {self.fit:.2f} vs {self.estimate_fit:.2f})")
+        return (f"reinit: a place the scan search found won over the {self.frames} frames since (evidence "
+                f"{self.evidence:.2f} per beam, the scan's {self.evidence - self.network:.2f}, the network's "
+                f"{self.network:.2f}; fit now {self.fit:.2f} vs {self.estimate_fit:.2f})")
 
 
 class PlaceSearch:
@@ -145,17 +154,22 @@ class PlaceSearch:
                 self.watched.append(Watched(np.array(q), np.array(odom, dtype=np.float64)))
         return [(poses[0], cov, 1.0)] if named else []
 
-    def follow(self, fits, est_pose, est_fit: float, odom, level: float, free, jitter) -> PlaceWin | None:
+    def follow(self, fits, est_pose, est_fit: float, odom, level: float, free, jitter,
+               netll=None) -> PlaceWin | None:
         """One frame of the watched places (module docstring): each carried to ``odom`` (3,) and refined on ``fits``
         (``free(xy) -> bool``, lattice step ``jitter`` (3,)), against the estimate (``est_pose`` (3,), fit
-        ``est_fit``) refined the same way. Returns a :class:`PlaceWin` when the place with the most evidence has
-        ``evidence``, fits better than the estimate on this frame, and leads every other watched place by
-        ``evidence`` too (look-alikes gather evidence together, and then only the network decides); else None."""
+        ``est_fit``) refined the same way; ``netll(poses (N, 3)) -> (N,)``: the log-likelihood of this frame's
+        accepted network output (the filter's network measurement), None without one. Returns a :class:`PlaceWin`
+        when the place with the most evidence has ``evidence``, fits better than the estimate on this frame, and
+        leads every other watched place by ``evidence`` too (look-alikes the network cannot tell apart gather
+        evidence together); else None."""
         if not self.watched or odom is None:
             return None
         p = self.params
         est = carry_and_refine(est_pose, odom, odom, fits, free, jitter)
-        cur = max(float(est_fit) if np.isfinite(est_fit) else -np.inf, -np.inf if est is None else est[1])
+        cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
+        est_at = est_pose if est is None or est[1] <= cur else est[0]
+        cur = max(cur, -np.inf if est is None else est[1])
         alive = []
         for w in self.watched:
             best = carry_and_refine(w.pose, w.odom, odom, fits, free, jitter)
@@ -165,6 +179,11 @@ class PlaceSearch:
             w.evidence += best[1] - cur
             w.frames += 1
             alive.append((w, best[1]))
+        if netll is not None and alive:  # the network's nats in the scan's currency (per beam: fits.nats nats)
+            ll = netll(np.vstack([est_at] + [w.pose for w, _ in alive]))
+            for (w, _), lw in zip(alive, ll[1:]):
+                d = float(lw - ll[0]) / fits.nats if np.isfinite(lw - ll[0]) else 0.0
+                w.evidence, w.network = w.evidence + d, w.network + d
         alive.sort(key=lambda a: -a[0].evidence)
         distinct: list = []  # two places refined into one are one: the one with more evidence stays
         for a in alive:
@@ -176,6 +195,6 @@ class PlaceSearch:
             return None
         (w, fw), rival = alive[0], alive[1][0].evidence if len(alive) > 1 else -np.inf
         if w.evidence >= p.evidence and fw > cur and w.evidence >= rival + p.evidence:
-            return PlaceWin(w.pose, fw, cur, w.evidence, w.frames)
+            return PlaceWin(w.pose, fw, cur, w.evidence, w.frames, w.network)
         return None
 

@@ -4,10 +4,13 @@ hypotheses; a correct track never searches, and a look-alike place is never take
 import math
 
 import numpy as np
+import pytest
 from hybridhelp import LIDAR, aliased_corridor, localizer, path, scans_along
 
+from hybridloc.geometry import compose, relative
 from hybridloc.grid import load_map
 from hybridloc.hybrid import SwitchCheck, SwitchParams
+from hybridloc.hybrid.measurement import network_loglik
 from hybridloc.hybrid.search import PlaceSearch, Watched
 from hybridloc.mcl import LikelihoodField
 from hybridloc.mcl.globalsearch import SearchParams
@@ -35,7 +38,7 @@ def test_a_confident_wrong_start_is_found_again_by_the_scan_search(lab_map_path)
     for seed in range(3):
         loc, errs = _run(grid, gt, scans, seed, start)
         assert loc.search.searches == 1 and errs[5:].max() < 0.05 and len(loc.events) == 2
-        assert "a place the scan search found fitted the scan better on the 4 frames" in loc.events[-1]["reason"]
+        assert "a place the scan search found won over the 4 frames" in loc.events[-1]["reason"]
         off, errs_off = _run(grid, gt, scans, seed, start, search=SearchParams(enabled=False))
         assert off.search.searches == 0 and errs_off.min() > 1.5 and len(off.events) == 1
 
@@ -117,7 +120,7 @@ def test_a_watched_place_wins_on_summed_evidence_and_loses_on_summed_evidence(la
     win, truth = out[3]
     assert win is not None and win.frames == 4 and 1.0 <= win.evidence < 1.3 and win.fit > win.estimate_fit
     assert math.dist(win.pose[:2], truth[:2]) < 0.05
-    assert "a place the scan search found fitted the scan better on the 4 frames" in win.reason()
+    assert "a place the scan search found won over the 4 frames" in win.reason()
     s, out = _follow_frames(grid, -0.3)
     assert all(w is None for w, _ in out)
     assert s.watched == []
@@ -159,3 +162,40 @@ def test_a_re_initialization_keeps_the_watched_places_and_their_evidence(lab_map
     assert s.due(True) and not s.due(True)
     s.reset()
     assert len(s.watched) == 1 and s.watched[0].evidence == ev and s.due(True)
+
+
+def test_the_network_decides_between_watched_look_alikes():
+    """Aliased corridor, the estimate far off, the search's look-alikes all watched (as above). With an accepted
+    network output on one of them on every frame (the filter's heavy-tailed measurement: ε 0.3, σ 0.5 m, 0.2 rad),
+    that place gains, per frame, the log-likelihood ratio of the measurement between it and the estimate, divided by
+    the scan's nats per unit fit: by hand log((0.7 N(0) + 0.3 U) / (0.3 U)) / nats, the estimate and the other
+    look-alikes lying at the floor 0.3 U. It leads the others by that alone and wins once the lead reaches the
+    evidence (1.0 per beam); the same frames without the network never switch (above)."""
+    grid = aliased_corridor()
+    truth = np.array([14.3, 1.5, 0.0])
+    lf = LikelihoodField(grid, range_max_m=LIDAR.range_max_m)
+    s = PlaceSearch(grid, SearchParams())
+    wrong = np.array([30.0, 0.7, 2.5])
+    gt = np.array([truth + [0.08 * k, 0.0, 0.0] for k in range(40)])
+    scans = scans_along(grid, gt)
+    fits = lf.fit_function(scans[0], LIDAR.mount_pose)
+    assert s.components(fits, float(fits(wrong[None])[0]), 0.3, np.eye(3), gt[0]) == [] and len(s.watched) >= 3
+    chosen = s.watched[1].pose.copy()  # the network's place: a look-alike, carried by the robot's motion
+    cov = np.diag([0.5**2, 0.5**2, 0.2**2])
+    log_u = -math.log(float(grid.free_mask.sum()) * grid.resolution**2 * 2.0 * math.pi)
+    n0 = 1.0 / ((2.0 * math.pi) ** 1.5 * 0.5 * 0.5 * 0.2)
+    per_frame_nats = math.log((0.7 * n0 + 0.3 * math.exp(log_u)) / (0.3 * math.exp(log_u)))
+    won, shares = None, []
+    for k in range(1, 40):
+        fits = lf.fit_function(scans[k], LIDAR.mount_pose)
+        wrong_k = wrong + [0.08 * k, 0.0, 0.0]
+        at = compose(chosen, relative(gt[0], gt[k]))
+        won = s.follow(fits, wrong_k, float(fits(wrong_k[None])[0]), gt[k], -np.inf, grid.is_free,
+                       [0.05, 0.05, 0.03], network_loglik([(at, cov, 1.0)], 0.3, log_u))
+        shares.append(per_frame_nats / fits.nats)
+        if won is not None:
+            break
+    assert won is not None and math.dist(won.pose[:2], at[:2]) < 0.1
+    assert won.network == pytest.approx(sum(shares), rel=0.05)  # refined poses sit within a few cm of the mean
+    assert won.frames == k and won.network >= SearchParams().evidence > won.network - shares[-1]  # the first frame
+    assert "the network's" in won.reason(), (k, shares, won)

@@ -125,7 +125,8 @@ def test_small_k4_config_is_small_with_four_modes():
 
     small, k4 = load_config("configs/net/small.yaml").net, load_config("configs/net/small_k4.yaml").net
     assert k4.model == dataclasses.replace(small.model, modes=4)
-    assert k4.train == dataclasses.replace(small.train, mode_wta_weight=1.0, mode_entropy_weight=0.0)
+    assert k4.train == dataclasses.replace(small.train, mode_wta_weight=1.0, mode_entropy_weight=0.0, epochs=80,
+                                           time_budget_min=19.0)
     m = FusionLocNet(dataclasses.replace(k4.model, image_width_px=64, image_height_px=48)).eval()
     with torch.no_grad():
         o = m(torch.zeros(2, 3, 48, 64), torch.zeros(2, 2, 1150))
