@@ -1,6 +1,6 @@
 # The scan network trained from a map alone (`hybridloc train --map`, its default config; issue 17,
-# docs/map_training.md): configs/net/small_k4.yaml (K = 4 mixture modes) with three changes for a real
-# laser and a training that never sees the same sample twice:
+# docs/map_training.md): configs/net/small_k4.yaml (K = 4 mixture modes, 80 epochs since 2026-12-25) with
+# three settings for a real laser and a training that never sees the same sample twice:
 #   - scan_wrap auto: zero padding at the scan's ends unless the beams cover 360° (a 180° laser's first
 #     and last beams look opposite ways), resolved when training starts;
 #   - scan_range log: log(1 + 32 r/range_max) / log(1 + 32), so that an 80 m laser's 1-10 m returns are

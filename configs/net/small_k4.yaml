@@ -1,5 +1,6 @@
 # The small FusionLoc configuration with a mixture-density pose head of K = 4 modes (issue 16,
-# docs/network_modes.md): per mode a pose, s_p, s_q and a weight. Otherwise configs/net/small.yaml.
+# docs/network_modes.md): per mode a pose, s_p, s_q and a weight. Otherwise configs/net/small.yaml, trained
+# twice as many epochs into a 19 min budget (hotel: 288 -> 335 of 500 kidnaps recovered against 40 epochs).
 net:
   name: small_k4
   model:
@@ -19,7 +20,7 @@ net:
     log_var_max: 6.0
     modes: 4                # K mixture modes (1 = the paper's single pose, configs/net/small.yaml)
   train:
-    epochs: 40              # ~12 min for restaurant / hotel alone on 2 threads; the office stops at the budget
+    epochs: 80              # the hotel: 75 epochs in the 19 min budget on 2 threads (docs/network_modes.md)
     batch_size: 64
     lr: 0.002
     weight_decay: 0.0001
@@ -36,4 +37,4 @@ net:
     mode_entropy_weight: 0.0  # optional second guard (entropy of the batch-mean weights), off
     select_by: val_aurc     # best.pt = lowest validation risk-coverage area (position error ranked by sigma_p^2)
     num_threads: 2
-    time_budget_min: 17.0   # stop after the epoch that crosses 17 min
+    time_budget_min: 19.0   # stop after the epoch that crosses 19 min (issue 16: <= 20 min a network)
