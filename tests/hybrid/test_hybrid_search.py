@@ -126,17 +126,20 @@ def test_a_watched_place_wins_on_summed_evidence_and_loses_on_summed_evidence(la
     assert s.watched == []
 
 
+def _corridor(frames):
+    """The aliased corridor, its field, a fresh search, an estimate far off, and a path of ``frames`` poses 8 cm
+    apart along the corridor with its scans."""
+    grid = aliased_corridor()
+    gt = np.array([[14.3 + 0.08 * k, 1.5, 0.0] for k in range(frames)])
+    return (grid, LikelihoodField(grid, range_max_m=LIDAR.range_max_m), PlaceSearch(grid, SearchParams()),
+            np.array([30.0, 0.7, 2.5]), gt, scans_along(grid, gt))
+
+
 def test_the_scan_names_a_place_only_when_it_beats_every_other_by_the_margin():
     """Aliased corridor, the estimate far off: the search's best places are look-alikes 4 m apart fitting within
     0.1 per beam of each other, so none is named (no scan hypothesis) and they are all watched; as the robot
     moves they gather evidence together and none leads the others by the evidence: no switch on the scan alone."""
-    grid = aliased_corridor()
-    truth = np.array([14.3, 1.5, 0.0])
-    lf = LikelihoodField(grid, range_max_m=LIDAR.range_max_m)
-    s = PlaceSearch(grid, SearchParams())
-    wrong = np.array([30.0, 0.7, 2.5])
-    gt = np.array([truth + [0.08 * k, 0.0, 0.0] for k in range(12)])
-    scans = scans_along(grid, gt)
+    grid, lf, s, wrong, gt, scans = _corridor(12)
     fits = lf.fit_function(scans[0], LIDAR.mount_pose)
     poses, f = s.places(fits)
     assert len(f) >= 3 and f[0] - f[2] < 0.1  # three look-alikes at least, within 0.1 per beam
@@ -171,13 +174,7 @@ def test_the_network_decides_between_watched_look_alikes():
     the scan's nats per unit fit: by hand log((0.7 N(0) + 0.3 U) / (0.3 U)) / nats, the estimate and the other
     look-alikes lying at the floor 0.3 U. It leads the others by that alone and wins once the lead reaches the
     evidence (1.0 per beam); the same frames without the network never switch (above)."""
-    grid = aliased_corridor()
-    truth = np.array([14.3, 1.5, 0.0])
-    lf = LikelihoodField(grid, range_max_m=LIDAR.range_max_m)
-    s = PlaceSearch(grid, SearchParams())
-    wrong = np.array([30.0, 0.7, 2.5])
-    gt = np.array([truth + [0.08 * k, 0.0, 0.0] for k in range(40)])
-    scans = scans_along(grid, gt)
+    grid, lf, s, wrong, gt, scans = _corridor(40)
     fits = lf.fit_function(scans[0], LIDAR.mount_pose)
     assert s.components(fits, float(fits(wrong[None])[0]), 0.3, np.eye(3), gt[0]) == [] and len(s.watched) >= 3
     chosen = s.watched[1].pose.copy()  # the network's place: a look-alike, carried by the robot's motion
