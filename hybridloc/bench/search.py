@@ -34,7 +34,9 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     from hybridloc.apps.kidnap import experiment_sequences
     from hybridloc.errors import ConfigError
+    from hybridloc.geometry import angle_diff
     from hybridloc.grid import load_map
+    from hybridloc.hybrid.search import names_place
     from hybridloc.mcl import LikelihoodField
     from hybridloc.mcl.globalsearch import GlobalSearch
     from hybridloc.schema import load_config
@@ -58,10 +60,10 @@ def run(args) -> int:
         places, fits = search.places(e)
         secs.append(time.perf_counter() - t0)
         d = np.hypot(places[:, 0] - gt[i, 0], places[:, 1] - gt[i, 1])
-        a = np.abs(np.remainder(places[:, 2] - gt[i, 2] + math.pi, 2 * math.pi) - math.pi)
+        a = np.abs(angle_diff(places[:, 2], gt[i, 2]))
         ok = (d < args.tol_m) & (a < math.radians(args.tol_deg))
         rank.append(int(np.argmax(ok)) if ok.any() else -1)
-        named.append(len(fits) == 1 or (len(fits) > 1 and fits[0] > fits[1] + margin))
+        named.append(names_place(fits, margin))
     rank, named = np.array(rank), np.array(named)
     first = rank == 0
     print(f"{seq.name}: {len(idx)} scans, {search.positions.shape[0]} lattice positions x "

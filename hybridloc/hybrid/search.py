@@ -51,9 +51,15 @@ from typing import NamedTuple
 import numpy as np
 
 from hybridloc.hybrid.held import carry_and_refine
-from hybridloc.mcl.globalsearch import GlobalSearch, SearchParams, same_place
+from hybridloc.mcl.globalsearch import GlobalSearch, SearchParams, distinct, same_place
 
-__all__ = ["PlaceSearch", "PlaceWin", "Watched"]
+__all__ = ["PlaceSearch", "PlaceWin", "Watched", "names_place"]
+
+
+def names_place(fits: np.ndarray, margin: float, est_fit: float = -np.inf) -> bool:
+    """Whether the scan names the best of the search's places (``fits`` (M,), best first): it beats ``est_fit`` and
+    every other place by ``margin`` (module docstring, "Named places")."""
+    return len(fits) > 0 and fits[0] > est_fit + margin and (len(fits) == 1 or fits[0] > fits[1] + margin)
 
 
 @dataclass
@@ -148,7 +154,7 @@ class PlaceSearch:
         poses, f = self.places(fits)
         cur = float(est_fit) if np.isfinite(est_fit) else -np.inf
         p = self.params
-        named = len(f) > 0 and f[0] > cur + margin and (len(f) == 1 or f[0] > f[1] + margin)
+        named = names_place(f, margin, cur)
         for q in poses[int(named):][f[int(named):] > cur] if odom is not None else ():
             if not any(same_place(q, w.pose, p.nms_m, p.nms_rad) for w in self.watched):
                 self.watched.append(Watched(np.array(q), np.array(odom, dtype=np.float64)))
@@ -184,12 +190,8 @@ class PlaceSearch:
             for (w, _), lw in zip(alive, ll[1:]):
                 d = float(lw - ll[0]) / fits.nats if np.isfinite(lw - ll[0]) else 0.0
                 w.evidence, w.network = w.evidence + d, w.network + d
-        alive.sort(key=lambda a: -a[0].evidence)
-        distinct: list = []  # two places refined into one are one: the one with more evidence stays
-        for a in alive:
-            if not any(same_place(a[0].pose, b[0].pose, p.nms_m, p.nms_rad) for b in distinct):
-                distinct.append(a)
-        alive = distinct
+        alive.sort(key=lambda a: -a[0].evidence)  # two places refined into one are one: the more evidence stays
+        alive = [alive[i] for i in distinct([w.pose for w, _ in alive], p.nms_m, p.nms_rad)]
         self.watched = [w for w, _ in alive if w.evidence > -p.evidence and w.frames < p.window]
         if not alive:
             return None

@@ -35,7 +35,7 @@ from hybridloc.grid import OccupancyGrid
 from hybridloc.mcl.likelihood import LikelihoodField, beam_subset
 from hybridloc.mcl.refine import refine_pose
 
-__all__ = ["GlobalSearch", "SearchParams", "lattice_scores", "lattice_scores_reference", "same_place"]
+__all__ = ["GlobalSearch", "SearchParams", "distinct", "lattice_scores", "lattice_scores_reference", "same_place"]
 
 
 @dataclass
@@ -100,6 +100,18 @@ def same_place(a, b, dist_m: float, ang_rad: float) -> bool:
     """Whether poses a and b (3,) lie within ``dist_m`` (m) and ``ang_rad`` (rad) of each other: one place to the
     search (``nms_m``, ``nms_rad``)."""
     return math.hypot(a[0] - b[0], a[1] - b[1]) < dist_m and abs(angle_diff(a[2], b[2])) < ang_rad
+
+
+def distinct(poses, dist_m: float, ang_rad: float, limit: int = 0) -> np.ndarray:
+    """Greedy non-maximum suppression of poses (N, 3), best first: the indices (int64) of those that are not
+    :func:`same_place` as any one kept before, at most ``limit`` of them (0: no limit)."""
+    kept: list[int] = []
+    for i, q in enumerate(poses):
+        if not any(same_place(q, poses[k], dist_m, ang_rad) for k in kept):
+            kept.append(i)
+            if len(kept) == limit:
+                break
+    return np.array(kept, dtype=np.int64)
 
 
 @nb.njit(cache=True, parallel=True, boundscheck=False)
@@ -215,13 +227,6 @@ class GlobalSearch:
         return ref[keep], fits[keep]
 
     def _distinct(self, poses: np.ndarray) -> np.ndarray:
-        """Greedy non-maximum suppression of poses (N, 3), best first: the indices of the first ``places`` that are
-        not :func:`same_place` as any one kept before."""
+        """The indices of the first ``places`` distinct poses of (N, 3), best first (:func:`distinct`)."""
         p = self.params
-        kept: list[int] = []
-        for i, q in enumerate(poses):
-            if not any(same_place(q, poses[k], p.nms_m, p.nms_rad) for k in kept):
-                kept.append(i)
-                if len(kept) == p.places:
-                    break
-        return np.array(kept, dtype=np.int64)
+        return distinct(poses, p.nms_m, p.nms_rad, p.places)
