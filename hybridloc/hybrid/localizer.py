@@ -190,11 +190,13 @@ class HybridLocalizer:
                       else self.reason)
             return uninitialized_estimate(self.grid.bounds, reason, net, flags, timings, stamp)
         comps = None if net is None else self._components(net)
+        n = self.params.network  # the network measurement (poses (N, 3) -> log-likelihoods) of an accepted output
+        netll = network_loglik(comps, n.outlier_eps, self.log_uniform) if net and net.accepted and n.enabled else None
         t1 = time.perf_counter()
-        est = self._filter(scan, odom, net, comps, timings)
+        est = self._filter(scan, odom, net, comps, netll, timings)
         timings["filter_ms"] = (time.perf_counter() - t1) * 1e3
         t1 = time.perf_counter()
-        est = self._check_lost(est, net, comps, scan, flags)
+        est = self._check_lost(est, net, comps, netll, scan, flags)
         self._last_est, self._last_est_odom = est, None if odom is None else odom.copy()
         timings["lost_check_ms"] = (time.perf_counter() - t1) * 1e3
         timings["total_ms"] = timings["network_ms"] + timings["filter_ms"] + timings["lost_check_ms"]
@@ -301,29 +303,23 @@ class HybridLocalizer:
                  prediction_covariance(m, 1.0, n.pos_std_floor_m, n.yaw_std_floor_rad) * n.cov_inflation, w)
                 for m, w in net.components()]
 
-    def _filter(self, scan, odom, net, comps, timings) -> Estimate:
-        """Motion update, mixture proposal, scan update, network measurement, resampling; resample-move."""
-        proposal = measurement = None
+    def _filter(self, scan, odom, net, comps, netll, timings) -> Estimate:
+        """Motion update, mixture proposal, scan update, network measurement ``netll``, resampling; resample-move."""
+        proposal = None
         if net is not None:
             tracking = self.status == "tracking"
             phi = injection_fraction(self.params.injection, net.accepted, tracking, comps, self._last_est,
                                      self.lost.params.disagree_mahalanobis)
             if phi > 0:
                 proposal = partial(self.proposal.apply, self.mcl, comps, phi)
-            measurement = self._network_measurement(net, comps)
         if scan is None:
             if odom is not None:
                 self.mcl.predict(odom)
             return self.mcl.estimate()
         o = odom if odom is not None else self._odom
-        est = self.mcl.update(o, scan, proposal=proposal, measurement=measurement) if o is not None \
+        est = self.mcl.update(o, scan, proposal=proposal, measurement=netll) if o is not None \
             else self.mcl.estimate()
         return self._move(est, odom, timings)
-
-    def _network_measurement(self, net, comps):
-        """The network measurement of an accepted output (poses (N, 3) -> log-likelihoods), or None."""
-        n = self.params.network
-        return network_loglik(comps, n.outlier_eps, self.log_uniform) if net and net.accepted and n.enabled else None
 
     def _move(self, est: Estimate, odom, timings) -> Estimate:
         """Resample-move while steps are left; a jump of the estimate restarts the count."""
@@ -349,7 +345,7 @@ class HybridLocalizer:
         carried = self._carried(odom)
         return carried is not None and math.dist(est.cluster_pose[:2], carried[:2]) > self.params.move.jump_m
 
-    def _check_lost(self, est: Estimate, net, comps, scan, flags) -> Estimate:
+    def _check_lost(self, est: Estimate, net, comps, netll, scan, flags) -> Estimate:
         """Feed the lost detector (an output disagrees when every accepted mode does), run the switch check, the
         searched places and the held track, update the status."""
         self.status_machine.count_step()
@@ -366,7 +362,7 @@ class HybridLocalizer:
             fits = lf.fit_function(scan, self.lidar.mount_pose)
             s = self.switch.check(fits, est.cluster_pose, est.fit, self._odom, comps if accepted else None, why, flags,
                                   votes=votes, est_cov=est.cov, level=level, suspect=suspect)
-            s = self._searched_places(est, fits, level, suspect_fit, flags, s, self._network_measurement(net, comps))
+            s = self._searched_places(est, fits, level, suspect_fit, flags, s, netll)
             if s is None and self.params.switch.hold_jumps:
                 s = self._held_track(est, fits, level)
             if s is not None:
