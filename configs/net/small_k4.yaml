@@ -1,6 +1,7 @@
 # The small FusionLoc configuration with a mixture-density pose head of K = 4 modes (issue 16,
 # docs/network_modes.md): per mode a pose, s_p, s_q and a weight. Otherwise configs/net/small.yaml, trained
-# twice as many epochs into a 19 min budget (hotel: 288 -> 335 of 500 kidnaps recovered against 40 epochs).
+# twice as many epochs into a 19 min budget, the issue's 20 min (hotel, seed 1: 288 -> 335 of 500 kidnaps
+# recovered against 40 epochs; seed 0 of this config 315: docs/network_modes.md).
 net:
   name: small_k4
   model:
